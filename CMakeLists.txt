@@ -1,0 +1,76 @@
+cmake_minimum_required(VERSION 3.22)
+project(eom VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Equations of motion of robots: closed forms and fast numbers")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(EOM_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(EOM_BUILD_CLI "Build the eom command-line program" ${PROJECT_IS_TOP_LEVEL})
+option(EOM_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+
+include(GNUInstallDirs)
+include(cmake/warnings.cmake)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+
+# the library: algorithms, model building, file readers
+add_library(eom
+  src/model/joint.cpp
+  src/model/model.cpp
+  src/model/data.cpp
+  src/model/inertia_check.cpp
+  src/algorithm/kinematics.cpp
+  src/algorithm/jacobian.cpp
+  src/algorithm/energy.cpp
+  src/algorithm/mass_matrix.cpp
+  src/algorithm/gravity.cpp
+  src/algorithm/coriolis.cpp
+  src/algorithm/rnea.cpp
+  src/algorithm/forward_dynamics.cpp
+  src/io/error.cpp
+  src/io/expression.cpp
+  src/io/yaml.cpp
+  src/io/build_model.cpp
+)
+add_library(eom::eom ALIAS eom)
+target_compile_features(eom PUBLIC cxx_std_20)
+target_include_directories(eom PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(eom PUBLIC Eigen3::Eigen PkgConfig::GINAC PRIVATE yaml-cpp fmt::fmt)
+set_target_properties(eom PROPERTIES POSITION_INDEPENDENT_CODE ON)
+eom_set_warnings(eom)
+
+if(EOM_BUILD_CLI)
+  add_subdirectory(cli)
+endif()
+if(EOM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(EOM_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()
+
+# installation: headers, library, and a package config for find_package(eom)
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/eom DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS eom EXPORT eomTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(EXPORT eomTargets NAMESPACE eom:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/eom)
+configure_package_config_file(cmake/eomConfig.cmake.in ${PROJECT_BINARY_DIR}/eomConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/eom)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/eomConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/eomConfig.cmake ${PROJECT_BINARY_DIR}/eomConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/eom)

@@ -1,0 +1,27 @@
+# The two front doors. Both install missing Debian packages, build Release,
+# then run the demo or the whole test suite.
+BUILD ?= build
+JOBS ?= $(shell nproc)
+EOM_ROBOTS_DIR ?= $(abspath ../shared/robots)
+
+.PHONY: demo test build deps clean
+
+deps:
+	@bash scripts/install-deps.sh
+
+build: deps
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
+	@cmake --build $(BUILD) -j $(JOBS)
+
+demo: build
+	@echo
+	@echo "== eom eval: the three-link biped of seed 000 at its configuration (i) =="
+	@$(BUILD)/eom eval examples/three_link.yaml \
+	  --q "0.5 sqrt(3)/2 150deg 120deg 30deg" \
+	  --qd "-0.8049 -0.4430 0.0938 0.9150 0.9298"
+
+test: build
+	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+clean:
+	rm -rf $(BUILD)

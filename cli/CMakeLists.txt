@@ -1,0 +1,13 @@
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_executable(eom_cli
+  main.cpp
+  eval.cpp
+  values.cpp
+  text_table.cpp
+)
+set_target_properties(eom_cli PROPERTIES OUTPUT_NAME eom RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_link_libraries(eom_cli PRIVATE eom::eom CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+eom_set_warnings(eom_cli)
+install(TARGETS eom_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,114 @@
+#include "values.hpp"
+
+#include <cctype>
+
+#include <fmt/format.h>
+
+#include "eom/io/error.hpp"
+#include "eom/io/expression.hpp"
+
+namespace eom::cli {
+namespace {
+
+bool is_operator(char c) { return c == '+' || c == '-' || c == '*' || c == '/' || c == '^'; }
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\n");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t\n") - b + 1);
+}
+
+}  // namespace
+
+std::vector<std::string> split_values(const std::string& text) {
+  // words at parenthesis depth 0, split on commas and white space
+  std::vector<std::string> words;
+  std::vector<bool> comma_before;  // the word follows a comma
+  std::string word;
+  int depth = 0;
+  bool comma = false;
+  const auto flush = [&] {
+    if (!word.empty()) {
+      words.push_back(word);
+      comma_before.push_back(comma);
+      comma = false;
+    }
+    word.clear();
+  };
+  for (char c : text) {
+    if (c == '(') ++depth;
+    if (c == ')') --depth;
+    if (depth == 0 && (c == ',' || std::isspace(static_cast<unsigned char>(c)))) {
+      flush();
+      if (c == ',') comma = true;
+      continue;
+    }
+    word += c;
+  }
+  flush();
+  // glue words across a binary operator standing alone or at a word's edge
+  std::vector<std::string> values;
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    const std::string& w = words[i];
+    const bool glue_to_previous =
+        !values.empty() && !comma_before[i] &&
+        (is_operator(values.back().back()) ||
+         (w.size() == 1 && is_operator(w[0])) || w[0] == '*' || w[0] == '/' || w[0] == '^');
+    if (glue_to_previous) {
+      values.back() += w;
+    } else {
+      values.push_back(w);
+    }
+  }
+  return values;
+}
+
+Eigen::VectorXd parse_vector(const std::string& option, const std::string& text,
+                             const std::vector<std::string>& names) {
+  const std::vector<std::string> values = split_values(text);
+  if (values.size() != names.size()) {
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : " ") + n;
+    throw InputError({option, 0}, fmt::format("expected {} values ({}), got {}", names.size(),
+                                              list, values.size()));
+  }
+  Eigen::VectorXd out(static_cast<Eigen::Index>(values.size()));
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    try {
+      out[static_cast<Eigen::Index>(k)] = expression_value(parse_expression(values[k], {}));
+    } catch (const ExpressionError& e) {
+      throw InputError({option, 0}, fmt::format("value {} ({}) '{}': {}", k + 1, names[k],
+                                                values[k], e.what()));
+    }
+  }
+  return out;
+}
+
+ParameterValues parse_assignments(const std::string& text) {
+  ParameterValues out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    std::size_t end = start;
+    for (int depth = 0; end < text.size() && (depth > 0 || text[end] != ','); ++end) {
+      if (text[end] == '(') ++depth;
+      if (text[end] == ')') --depth;
+    }
+    const std::string item = trim(text.substr(start, end - start));
+    start = end + 1;
+    if (item.empty()) continue;
+    const auto eq = item.find('=');
+    if (eq == std::string::npos) {
+      throw InputError({"--set", 0}, "'" + item + "' should be name=value, like m_leg=6");
+    }
+    const std::string name = trim(item.substr(0, eq));
+    const std::string value = trim(item.substr(eq + 1));
+    try {
+      out[name] = expression_value(parse_expression(value, {}));
+    } catch (const ExpressionError& e) {
+      throw InputError({"--set", 0}, "value of '" + name + "' '" + value + "': " + e.what());
+    }
+  }
+  return out;
+}
+
+}  // namespace eom::cli

@@ -1,0 +1,27 @@
+// Values typed on the command line: vectors of expressions with units, and
+// parameter assignments.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "eom/io/model_spec.hpp"
+
+namespace eom::cli {
+
+/// Splits "0.5 sqrt(3)/2 150deg" into its values. Commas or spaces separate
+/// values; a space next to a binary operator does not ("pi / 6" is one value),
+/// and a sign that starts a word begins a new one ("1 -2" is two), as in MATLAB.
+std::vector<std::string> split_values(const std::string& text);
+
+/// Parses an option's vector: exactly names.size() values, each an expression
+/// (numbers, pi, deg/rad units, functions). Errors name the option and the entry.
+Eigen::VectorXd parse_vector(const std::string& option, const std::string& text,
+                             const std::vector<std::string>& names);
+
+/// Parses "m_leg=6,l_leg=0.9" (values may be expressions).
+ParameterValues parse_assignments(const std::string& text);
+
+}  // namespace eom::cli

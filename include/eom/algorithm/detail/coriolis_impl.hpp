@@ -1,0 +1,60 @@
+// Template bodies of coriolis.hpp; included only by src/algorithm/*.cpp.
+#pragma once
+
+#include "eom/algorithm/coriolis.hpp"
+#include "eom/algorithm/detail/rnea_impl.hpp"
+#include "eom/spatial/spatial.hpp"
+
+namespace eom {
+
+template <typename Scalar>
+const MatX<Scalar>& compute_coriolis_matrix(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
+                                            const VecRef<Scalar>& q, const VecRef<Scalar>& qd) {
+  compute_velocities(model, data, q, qd);
+  // per link: B(I, v); then backward pass: subtree sums of I and B
+  for (int i = 0; i < model.nlink; ++i) {
+    const Mat6<Scalar>& I = data.link_I_W[i];
+    const Vec6<Scalar>& v = data.link_v_W[i];
+    data.composite_I_W[i] = I;
+    data.composite_B_W[i] =
+        (force_cross_matrix<Scalar>(v) * I - I * motion_cross_matrix<Scalar>(v) +
+         force_cross_bar_matrix<Scalar>(I * v)) /
+        Scalar(2);
+  }
+  for (int i = model.nlink - 1; i > 0; --i) {
+    const int parent = model.link_parent[i];
+    if (parent < 0) continue;
+    data.composite_I_W[parent] += data.composite_I_W[i];
+    data.composite_B_W[parent] += data.composite_B_W[i];
+  }
+  // for joint k on link i and each joint j above it (only subtree(i) moves both):
+  //   C_jk = S_j . (Ic_i dS_k + Bc_i S_k),  C_kj = (Ic_i S_k) . dS_j + (Bc_i^T S_k) . S_j
+  data.C.setZero();
+  for (int i = 0; i < model.nlink; ++i) {
+    const int k = model.joint_q_index[i];
+    if (k < 0) continue;
+    const Mat6<Scalar>& Ic = data.composite_I_W[i];
+    const Mat6<Scalar>& Bc = data.composite_B_W[i];
+    const Vec6<Scalar>& S = data.joint_S_W[i];
+    const Vec6<Scalar> down = Ic * data.joint_dS_W[i] + Bc * S;
+    const Vec6<Scalar> IcS = Ic * S;
+    const Vec6<Scalar> BcS = Bc.transpose() * S;
+    data.C(k, k) = S.dot(down);
+    for (int j = model.link_parent[i]; j >= 0; j = model.link_parent[j]) {
+      const int kj = model.joint_q_index[j];
+      if (kj < 0) continue;
+      data.C(kj, k) = data.joint_S_W[j].dot(down);
+      data.C(k, kj) = IcS.dot(data.joint_dS_W[j]) + BcS.dot(data.joint_S_W[j]);
+    }
+  }
+  return data.C;
+}
+
+template <typename Scalar>
+const VecX<Scalar>& compute_coriolis_vector(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
+                                            const VecRef<Scalar>& q, const VecRef<Scalar>& qd) {
+  detail::rnea_pass<Scalar>(model, data, q, qd, nullptr, false, data.Cqd);
+  return data.Cqd;
+}
+
+}  // namespace eom

@@ -1,0 +1,35 @@
+// Template bodies of gravity.hpp; included only by src/algorithm/*.cpp.
+#pragma once
+
+#include "eom/algorithm/gravity.hpp"
+
+namespace eom {
+
+template <typename Scalar>
+const VecX<Scalar>& compute_gravity(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
+                                    const VecRef<Scalar>& q) {
+  compute_forward_kinematics(model, data, q);
+  // backward pass: mass and first moment of mass of every subtree
+  for (int i = 0; i < model.nlink; ++i) {
+    data.subtree_mass[i] = model.link_mass[i];
+    data.subtree_mass_com[i] = model.link_mass[i] * data.link_com_W[i];
+  }
+  for (int i = model.nlink - 1; i > 0; --i) {
+    const int parent = model.link_parent[i];
+    if (parent < 0) continue;
+    data.subtree_mass[parent] += data.subtree_mass[i];
+    data.subtree_mass_com[parent] += data.subtree_mass_com[i];
+  }
+  // G_k = -S_k . (gravity wrench on the subtree about the world origin)
+  for (int i = 0; i < model.nlink; ++i) {
+    const int k = model.joint_q_index[i];
+    if (k < 0) continue;
+    const Vec6<Scalar>& S = data.joint_S_W[i];
+    const Vec3<Scalar> force = data.subtree_mass[i] * model.gravity;
+    const Vec3<Scalar> moment = data.subtree_mass_com[i].cross(model.gravity);
+    data.G[k] = -(S.template head<3>().dot(force) + S.template tail<3>().dot(moment));
+  }
+  return data.G;
+}
+
+}  // namespace eom

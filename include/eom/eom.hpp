@@ -1,0 +1,15 @@
+// Umbrella header: the whole numeric library.
+#pragma once
+
+#include "eom/algorithm/coriolis.hpp"
+#include "eom/algorithm/energy.hpp"
+#include "eom/algorithm/forward_dynamics.hpp"
+#include "eom/algorithm/gravity.hpp"
+#include "eom/algorithm/jacobian.hpp"
+#include "eom/algorithm/kinematics.hpp"
+#include "eom/algorithm/mass_matrix.hpp"
+#include "eom/algorithm/rnea.hpp"
+#include "eom/io/build_model.hpp"
+#include "eom/io/error.hpp"
+#include "eom/model/data.hpp"
+#include "eom/model/model.hpp"

@@ -1,0 +1,26 @@
+// From what a file says (ModelSpec) to a Model with numbers.
+#pragma once
+
+#include <string>
+
+#include "eom/io/model_spec.hpp"
+#include "eom/model/model.hpp"
+
+namespace eom {
+
+/// Builds the numeric model: evaluates every expression with the file's
+/// parameter values (replaced by `overrides` where given), sorts the links
+/// parents first, numbers the coordinates, forms B, and checks the physics.
+/// Throws InputError at the offending line: unknown or repeated names, a
+/// missing parent, a cycle, a non-positive mass, an inertia that is not
+/// symmetric positive definite or breaks the triangle inequality, a zero axis,
+/// an input that is not affine in q, an unknown parameter in `overrides`.
+Model build_model(const ModelSpec& spec, const ParameterValues& overrides = {});
+
+/// Reads and builds a model file (by extension: .yaml or .yml).
+Model load_model(const std::string& path, const ParameterValues& overrides = {});
+
+/// Reads a model file into its spec (by extension).
+ModelSpec read_model_spec(const std::string& path);
+
+}  // namespace eom

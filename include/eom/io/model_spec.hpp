@@ -1,0 +1,76 @@
+// What a model file says, before any number is fixed: every quantity is a
+// GiNaC expression that may name the file's parameters, and every item keeps
+// the line it came from so that later checks can point at it.
+#pragma once
+
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <ginac/ginac.h>
+
+#include "eom/io/error.hpp"
+#include "eom/model/joint.hpp"
+
+namespace eom {
+
+using Expr3 = std::array<GiNaC::ex, 3>;
+
+/// A named numeric parameter (`m_leg: 5`), usable in the file's expressions.
+struct ParameterSpec {
+  std::string name;
+  GiNaC::symbol symbol;  // stands for the parameter in every expression
+  GiNaC::ex value;       // may refer to earlier parameters
+  SourceLocation where;
+};
+
+/// One link and the joint that attaches it to its parent.
+struct LinkSpec {
+  std::string name;
+  SourceLocation where;
+  std::string parent;  // "world" for the root
+  SourceLocation parent_where;
+
+  JointType joint_type = JointType::kFixed;
+  SourceLocation joint_where;
+  std::string coordinate;                       // name of the joint's q; "" if fixed
+  Expr3 axis = {GiNaC::ex(0), GiNaC::ex(0), GiNaC::ex(1)};  // in the joint frame
+  Expr3 origin_xyz = {GiNaC::ex(0), GiNaC::ex(0), GiNaC::ex(0)};  // joint frame in parent
+  Expr3 origin_rpy = {GiNaC::ex(0), GiNaC::ex(0), GiNaC::ex(0)};  // URDF roll-pitch-yaw
+
+  bool has_mass = false;  // a link without `mass` is a massless frame
+  GiNaC::ex mass = 0;
+  SourceLocation mass_where;
+  Expr3 com = {GiNaC::ex(0), GiNaC::ex(0), GiNaC::ex(0)};  // in the link frame
+  // ixx iyy izz ixy ixz iyz, about the CoM, in the link frame
+  std::array<GiNaC::ex, 6> inertia = {0, 0, 0, 0, 0, 0};
+  SourceLocation inertia_where;
+};
+
+/// One input: an expression of the coordinates that the input acts on.
+struct InputSpec {
+  std::string name;     // as written, e.g. "q1" or "th1 - th3 + pi"
+  GiNaC::ex value;      // in the coordinate symbols
+  SourceLocation where;
+};
+
+/// A whole model file.
+struct ModelSpec {
+  std::string file;
+  std::string name;
+  std::vector<ParameterSpec> parameters;
+  Expr3 gravity = {GiNaC::ex(0), GiNaC::ex(0), GiNaC::ex(GiNaC::numeric(-981, 100))};
+  SourceLocation gravity_where;
+  std::vector<std::string> coordinates;  // order of q; empty means tree order
+  SourceLocation coordinates_where;
+  std::map<std::string, GiNaC::symbol> coordinate_symbols;  // for `inputs` expressions
+  std::vector<InputSpec> inputs;
+  std::vector<LinkSpec> links;  // in file order
+};
+
+/// Parameter values that replace the file's (`--set m_leg=6`), by name.
+using ParameterValues = std::map<std::string, double>;
+
+}  // namespace eom

@@ -1,0 +1,64 @@
+// The workspace an algorithm writes into. Built once from a Model; after that
+// no algorithm allocates.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Cholesky>
+
+#include "eom/model/model.hpp"
+#include "eom/spatial/types.hpp"
+
+namespace eom {
+
+/// Everything the algorithms compute, sized for one model. All spatial
+/// quantities are expressed in the world frame W and taken about W's origin.
+template <typename Scalar>
+struct DataTpl {
+  explicit DataTpl(const ModelTpl<Scalar>& model);
+
+  // kinematics (compute_forward_kinematics)
+  std::vector<Mat3<Scalar>> link_R_WL;  // orientation of link frame L in W    (nlink)
+  std::vector<Vec3<Scalar>> link_p_WL;  // origin of link frame L in W, m      (nlink)
+  std::vector<Vec3<Scalar>> link_com_W; // centre of mass in W, m              (nlink)
+  std::vector<Vec6<Scalar>> joint_S_W;  // joint motion axis (unit twist) in W (nlink)
+  std::vector<Mat6<Scalar>> link_I_W;   // spatial inertia of the link         (nlink)
+  Mat3X<Scalar> P;                      // CoM of each body (model.body_link), columns (3 x nbody)
+
+  // velocities (compute_velocities)
+  std::vector<Vec6<Scalar>> link_v_W;       // spatial velocity of link      (nlink)
+  std::vector<Vec3<Scalar>> link_com_vel_W; // velocity of the CoM, m/s      (nlink)
+  std::vector<Vec6<Scalar>> joint_dS_W;     // time derivative of joint_S_W  (nlink)
+  Mat3X<Scalar> Pdot;                       // CoM velocity of each body, columns (3 x nbody)
+
+  // inertias and recursions
+  std::vector<Mat6<Scalar>> composite_I_W; // inertia of the subtree rooted at link (nlink)
+  std::vector<Mat6<Scalar>> composite_B_W; // Coriolis factor of the subtree        (nlink)
+  std::vector<Vec6<Scalar>> link_a_W;      // spatial acceleration (RNEA)           (nlink)
+  std::vector<Vec6<Scalar>> link_f_W;      // force transmitted by the joint (RNEA) (nlink)
+  std::vector<Scalar> subtree_mass;        // kg                                    (nlink)
+  std::vector<Vec3<Scalar>> subtree_mass_com; // sum of m c over the subtree, kg m  (nlink)
+
+  // energies
+  Scalar T = Scalar(0);  // kinetic energy, J
+  Scalar U = Scalar(0);  // potential energy, J (zero at the world origin)
+
+  // equations of motion D(q) qdd + C(q, qd) qd + G(q) = B u
+  MatX<Scalar> D;    // mass matrix                               (nv x nv)
+  MatX<Scalar> C;    // Coriolis matrix, Christoffel symbols      (nv x nv)
+  VecX<Scalar> Cqd;  // C(q, qd) qd                               (nv)
+  VecX<Scalar> G;    // gravity vector dU/dq                      (nv)
+  VecX<Scalar> tau;  // inverse dynamics D qdd + C qd + G         (nv)
+  VecX<Scalar> qdd;  // forward dynamics                          (nv)
+  Mat6X<Scalar> J;   // last Jacobian computed, [linear; angular] (6 x nv)
+
+  // scratch
+  VecX<Scalar> rhs;                     // B u - C qd - G                (nv)
+  Eigen::LLT<MatX<Scalar>> D_cholesky;  // factor of D (numeric scalars only)
+};
+
+using Data = DataTpl<double>;
+
+extern template struct DataTpl<double>;
+
+}  // namespace eom

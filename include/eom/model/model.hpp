@@ -1,0 +1,63 @@
+// The robot: a kinematic tree of rigid links. Immutable once built; every
+// algorithm writes into a separate Data (see data.hpp).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "eom/model/joint.hpp"
+#include "eom/spatial/rotation.hpp"
+#include "eom/spatial/types.hpp"
+
+namespace eom {
+
+/// A kinematic tree. Links are stored parents first (link_parent[i] < i), so a
+/// forward loop visits every parent before its children. Each link hangs from
+/// its parent by one joint; the joint frame coincides with the link frame.
+///
+/// Coordinates q are numbered in the order the user chose (model files'
+/// `coordinates:`), which need not follow the tree: joint_q_index maps.
+template <typename Scalar>
+struct ModelTpl {
+  std::string name;
+
+  int nq = 0;     // number of generalized coordinates
+  int nv = 0;     // number of generalized velocities (== nq: no quaternions yet)
+  int nu = 0;     // number of inputs (columns of B)
+  int nlink = 0;  // number of links, world excluded
+
+  // topology (never symbolic: algorithms branch on these, never on a Scalar)
+  std::vector<std::string> link_name;  // unique names                      (nlink)
+  std::vector<int> link_parent;        // parent link, -1 for the world      (nlink)
+  std::vector<JointType> joint_type;   // joint between link and its parent  (nlink)
+  std::vector<int> joint_q_index;      // index of the joint's q, -1 if fixed (nlink)
+  std::vector<int> body_link;          // links with mass, in file order     (nbody)
+
+  // joints
+  std::vector<Transform<Scalar>> joint_placement;  // X_PJ: joint frame in parent at q=0 (nlink)
+  std::vector<Vec3<Scalar>> joint_axis;            // unit axis, in the joint frame      (nlink)
+
+  // inertial parameters, in the link frame
+  std::vector<Scalar> link_mass;          // kg, 0 for a massless link          (nlink)
+  std::vector<Vec3<Scalar>> link_com;     // centre of mass, m                  (nlink)
+  std::vector<Mat3<Scalar>> link_inertia; // rotational inertia about the CoM, kg m^2 (nlink)
+
+  Vec3<Scalar> gravity = Vec3<Scalar>(Scalar(0), Scalar(0), Scalar(-9.81));  // m/s^2, world
+
+  std::vector<std::string> coordinate_name;  // names of q, in order       (nq)
+  std::vector<std::string> input_name;       // names of u, in order       (nu)
+  MatX<Scalar> input_matrix;                 // B = (d q_act / d q)^T      (nv x nu)
+
+  /// Index of the link called `name`, or -1.
+  int link_index(const std::string& name) const;
+  /// Index of the coordinate called `name`, or -1.
+  int coordinate_index(const std::string& name) const;
+  /// Total mass, kg.
+  Scalar total_mass() const;
+};
+
+using Model = ModelTpl<double>;
+
+extern template struct ModelTpl<double>;
+
+}  // namespace eom

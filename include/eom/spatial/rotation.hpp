@@ -1,0 +1,62 @@
+// Rotations and rigid transforms: skew matrices, axis-angle, roll-pitch-yaw.
+#pragma once
+
+#include <cmath>
+
+#include "eom/spatial/types.hpp"
+
+namespace eom {
+
+/// The skew-symmetric matrix [a]x with [a]x b = a x b.
+template <typename S>
+Mat3<S> skew(const Vec3<S>& a) {
+  Mat3<S> m;
+  m << S(0), -a(2), a(1),
+       a(2), S(0), -a(0),
+       -a(1), a(0), S(0);
+  return m;
+}
+
+/// Rotation by angle `theta` (rad) about the unit vector `axis` (Rodrigues' formula).
+template <typename S>
+Mat3<S> axis_angle_rotation(const Vec3<S>& axis, const S& theta) {
+  using std::cos;
+  using std::sin;
+  const S c = cos(theta);
+  const S s = sin(theta);
+  return c * Mat3<S>::Identity() + (S(1) - c) * axis * axis.transpose() + s * skew(axis);
+}
+
+/// URDF's fixed-axis roll-pitch-yaw: R = Rz(yaw) Ry(pitch) Rx(roll).
+template <typename S>
+Mat3<S> rpy_rotation(const S& roll, const S& pitch, const S& yaw) {
+  using std::cos;
+  using std::sin;
+  const S cr = cos(roll), sr = sin(roll);
+  const S cp = cos(pitch), sp = sin(pitch);
+  const S cy = cos(yaw), sy = sin(yaw);
+  Mat3<S> r;
+  r << cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
+       sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
+       -sp, cp * sr, cp * cr;
+  return r;
+}
+
+/// A rigid transform X_AB: B's orientation R_AB and origin p_AB, both in A.
+template <typename S>
+struct Transform {
+  Mat3<S> R = Mat3<S>::Identity();  // rotates B-coordinates into A
+  Vec3<S> p = Vec3<S>::Zero();      // B's origin, in A
+
+  /// X_AC = X_AB * X_BC.
+  Transform operator*(const Transform& X_BC) const { return {R * X_BC.R, R * X_BC.p + p}; }
+  /// A point given in B, expressed in A.
+  Vec3<S> act(const Vec3<S>& p_B) const { return R * p_B + p; }
+
+  template <typename T>
+  Transform<T> cast() const {
+    return {R.template cast<T>(), p.template cast<T>()};
+  }
+};
+
+}  // namespace eom

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs the Debian packages eom needs to build and test. Idempotent: when
+# everything is present it only runs dpkg-query and exits in well under a second.
+set -euo pipefail
+
+packages=(
+  g++ make cmake pkg-config
+  libeigen3-dev          # linear algebra
+  libginac-dev libcln-dev  # computer algebra (expressions, symbolic derivation)
+  libyaml-cpp-dev        # model files
+  libcli11-dev           # command line
+  libfmt-dev             # formatting
+  nlohmann-json3-dev     # JSON output
+  libgtest-dev           # tests
+  libbenchmark-dev       # benchmarks
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
+  [[ "$status" == "install ok installed" ]] || missing+=("$p")
+done
+
+if ((${#missing[@]} == 0)); then
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}" >&2
+sudo=""
+if [[ $(id -u) -ne 0 ]]; then sudo="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "install-deps: done" >&2

@@ -1,0 +1,238 @@
+// ModelSpec -> Model: numbers, tree order, coordinates, B, and physical checks.
+#include "eom/io/build_model.hpp"
+
+#include <cmath>
+#include <functional>
+#include <set>
+
+#include <Eigen/Eigenvalues>
+
+#include "eom/io/expression.hpp"
+#include "eom/io/yaml.hpp"
+#include "eom/model/inertia_check.hpp"
+
+namespace eom {
+namespace {
+
+// Evaluates the file's expressions once the parameters have numbers.
+class Evaluator {
+ public:
+  Evaluator(const ModelSpec& spec, const ParameterValues& overrides) {
+    std::vector<std::string> names;
+    for (const ParameterSpec& p : spec.parameters) names.push_back(p.name);
+    for (const auto& [name, value] : overrides) {
+      if (std::find(names.begin(), names.end(), name) == names.end()) {
+        throw InputError({"--set", 0}, "unknown parameter '" + name + "'" +
+                                           did_you_mean(name, names) + " in " + spec.file);
+      }
+      if (!std::isfinite(value)) {
+        throw InputError({"--set", 0}, "parameter '" + name + "' must be finite");
+      }
+    }
+    for (const ParameterSpec& p : spec.parameters) {
+      const auto o = overrides.find(p.name);
+      const double v = o != overrides.end() ? o->second : value(p.value, p.where, p.name);
+      values_.append(p.symbol == GiNaC::numeric(v));
+    }
+  }
+
+  double value(const GiNaC::ex& e, const SourceLocation& where, const std::string& what) const {
+    try {
+      return expression_value(e.subs(values_));
+    } catch (const ExpressionError& error) {
+      throw InputError(where, what + ": " + error.what());
+    }
+  }
+
+  Vec3<double> vector(const Expr3& e, const SourceLocation& where, const std::string& what) const {
+    return {value(e[0], where, what), value(e[1], where, what), value(e[2], where, what)};
+  }
+
+  const GiNaC::lst& substitutions() const { return values_; }
+
+ private:
+  GiNaC::lst values_;  // parameter symbol == number, in file order
+};
+
+// The tree of a file: links parents first (depth-first from the world,
+// children in file order), and each link's parent as a file index (-1: world).
+struct Tree {
+  std::vector<int> order;
+  std::vector<int> parent;
+};
+
+Tree read_tree(const ModelSpec& spec) {
+  const int n = static_cast<int>(spec.links.size());
+  std::map<std::string, int> index;
+  std::vector<std::string> names;
+  for (int i = 0; i < n; ++i) {
+    const LinkSpec& link = spec.links[i];
+    if (link.name == "world") throw InputError(link.where, "'world' is reserved for the fixed frame");
+    if (!index.emplace(link.name, i).second) {
+      throw InputError(link.where, "link name '" + link.name + "' is used twice (first at line " +
+                                       std::to_string(spec.links[index[link.name]].where.line) +
+                                       ")");
+    }
+    names.push_back(link.name);
+  }
+  names.push_back("world");
+  Tree tree;
+  tree.parent.assign(n, -1);
+  std::vector<std::vector<int>> children(n + 1);  // children[n]: the world's
+  for (int i = 0; i < n; ++i) {
+    const LinkSpec& link = spec.links[i];
+    if (link.parent == link.name) throw InputError(link.parent_where, "link '" + link.name + "' is its own parent");
+    if (link.parent == "world") {
+      children[n].push_back(i);
+    } else if (index.count(link.parent) != 0) {
+      tree.parent[i] = index[link.parent];
+      children[index[link.parent]].push_back(i);
+    } else {
+      throw InputError(link.parent_where, "parent '" + link.parent + "' of link '" + link.name +
+                                              "' is not a link" + did_you_mean(link.parent, names));
+    }
+  }
+  std::vector<int>& order = tree.order;
+  std::function<void(int)> visit = [&](int parent) {
+    for (int child : children[parent]) {
+      order.push_back(child);
+      visit(child);
+    }
+  };
+  visit(n);
+  if (static_cast<int>(order.size()) != n) {
+    std::vector<bool> reached(n, false);
+    for (int i : order) reached[i] = true;
+    for (int i = 0; i < n; ++i) {
+      if (!reached[i]) {
+        throw InputError(spec.links[i].parent_where,
+                         "link '" + spec.links[i].name +
+                             "' is part of a cycle: following its parents never reaches 'world'");
+      }
+    }
+  }
+  return tree;
+}
+
+}  // namespace
+
+Model build_model(const ModelSpec& spec, const ParameterValues& overrides) {
+  const Evaluator eval(spec, overrides);
+  Model model;
+  model.name = spec.name;
+  model.gravity = eval.vector(spec.gravity, spec.gravity_where, "gravity");
+
+  // topology, parents first
+  const Tree tree = read_tree(spec);
+  const std::vector<int>& order = tree.order;
+  std::vector<int> position(order.size());  // file index -> tree index
+  for (std::size_t t = 0; t < order.size(); ++t) position[order[t]] = static_cast<int>(t);
+  model.nlink = static_cast<int>(order.size());
+  std::vector<std::string> tree_coordinates;
+  for (int file_index : order) {
+    const LinkSpec& link = spec.links[file_index];
+    const std::string what = "link '" + link.name + "'";
+    model.link_name.push_back(link.name);
+    const int parent = tree.parent[file_index];
+    model.link_parent.push_back(parent < 0 ? -1 : position[parent]);
+    model.joint_type.push_back(link.joint_type);
+    if (!link.coordinate.empty()) tree_coordinates.push_back(link.coordinate);
+
+    // joint placement and axis
+    const Vec3<double> xyz = eval.vector(link.origin_xyz, link.joint_where, what + " origin xyz");
+    const Vec3<double> rpy = eval.vector(link.origin_rpy, link.joint_where, what + " origin rpy");
+    model.joint_placement.push_back({rpy_rotation(rpy[0], rpy[1], rpy[2]), xyz});
+    Vec3<double> axis = eval.vector(link.axis, link.joint_where, what + " joint axis");
+    if (link.joint_type != JointType::kFixed) {
+      if (axis.norm() < 1e-12) throw InputError(link.joint_where, what + ": the joint axis is zero");
+      axis.normalize();
+    }
+    model.joint_axis.push_back(axis);
+
+    // inertial parameters
+    double mass = 0;
+    Vec3<double> com = Vec3<double>::Zero();
+    Mat3<double> inertia = Mat3<double>::Zero();
+    if (link.has_mass) {
+      mass = eval.value(link.mass, link.mass_where, what + " mass");
+      if (!(mass > 0)) {
+        throw InputError(link.mass_where, what + ": mass must be positive, got " + std::to_string(mass) +
+                                               " kg (leave out 'mass' for a massless frame)");
+      }
+      com = eval.vector(link.com, link.mass_where, what + " com");
+      double v[6];
+      for (int k = 0; k < 6; ++k) v[k] = eval.value(link.inertia[k], link.inertia_where, what + " inertia");
+      inertia << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
+      const std::string problem = inertia_problem(inertia);
+      if (!problem.empty()) throw InputError(link.inertia_where, what + ": " + problem);
+    }
+    model.link_mass.push_back(mass);
+    model.link_com.push_back(com);
+    model.link_inertia.push_back(inertia);
+  }
+  for (std::size_t i = 0; i < spec.links.size(); ++i) {
+    if (spec.links[i].has_mass) model.body_link.push_back(position[i]);
+  }
+
+  // coordinates: the file's order, or tree order
+  std::vector<std::string> coordinates = spec.coordinates.empty() ? tree_coordinates : spec.coordinates;
+  {
+    std::set<std::string> listed;
+    for (const std::string& c : coordinates) {
+      if (!listed.insert(c).second) {
+        throw InputError(spec.coordinates_where, "coordinate '" + c + "' is listed twice");
+      }
+      if (std::find(tree_coordinates.begin(), tree_coordinates.end(), c) == tree_coordinates.end()) {
+        throw InputError(spec.coordinates_where, "coordinate '" + c + "' belongs to no joint" +
+                                                     did_you_mean(c, tree_coordinates));
+      }
+    }
+    for (const std::string& c : tree_coordinates) {
+      if (listed.count(c) == 0) {
+        throw InputError(spec.coordinates_where, "coordinate '" + c + "' of a joint is missing from 'coordinates'");
+      }
+    }
+  }
+  model.coordinate_name = coordinates;
+  model.nq = model.nv = static_cast<int>(coordinates.size());
+  for (int t = 0; t < model.nlink; ++t) {
+    const std::string& c = spec.links[order[t]].coordinate;
+    model.joint_q_index.push_back(
+        c.empty() ? -1 : static_cast<int>(std::find(coordinates.begin(), coordinates.end(), c) - coordinates.begin()));
+  }
+
+  // B = (d q_act / d q)^T, constant because each input is affine in q
+  model.nu = static_cast<int>(spec.inputs.size());
+  model.input_matrix = MatX<double>::Zero(model.nv, model.nu);
+  for (int j = 0; j < model.nu; ++j) {
+    const InputSpec& input = spec.inputs[j];
+    model.input_name.push_back(input.name);
+    for (int k = 0; k < model.nq; ++k) {
+      const GiNaC::symbol& qk = spec.coordinate_symbols.at(coordinates[k]);
+      const GiNaC::ex derivative = input.value.diff(qk);
+      for (const auto& [name, symbol] : spec.coordinate_symbols) {
+        if (derivative.has(symbol)) {
+          throw InputError(input.where, "actuated coordinate '" + input.name +
+                                            "' is not affine in the coordinates, so B would "
+                                            "depend on q; eom needs a constant B");
+        }
+      }
+      model.input_matrix(k, j) = eval.value(derivative, input.where, "actuated coordinate '" + input.name + "'");
+    }
+  }
+  return model;
+}
+
+ModelSpec read_model_spec(const std::string& path) {
+  const auto ends_with = [&](const std::string& suffix) {
+    return path.size() >= suffix.size() && path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  if (ends_with(".yaml") || ends_with(".yml")) return read_model_yaml(path);
+  throw InputError({path, 0}, "unknown model file type (expected .yaml or .yml)");
+}
+
+Model load_model(const std::string& path, const ParameterValues& overrides) {
+  return build_model(read_model_spec(path), overrides);
+}
+
+}  // namespace eom

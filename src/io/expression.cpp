@@ -1,0 +1,185 @@
+// A lexer and grammar check in front of GiNaC's parser. GiNaC builds the
+// expression; this layer adds what its parser lacks for users: the column of an
+// error, exact decimals, units, `pi`, and a suggestion for a misspelt name.
+#include "eom/io/expression.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <set>
+#include <vector>
+
+#include "eom/io/error.hpp"
+
+namespace eom {
+namespace {
+
+const std::set<std::string>& function_names() {
+  static const std::set<std::string> names = {"sin",  "cos",  "tan",  "asin", "acos",
+                                              "atan", "atan2", "sinh", "cosh", "tanh",
+                                              "exp",  "log",  "sqrt", "abs"};
+  return names;
+}
+
+bool is_ident_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
+bool is_ident_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+bool is_digit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
+
+// "12.5e-3" -> "(125/10000)": GiNaC reads decimals as floats, users mean exact.
+std::string exact_number(std::string_view literal) {
+  std::string mantissa;
+  long exponent = 0;
+  std::size_t i = 0;
+  bool after_point = false;
+  for (; i < literal.size() && literal[i] != 'e' && literal[i] != 'E'; ++i) {
+    if (literal[i] == '.') {
+      after_point = true;
+    } else {
+      mantissa += literal[i];
+      if (after_point) --exponent;
+    }
+  }
+  if (i < literal.size()) exponent += std::stol(std::string(literal.substr(i + 1)));
+  while (mantissa.size() > 1 && mantissa[0] == '0') mantissa.erase(0, 1);
+  if (exponent >= 0) return "(" + mantissa + std::string(exponent, '0') + ")";
+  return "(" + mantissa + "/1" + std::string(-exponent, '0') + ")";
+}
+
+}  // namespace
+
+GiNaC::ex parse_expression(std::string_view text, const SymbolTable& symbols) {
+  std::string out;  // the same expression in GiNaC's syntax
+  std::vector<int> open_parens;  // columns of unclosed '('
+  bool expect_operand = true;    // grammar state: operand next, or operator next
+  std::size_t i = 0;
+  const auto column = [&](std::size_t at) { return static_cast<int>(at) + 1; };
+
+  std::vector<std::string> known(function_names().begin(), function_names().end());
+  known.push_back("pi");
+  for (const auto& [name, value] : symbols) known.push_back(name);
+
+  while (i < text.size()) {
+    const char c = text[i];
+    if (std::isspace(static_cast<unsigned char>(c))) {
+      ++i;
+      continue;
+    }
+    const std::size_t start = i;
+    if (is_digit(c) || (c == '.' && i + 1 < text.size() && is_digit(text[i + 1]))) {
+      // number, then an optional exponent and an optional unit
+      if (!expect_operand) throw ExpressionError(column(start), "expected an operator before number");
+      while (i < text.size() && (is_digit(text[i]) || text[i] == '.')) ++i;
+      if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+        std::size_t j = i + 1;
+        if (j < text.size() && (text[j] == '+' || text[j] == '-')) ++j;
+        if (j < text.size() && is_digit(text[j])) {
+          i = j;
+          while (i < text.size() && is_digit(text[i])) ++i;
+        }
+      }
+      const std::string_view literal = text.substr(start, i - start);
+      if (literal.find('.') != literal.rfind('.')) {
+        throw ExpressionError(column(start), "malformed number '" + std::string(literal) + "'");
+      }
+      out += exact_number(literal);
+      if (i < text.size() && is_ident_start(text[i])) {
+        const std::size_t unit_start = i;
+        while (i < text.size() && is_ident_char(text[i])) ++i;
+        const std::string unit(text.substr(unit_start, i - unit_start));
+        if (unit == "deg") {
+          out += "*(Pi/180)";
+        } else if (unit != "rad") {
+          throw ExpressionError(column(unit_start), "unknown unit '" + unit +
+                                                        "' (units are deg and rad; write 2*pi, "
+                                                        "not 2pi)");
+        }
+      }
+      expect_operand = false;
+    } else if (is_ident_start(c)) {
+      while (i < text.size() && is_ident_char(text[i])) ++i;
+      const std::string name(text.substr(start, i - start));
+      if (!expect_operand) {
+        throw ExpressionError(column(start), "expected an operator before '" + name + "'");
+      }
+      std::size_t next = i;
+      while (next < text.size() && std::isspace(static_cast<unsigned char>(text[next]))) ++next;
+      const bool call = next < text.size() && text[next] == '(';
+      if (call) {
+        if (function_names().count(name) == 0) {
+          throw ExpressionError(column(start), "unknown function '" + name + "'" +
+                                                   did_you_mean(name, known));
+        }
+        out += name;
+        expect_operand = true;  // the '(' follows
+        continue;
+      }
+      if (name == "pi") {
+        out += "Pi";
+      } else if (symbols.count(name) != 0) {
+        out += name;
+      } else if (name == "nan" || name == "inf" || name == "NaN" || name == "Inf") {
+        throw ExpressionError(column(start), "'" + name + "' is not a finite number");
+      } else {
+        throw ExpressionError(column(start), "unknown symbol '" + name + "'" +
+                                                 did_you_mean(name, known));
+      }
+      expect_operand = false;
+    } else if (c == '(') {
+      if (!expect_operand) throw ExpressionError(column(start), "expected an operator before '('");
+      open_parens.push_back(column(start));
+      out += c;
+      ++i;
+    } else if (c == ')' || c == ',') {
+      if (expect_operand) throw ExpressionError(column(start), std::string("expected a value before '") + c + "'");
+      if (open_parens.empty()) throw ExpressionError(column(start), std::string("unmatched '") + c + "'");
+      if (c == ')') open_parens.pop_back();
+      out += c;
+      expect_operand = c == ',';
+      ++i;
+    } else if (c == '+' || c == '-') {
+      out += c;  // binary, or unary where an operand is expected
+      expect_operand = true;
+      ++i;
+    } else if (c == '*' || c == '/' || c == '^') {
+      if (expect_operand) throw ExpressionError(column(start), std::string("expected a value before '") + c + "'");
+      out += c;
+      expect_operand = true;
+      ++i;
+    } else {
+      throw ExpressionError(column(start), std::string("unexpected character '") + c + "'");
+    }
+  }
+  if (out.empty()) throw ExpressionError(1, "empty expression");
+  if (expect_operand) throw ExpressionError(column(text.size()), "expression ends too early");
+  if (!open_parens.empty()) throw ExpressionError(open_parens.back(), "unclosed '('");
+
+  GiNaC::symtab table;
+  for (const auto& [name, value] : symbols) table[name] = value;
+  GiNaC::parser reader(table);
+  reader.strict = true;
+  try {
+    return reader(out);
+  } catch (const std::exception& e) {
+    // the checks above should leave nothing for GiNaC to reject (e.g. atan2(1))
+    std::string what = e.what();
+    what = what.substr(0, what.find('\n'));
+    throw ExpressionError(1, "malformed expression: " + what);
+  }
+}
+
+double expression_value(const GiNaC::ex& e) {
+  const GiNaC::ex value = GiNaC::evalf(e);
+  if (!GiNaC::is_a<GiNaC::numeric>(value)) {
+    throw ExpressionError(0, "expression '" + [&] {
+      std::ostringstream s;
+      s << e;
+      return s.str();
+    }() + "' has free symbols; it needs a value");
+  }
+  const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(value);
+  if (!n.is_real()) throw ExpressionError(0, "value is not a real number");
+  const double d = n.to_double();
+  if (!std::isfinite(d)) throw ExpressionError(0, "value is not finite");
+  return d;
+}
+
+}  // namespace eom

@@ -1,0 +1,30 @@
+#include "eom/model/model.hpp"
+
+namespace eom {
+
+template <typename Scalar>
+int ModelTpl<Scalar>::link_index(const std::string& n) const {
+  for (int i = 0; i < nlink; ++i) {
+    if (link_name[i] == n) return i;
+  }
+  return -1;
+}
+
+template <typename Scalar>
+int ModelTpl<Scalar>::coordinate_index(const std::string& n) const {
+  for (int k = 0; k < nq; ++k) {
+    if (coordinate_name[k] == n) return k;
+  }
+  return -1;
+}
+
+template <typename Scalar>
+Scalar ModelTpl<Scalar>::total_mass() const {
+  Scalar m = Scalar(0);
+  for (const Scalar& mi : link_mass) m += mi;
+  return m;
+}
+
+template struct ModelTpl<double>;
+
+}  // namespace eom
