@@ -2,7 +2,6 @@
 # then run the demo or the whole test suite.
 BUILD ?= build
 JOBS ?= $(shell nproc)
-EOM_ROBOTS_DIR ?= $(abspath ../shared/robots)
 
 .PHONY: demo test build deps clean
 

@@ -1,1 +1,32 @@
-# tests
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(eom_test_support STATIC
+  support/random_model.cpp
+  support/malloc_counter.cpp
+  support/run_command.cpp
+)
+target_include_directories(eom_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(eom_test_support PUBLIC eom::eom GTest::gtest)
+target_compile_definitions(eom_test_support PUBLIC
+  EOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  EOM_BINARY="$<TARGET_FILE:eom_cli>")
+
+# one binary for the library, one for the command line, to keep links few
+add_executable(eom_tests
+  spatial/spatial_test.cpp
+  io/expression_test.cpp
+  io/yaml_test.cpp
+  model/inertia_check_test.cpp
+  algorithm/seed_three_link_test.cpp
+  algorithm/identities_test.cpp
+  algorithm/jacobian_test.cpp
+  algorithm/no_allocation_test.cpp
+)
+target_link_libraries(eom_tests PRIVATE eom_test_support GTest::gtest_main)
+gtest_discover_tests(eom_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(eom_cli_tests cli/eval_cli_test.cpp cli/bad_input_cli_test.cpp)
+target_link_libraries(eom_cli_tests PRIVATE eom_test_support GTest::gtest_main)
+add_dependencies(eom_cli_tests eom_cli)
+gtest_discover_tests(eom_cli_tests DISCOVERY_TIMEOUT 60)

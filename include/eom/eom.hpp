@@ -1,6 +1,7 @@
 // Umbrella header: the whole numeric library.
 #pragma once
 
+#include "eom/algorithm/check.hpp"
 #include "eom/algorithm/coriolis.hpp"
 #include "eom/algorithm/energy.hpp"
 #include "eom/algorithm/forward_dynamics.hpp"

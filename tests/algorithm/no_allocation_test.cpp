@@ -1,0 +1,53 @@
+// Tests that numeric evaluation allocates nothing once Data exists.
+#include <gtest/gtest.h>
+
+#include "eom/eom.hpp"
+#include "support/malloc_counter.hpp"
+#include "support/random_model.hpp"
+
+namespace eom {
+namespace {
+
+TEST(NoAllocation, EveryAlgorithmAfterWorkspaceIsBuilt) {
+  std::mt19937 rng(11);
+  const Model model = test::random_model(rng, 12);
+  Data data(model);
+  const Eigen::VectorXd q = test::random_vector(rng, model.nq);
+  const Eigen::VectorXd qd = test::random_vector(rng, model.nv);
+  const Eigen::VectorXd qdd = test::random_vector(rng, model.nv);
+  const Eigen::VectorXd u = test::random_vector(rng, model.nu);
+  compute_forward_dynamics(model, data, q, qd, u);  // warm-up
+
+  std::size_t count = 0;
+  {
+    test::CountAllocations counter;
+    compute_forward_kinematics(model, data, q);
+    compute_velocities(model, data, q, qd);
+    compute_com_jacobian(model, data, q, model.nlink - 1);
+    compute_kinetic_energy(model, data, q, qd);
+    compute_potential_energy(model, data, q);
+    compute_mass_matrix(model, data, q);
+    compute_coriolis_matrix(model, data, q, qd);
+    compute_coriolis_vector(model, data, q, qd);
+    compute_gravity(model, data, q);
+    compute_inverse_dynamics(model, data, q, qd, qdd);
+    compute_forward_dynamics(model, data, q, qd, u);
+    count = counter.count();
+  }
+  EXPECT_EQ(count, 0u);
+}
+
+TEST(NoAllocation, CounterSeesAllocations) {
+  // the counter must be able to fail: an Eigen heap vector is one allocation
+  std::size_t count = 0;
+  {
+    test::CountAllocations counter;
+    Eigen::VectorXd v = Eigen::VectorXd::Zero(100);
+    count = counter.count();
+    EXPECT_EQ(v.size(), 100);
+  }
+  EXPECT_GE(count, 1u);
+}
+
+}  // namespace
+}  // namespace eom

@@ -1,0 +1,102 @@
+// Tests `eom eval`: the acceptance command, JSON keys, text layout,
+// --set, --qdd and --u.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "support/run_command.hpp"
+
+namespace eom {
+namespace {
+
+const std::string kModel = std::string(EOM_SOURCE_DIR) + "/examples/three_link.yaml";
+const std::string kConfig1 =
+    "--q \"0.5 sqrt(3)/2 150deg 120deg 30deg\" --qd \"-0.8049 -0.4430 0.0938 0.9150 0.9298\"";
+
+nlohmann::json eval_json(const std::string& extra) {
+  const test::CommandResult r = test::run_eom("eval " + kModel + " " + kConfig1 + " --format json " + extra);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  return nlohmann::json::parse(r.out);
+}
+
+void expect_matrix(const nlohmann::json& m, const std::vector<std::vector<double>>& expected, double tol) {
+  ASSERT_EQ(m.size(), expected.size());
+  for (std::size_t r = 0; r < expected.size(); ++r) {
+    ASSERT_EQ(m[r].size(), expected[r].size());
+    for (std::size_t c = 0; c < expected[r].size(); ++c) {
+      EXPECT_NEAR(m[r][c].get<double>(), expected[r][c], tol) << "entry (" << r << "," << c << ")";
+    }
+  }
+}
+
+TEST(EvalCli, AcceptanceCommandGivesSeedValues) {
+  const nlohmann::json j = eval_json("");
+  const double tol = 0.5e-4;
+  EXPECT_NEAR(j["T"].get<double>(), 18.2289, tol);
+  EXPECT_NEAR(j["U"].get<double>(), 145.3892, tol);
+  expect_matrix(j["D"], {{20, 0, -2.5, -2.1651, -2.5},
+                         {0, 20, 0, -1.25, -2.5},
+                         {-2.5, 0, 1.75, 0, 1.75},
+                         {-2.1651, -1.25, 0, 1.75, 1.75},
+                         {-2.5, -2.5, 1.75, 1.75, 5.125}},
+                tol);
+  expect_matrix(j["C"], {{0, 0, 0, -2.3060, -3.4682}, {0, 0, 2.559, 3.9941, 4.54}, {0, 0, 0, 0, 0},
+                         {0, 0, 0, 0, 0}, {0, 0, 0, 0, 0}},
+                tol);
+  expect_matrix(j["B"], {{0, 0}, {0, 0}, {1, 0}, {0, 1}, {0, 0}}, 0);
+  ASSERT_EQ(j["G"].size(), 5u);
+  EXPECT_NEAR(j["G"][1].get<double>(), 196.2, tol);
+  EXPECT_NEAR(j["G"][4].get<double>(), -24.525, tol);
+  EXPECT_NEAR(j["Cqd"][0].get<double>(), -5.3348, tol);
+  expect_matrix(j["P"], {{0.5, 0.75, 0.625}, {0.366, 0.433, 1.0825}, {0, 0, 0}}, tol);
+  expect_matrix(j["Pdot"], {{-1.3167, -1.6037, -0.6036}, {-0.4430, -0.9042, -0.5592}, {0, 0, 0}}, tol);
+  EXPECT_EQ(j["coordinates"], nlohmann::json({"x", "y", "q1", "q2", "q3"}));
+  EXPECT_EQ(j["bodies"], nlohmann::json({"leg1", "leg2", "torso"}));
+  EXPECT_FALSE(j.contains("tau"));
+  EXPECT_FALSE(j.contains("qdd"));
+}
+
+TEST(EvalCli, PrecisionRoundsJson) {
+  const nlohmann::json j = eval_json("--precision 2");
+  EXPECT_DOUBLE_EQ(j["T"].get<double>(), 18.23);
+}
+
+TEST(EvalCli, InverseAndForwardDynamicsAgree) {
+  const nlohmann::json j = eval_json("--u \"1.5 -2\"");
+  ASSERT_TRUE(j.contains("qdd"));
+  std::string qdd;
+  for (const auto& x : j["qdd"]) qdd += nlohmann::json(x.get<double>()).dump() + " ";
+  const nlohmann::json back = eval_json("--qdd \"" + qdd + "\"");
+  // tau = B u: (0, 0, 1.5, -2, 0)
+  const std::vector<double> expected = {0, 0, 1.5, -2, 0};
+  for (int k = 0; k < 5; ++k) EXPECT_NEAR(back["tau"][k].get<double>(), expected[k], 1e-9);
+}
+
+TEST(EvalCli, SetOverridesParameters) {
+  const nlohmann::json j = eval_json("--set m_leg=6,g=10");
+  EXPECT_NEAR(j["D"][0][0].get<double>(), 22.0, 1e-12);  // 2 m_leg + m_torso
+  EXPECT_NEAR(j["G"][1].get<double>(), 220.0, 1e-12);    // (2 m_leg + m_torso) g
+}
+
+TEST(EvalCli, TextIsLabelledAndAligned) {
+  const test::CommandResult r = test::run_eom("eval " + kModel + " " + kConfig1);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("T = 18.2289 J"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("U = 145.3892 J"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("D (mass matrix)\n      20.0000   0.0000  -2.5000  -2.1651  -2.5000\n"),
+            std::string::npos)
+      << r.out;
+}
+
+TEST(EvalCli, HelpListsOptions) {
+  const test::CommandResult r = test::run_eom("eval --help");
+  EXPECT_EQ(r.status, 0);
+  for (const char* option : {"--q", "--qd", "--qdd", "--u", "--format", "--precision", "--set"}) {
+    EXPECT_NE(r.out.find(option), std::string::npos) << option;
+  }
+  EXPECT_EQ(test::run_eom("--help").status, 0);
+}
+
+}  // namespace
+}  // namespace eom

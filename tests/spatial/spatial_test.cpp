@@ -1,0 +1,70 @@
+// Tests spatial/: rotations, cross operators and spatial inertia.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "eom/spatial/spatial.hpp"
+#include "support/matrix_near.hpp"
+
+namespace eom {
+namespace {
+
+Vec6<double> random6(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  Vec6<double> v;
+  for (int k = 0; k < 6; ++k) v[k] = u(rng);
+  return v;
+}
+
+TEST(Rotation, AxisAngleQuarterTurnAboutZ) {
+  const Mat3<double> R = axis_angle_rotation<double>(Vec3<double>::UnitZ(), std::numbers::pi / 2);
+  EXPECT_MATRIX_NEAR(R * Vec3<double>::UnitX(), Vec3<double>::UnitY(), 1e-15);
+}
+
+TEST(Rotation, ClockwiseAxisGivesSeedLinkDirection) {
+  // about -z, angle theta takes +y to (sin theta, cos theta): the seed's convention
+  const double theta = 0.7;
+  const Mat3<double> R = axis_angle_rotation<double>(-Vec3<double>::UnitZ(), theta);
+  EXPECT_MATRIX_NEAR(R * Vec3<double>::UnitY(), Vec3<double>(std::sin(theta), std::cos(theta), 0), 1e-15);
+}
+
+TEST(Rotation, RpyIsZYXFixedAxes) {
+  const double r = 0.3, p = -0.5, y = 1.1;
+  const Mat3<double> expected = axis_angle_rotation<double>(Vec3<double>::UnitZ(), y) *
+                                axis_angle_rotation<double>(Vec3<double>::UnitY(), p) *
+                                axis_angle_rotation<double>(Vec3<double>::UnitX(), r);
+  EXPECT_MATRIX_NEAR(rpy_rotation(r, p, y), expected, 1e-15);
+}
+
+TEST(Spatial, CrossMatricesMatchFunctions) {
+  std::mt19937 rng(2);
+  for (int t = 0; t < 10; ++t) {
+    const Vec6<double> a = random6(rng), b = random6(rng);
+    EXPECT_MATRIX_NEAR(motion_cross_matrix(a) * b, motion_cross(a, b), 1e-14);
+    EXPECT_MATRIX_NEAR(force_cross_matrix(a) * b, force_cross(a, b), 1e-14);
+    EXPECT_MATRIX_NEAR(force_cross_matrix(a), Mat6<double>(-motion_cross_matrix(a).transpose()), 0.0);
+    // f xbar* m = m x* f, and xbar* is skew
+    EXPECT_MATRIX_NEAR(force_cross_bar_matrix(b) * a, force_cross(a, b), 1e-14);
+    EXPECT_MATRIX_NEAR(force_cross_bar_matrix(b), Mat6<double>(-force_cross_bar_matrix(b).transpose()), 0.0);
+  }
+}
+
+TEST(Spatial, InertiaGivesMomentumAndEnergy) {
+  // a body of mass m at c spinning with w, origin velocity v: h = m (v + w x c)
+  const double m = 2.5;
+  const Vec3<double> c(0.1, -0.2, 0.3), v(1, 2, 3), w(-0.5, 0.4, 0.2);
+  Mat3<double> Ic;
+  Ic << 0.3, 0.01, 0.02, 0.01, 0.4, 0.03, 0.02, 0.03, 0.5;
+  Vec6<double> twist;
+  twist << v, w;
+  const Vec6<double> momentum = spatial_inertia(m, c, Ic) * twist;
+  const Vec3<double> vc = v + w.cross(c);
+  EXPECT_MATRIX_NEAR(momentum.head<3>(), Vec3<double>(m * vc), 1e-14);
+  EXPECT_MATRIX_NEAR(momentum.tail<3>(), Vec3<double>(Ic * w + c.cross(m * vc)), 1e-14);
+  EXPECT_NEAR(0.5 * twist.dot(momentum), 0.5 * m * vc.squaredNorm() + 0.5 * w.dot(Ic * w), 1e-14);
+}
+
+}  // namespace
+}  // namespace eom

@@ -1,0 +1,16 @@
+// Counts heap allocations while a scope is active (Drake's LimitMalloc idea):
+// the test binary replaces global operator new with a counting one.
+#pragma once
+
+#include <cstddef>
+
+namespace eom::test {
+
+class CountAllocations {
+ public:
+  CountAllocations();
+  ~CountAllocations();
+  std::size_t count() const;
+};
+
+}  // namespace eom::test
