@@ -26,7 +26,11 @@ add_executable(eom_tests
 target_link_libraries(eom_tests PRIVATE eom_test_support GTest::gtest_main)
 gtest_discover_tests(eom_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(eom_cli_tests cli/eval_cli_test.cpp cli/bad_input_cli_test.cpp)
+add_executable(eom_cli_tests cli/eval_cli_test.cpp cli/bad_input_cli_test.cpp docs/docs_test.cpp)
 target_link_libraries(eom_cli_tests PRIVATE eom_test_support GTest::gtest_main)
 add_dependencies(eom_cli_tests eom_cli)
 gtest_discover_tests(eom_cli_tests DISCOVERY_TIMEOUT 60)
+
+# packaging: install, then build a find_package(eom) consumer (fmt's habit)
+add_test(NAME packaging.find_package
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packaging/find_package_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
