@@ -3,7 +3,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 
-.PHONY: demo test build deps clean
+.PHONY: demo test bench build deps clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -21,6 +21,9 @@ demo: build
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+bench: build
+	@for b in $(BUILD)/bench/eom_bench_*; do $$b --benchmark_counters_tabular=true; done
 
 clean:
 	rm -rf $(BUILD)
