@@ -18,6 +18,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 # the library: algorithms, model building, file readers
 add_library(eom
@@ -33,17 +34,23 @@ add_library(eom
   src/algorithm/coriolis.cpp
   src/algorithm/rnea.cpp
   src/algorithm/forward_dynamics.cpp
+  src/algorithm/regressor.cpp
   src/io/error.cpp
   src/io/expression.cpp
   src/io/yaml.cpp
   src/io/build_model.cpp
+  src/symbolic/trig_poly.cpp
+  src/symbolic/derive.cpp
+  src/symbolic/expression_printer.cpp
+  src/symbolic/output.cpp
+  src/symbolic/lagrange.cpp
 )
 add_library(eom::eom ALIAS eom)
 target_compile_features(eom PUBLIC cxx_std_20)
 target_include_directories(eom PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(eom PUBLIC Eigen3::Eigen PkgConfig::GINAC PRIVATE yaml-cpp fmt::fmt)
+target_link_libraries(eom PUBLIC Eigen3::Eigen PkgConfig::GINAC PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
 set_target_properties(eom PROPERTIES POSITION_INDEPENDENT_CODE ON)
 eom_set_warnings(eom)
 

@@ -4,6 +4,9 @@ find_package(nlohmann_json 3 REQUIRED)
 add_executable(eom_cli
   main.cpp
   eval.cpp
+  derive.cpp
+  lagrange.cpp
+  output_file.cpp
   values.cpp
   text_table.cpp
 )

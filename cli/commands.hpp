@@ -6,11 +6,22 @@
 
 #include <CLI/CLI.hpp>
 
+#include "eom/symbolic/equations.hpp"
+
 namespace eom::cli {
 
 using Run = std::function<void()>;
 
 /// `eom eval`: numeric terms of the equations of motion at a state.
 Run add_eval(CLI::App& app);
+/// `eom derive`: closed forms from a model file.
+Run add_derive(CLI::App& app);
+/// `eom lagrange`: closed forms from energies.
+Run add_lagrange(CLI::App& app);
+
+/// Closed forms in one of the output formats (shared by derive and lagrange).
+std::string write_equations(const Equations& eq, const std::string& format, const std::string& source);
+/// --format and -o options for commands that print closed forms.
+void add_equation_output_options(CLI::App* sub, std::string& format, std::string& output);
 
 }  // namespace eom::cli

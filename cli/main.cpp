@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::vector<eom::cli::Run> runs;
   runs.push_back(eom::cli::add_eval(app));
+  runs.push_back(eom::cli::add_derive(app));
+  runs.push_back(eom::cli::add_lagrange(app));
 
   try {
     app.parse(argc, argv);

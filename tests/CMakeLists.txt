@@ -22,6 +22,7 @@ add_executable(eom_tests
   algorithm/identities_test.cpp
   algorithm/jacobian_test.cpp
   algorithm/no_allocation_test.cpp
+  symbolic/trig_poly_test.cpp
 )
 target_link_libraries(eom_tests PRIVATE eom_test_support GTest::gtest_main)
 gtest_discover_tests(eom_tests DISCOVERY_TIMEOUT 60)

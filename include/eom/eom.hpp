@@ -9,6 +9,7 @@
 #include "eom/algorithm/jacobian.hpp"
 #include "eom/algorithm/kinematics.hpp"
 #include "eom/algorithm/mass_matrix.hpp"
+#include "eom/algorithm/regressor.hpp"
 #include "eom/algorithm/rnea.hpp"
 #include "eom/io/build_model.hpp"
 #include "eom/io/error.hpp"

@@ -1,7 +1,11 @@
 #include "eom/algorithm/detail/energy_impl.hpp"
+#include "eom/symbolic/trig_poly.hpp"
 
 namespace eom {
-template const double& compute_kinetic_energy(const Model&, Data&, const VecRef<double>&,
-                                              const VecRef<double>&);
-template const double& compute_potential_energy(const Model&, Data&, const VecRef<double>&);
+#define EOM_INSTANTIATE(S)                                                                   \
+  template const S& compute_kinetic_energy(const ModelTpl<S>&, DataTpl<S>&, const VecRef<S>&, \
+                                           const VecRef<S>&);                               \
+  template const S& compute_potential_energy(const ModelTpl<S>&, DataTpl<S>&, const VecRef<S>&);
+EOM_INSTANTIATE(double)
+EOM_INSTANTIATE(TrigPoly)
 }  // namespace eom

@@ -49,6 +49,9 @@ class Evaluator {
   }
 
   const GiNaC::lst& substitutions() const { return values_; }
+  double parameter(std::size_t i) const {
+    return GiNaC::ex_to<GiNaC::numeric>(values_.op(i).rhs()).to_double();
+  }
 
  private:
   GiNaC::lst values_;  // parameter symbol == number, in file order
@@ -221,6 +224,13 @@ Model build_model(const ModelSpec& spec, const ParameterValues& overrides) {
     }
   }
   return model;
+}
+
+std::vector<double> parameter_values(const ModelSpec& spec, const ParameterValues& overrides) {
+  const Evaluator eval(spec, overrides);
+  std::vector<double> out;
+  for (std::size_t i = 0; i < spec.parameters.size(); ++i) out.push_back(eval.parameter(i));
+  return out;
 }
 
 ModelSpec read_model_spec(const std::string& path) {

@@ -46,7 +46,8 @@ std::string exact_number(std::string_view literal) {
 
 }  // namespace
 
-GiNaC::ex parse_expression(std::string_view text, const SymbolTable& symbols) {
+GiNaC::ex parse_expression(std::string_view text, const SymbolTable& symbols,
+                           const std::set<std::string>& extra_functions) {
   std::string out;  // the same expression in GiNaC's syntax
   std::vector<int> open_parens;  // columns of unclosed '('
   bool expect_operand = true;    // grammar state: operand next, or operator next
@@ -54,6 +55,7 @@ GiNaC::ex parse_expression(std::string_view text, const SymbolTable& symbols) {
   const auto column = [&](std::size_t at) { return static_cast<int>(at) + 1; };
 
   std::vector<std::string> known(function_names().begin(), function_names().end());
+  known.insert(known.end(), extra_functions.begin(), extra_functions.end());
   known.push_back("pi");
   for (const auto& [name, value] : symbols) known.push_back(name);
 
@@ -104,7 +106,7 @@ GiNaC::ex parse_expression(std::string_view text, const SymbolTable& symbols) {
       while (next < text.size() && std::isspace(static_cast<unsigned char>(text[next]))) ++next;
       const bool call = next < text.size() && text[next] == '(';
       if (call) {
-        if (function_names().count(name) == 0) {
+        if (function_names().count(name) == 0 && extra_functions.count(name) == 0) {
           throw ExpressionError(column(start), "unknown function '" + name + "'" +
                                                    did_you_mean(name, known));
         }

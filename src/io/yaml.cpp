@@ -9,64 +9,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include "eom/io/expression.hpp"
+#include "yaml_reader.hpp"
 
 namespace eom {
 namespace {
-
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  SourceLocation at(const YAML::Node& node) const {
-    return {file_, node.Mark().line >= 0 ? node.Mark().line + 1 : 0};
-  }
-
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const {
-    throw InputError(at(node), message);
-  }
-
-  // A mapping whose keys are all in `allowed`, none repeated.
-  void expect_map(const YAML::Node& node, const std::string& what,
-                  const std::vector<std::string>& allowed) const {
-    if (!node.IsMap()) fail(node, what + " must be a mapping of keys to values");
-    std::set<std::string> seen;
-    for (const auto& item : node) {
-      const std::string key = item.first.as<std::string>();
-      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-        fail(item.first, "unknown key '" + key + "' in " + what + did_you_mean(key, allowed));
-      }
-      if (!seen.insert(key).second) fail(item.first, "repeated key '" + key + "' in " + what);
-    }
-  }
-
-  std::string text(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsScalar()) fail(node, what + " must be a single value");
-    return node.Scalar();
-  }
-
-  GiNaC::ex expression(const YAML::Node& node, const std::string& what,
-                       const SymbolTable& symbols) const {
-    const std::string s = text(node, what);
-    try {
-      return parse_expression(s, symbols);
-    } catch (const ExpressionError& e) {
-      fail(node, what + " '" + s + "': " + e.what() +
-                     (e.column() > 0 ? " (column " + std::to_string(e.column()) + ")" : ""));
-    }
-  }
-
-  Expr3 vector3(const YAML::Node& node, const std::string& what,
-                const SymbolTable& symbols) const {
-    if (!node.IsSequence() || node.size() != 3) {
-      fail(node, what + " must be a list of 3 values, like [0, 0, 1]");
-    }
-    return {expression(node[0], what, symbols), expression(node[1], what, symbols),
-            expression(node[2], what, symbols)};
-  }
-
- private:
-  std::string file_;
-};
 
 const std::vector<std::string> kTopKeys = {"name",        "gravity",  "parameters",
                                            "coordinates", "actuated", "links"};

@@ -1,5 +1,7 @@
 #include "eom/model/data.hpp"
 
+#include "eom/symbolic/trig_poly.hpp"
+
 namespace eom {
 
 template <typename Scalar>
@@ -31,5 +33,6 @@ DataTpl<Scalar>::DataTpl(const ModelTpl<Scalar>& model)
       D_cholesky(model.nv) {}
 
 template struct DataTpl<double>;
+template struct DataTpl<TrigPoly>;
 
 }  // namespace eom

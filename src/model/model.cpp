@@ -1,5 +1,7 @@
 #include "eom/model/model.hpp"
 
+#include "eom/symbolic/trig_poly.hpp"
+
 namespace eom {
 
 template <typename Scalar>
@@ -26,5 +28,6 @@ Scalar ModelTpl<Scalar>::total_mass() const {
 }
 
 template struct ModelTpl<double>;
+template struct ModelTpl<TrigPoly>;
 
 }  // namespace eom

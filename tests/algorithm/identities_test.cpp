@@ -213,3 +213,21 @@ TEST(Identities, SizeErrorsNameTheArgument) {
 
 }  // namespace
 }  // namespace eom
+
+namespace eom {
+namespace {
+
+TEST(Identities, RegressorTimesParametersIsInverseDynamics) {
+  for_random_trees([](const Model& model, const auto& q, const auto& qd, const auto& qdd) {
+    Data data(model);
+    Eigen::MatrixXd Y;
+    Eigen::VectorXd pi;
+    compute_regressor(model, data, q, qd, qdd, Y);
+    inertial_parameters(model, pi);
+    const Eigen::VectorXd tau = compute_inverse_dynamics(model, data, q, qd, qdd);
+    EXPECT_MATRIX_NEAR(Eigen::VectorXd(Y * pi), tau, 1e-10 * (1 + tau.cwiseAbs().maxCoeff()));
+  });
+}
+
+}  // namespace
+}  // namespace eom

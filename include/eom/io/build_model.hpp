@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "eom/io/model_spec.hpp"
 #include "eom/model/model.hpp"
@@ -16,6 +17,10 @@ namespace eom {
 /// symmetric positive definite or breaks the triangle inequality, a zero axis,
 /// an input that is not affine in q, an unknown parameter in `overrides`.
 Model build_model(const ModelSpec& spec, const ParameterValues& overrides = {});
+
+/// The value of each of the file's parameters (spec.parameters order), with
+/// `overrides` applied.
+std::vector<double> parameter_values(const ModelSpec& spec, const ParameterValues& overrides = {});
 
 /// Reads and builds a model file (by extension: .yaml or .yml).
 Model load_model(const std::string& path, const ParameterValues& overrides = {});

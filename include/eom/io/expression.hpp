@@ -3,6 +3,7 @@
 #pragma once
 
 #include <map>
+#include <set>
 #include <string>
 #include <string_view>
 
@@ -30,8 +31,10 @@ class ExpressionError : public std::runtime_error {
 /// the operators + - * / ^, parentheses, the functions sin cos tan asin acos
 /// atan atan2 sinh cosh tanh exp log sqrt abs, the constant pi, and the names
 /// in `symbols`. A number may carry a unit, `deg` (times pi/180) or `rad`.
+/// `extra_functions` names further GiNaC functions allowed (e.g. "dt").
 /// Throws ExpressionError naming the column of the first problem.
-GiNaC::ex parse_expression(std::string_view text, const SymbolTable& symbols);
+GiNaC::ex parse_expression(std::string_view text, const SymbolTable& symbols,
+                           const std::set<std::string>& extra_functions = {});
 
 /// The value of an expression with no free symbols. Throws ExpressionError
 /// (column 0) if a symbol remains or the value is not a finite real number.

@@ -2,6 +2,7 @@
 // no algorithm allocates.
 #pragma once
 
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Cholesky>
@@ -53,8 +54,9 @@ struct DataTpl {
   Mat6X<Scalar> J;   // last Jacobian computed, [linear; angular] (6 x nv)
 
   // scratch
-  VecX<Scalar> rhs;                     // B u - C qd - G                (nv)
-  Eigen::LLT<MatX<Scalar>> D_cholesky;  // factor of D (numeric scalars only)
+  VecX<Scalar> rhs;  // B u - C qd - G (nv)
+  // Cholesky factor of D, for forward dynamics; numeric scalars only
+  std::conditional_t<std::is_floating_point_v<Scalar>, Eigen::LLT<MatX<Scalar>>, int> D_cholesky;
 };
 
 using Data = DataTpl<double>;

@@ -1,0 +1,97 @@
+// eom derive: closed-form equations of motion from a model file.
+#include <sstream>
+
+#include "commands.hpp"
+#include "eom/io/build_model.hpp"
+#include "eom/symbolic/derive.hpp"
+#include "eom/symbolic/output.hpp"
+#include "output_file.hpp"
+#include "values.hpp"
+
+namespace eom::cli {
+namespace {
+
+struct DeriveOptions {
+  std::string model;
+  std::string format = "text";
+  std::string keep;
+  std::string only;
+  bool regressor = false;
+  std::vector<std::string> set;
+  std::string output;
+};
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::string item;
+  std::istringstream in(text);
+  while (std::getline(in, item, ',')) {
+    const auto b = item.find_first_not_of(' ');
+    if (b == std::string::npos) continue;
+    out.push_back(item.substr(b, item.find_last_not_of(' ') - b + 1));
+  }
+  return out;
+}
+
+void run_derive(const DeriveOptions& o) {
+  ParameterValues overrides;
+  for (const std::string& s : o.set) {
+    for (const auto& [name, value] : parse_assignments(s)) overrides[name] = value;
+  }
+  KeepSymbolic keep;
+  for (const std::string& name : split_list(o.keep)) {
+    if (name == "all") {
+      keep.all = true;
+    } else {
+      keep.names.insert(name);
+    }
+  }
+  std::set<std::string> only;
+  for (const std::string& t : split_list(o.only)) {
+    const auto& known = standard_term_order();
+    if (std::find(known.begin(), known.end(), t) == known.end()) {
+      throw InputError({"--only", 0}, "unknown term '" + t + "'" + did_you_mean(t, known) +
+                                          "; the terms are P, Pdot, T, U, D, C, Cqd, G, B");
+    }
+    only.insert(t);
+  }
+  const ModelSpec spec = read_model_spec(o.model);
+  const SymbolicModel model = build_symbolic_model(spec, keep, overrides);
+  const Equations eq = o.regressor ? derive_regressor(model) : derive_equations(model, only);
+  const AngleScope scope(*model.angles);
+  write_output(o.output, write_equations(eq, o.format, o.model));
+}
+
+}  // namespace
+
+std::string write_equations(const Equations& eq, const std::string& format, const std::string& source) {
+  if (format == "latex") return write_latex(eq, source);
+  if (format == "json") return write_json(eq, source);
+  if (format == "matlab") return write_matlab(eq, source);
+  if (format == "python") return write_python(eq, source);
+  if (format == "cpp") return write_cpp(eq, source);
+  return write_text(eq, source);
+}
+
+void add_equation_output_options(CLI::App* sub, std::string& format, std::string& output) {
+  sub->add_option("--format", format, "text, latex (a document), matlab (a function file), cpp (an Eigen header), python (NumPy), json (SymPy-readable strings)")
+      ->check(CLI::IsMember({"text", "latex", "matlab", "cpp", "python", "json"}));
+  sub->add_option("-o,--output", output, "Write to this file instead of stdout (whole or not at all)");
+}
+
+Run add_derive(CLI::App& app) {
+  auto o = std::make_shared<DeriveOptions>();
+  CLI::App* sub = app.add_subcommand("derive", "Closed forms of P, Pdot, T, U, D, C, C qd, G, B from a model file");
+  sub->add_option("MODEL", o->model, "Model file (.yaml)")->required();
+  add_equation_output_options(sub, o->format, o->output);
+  sub->add_option("--keep-symbolic", o->keep, "Parameters left as symbols: m_leg,l_leg or all (default: none, numbers substituted)");
+  sub->add_option("--only", o->only, "Terms to derive, e.g. D,C,G (default: all)");
+  sub->add_flag("--regressor", o->regressor, "Instead: the regressor Y(q, qd, qdd) and parameters pi with tau = Y pi");
+  sub->add_option("--set", o->set, "Override parameter values: m_leg=6,l_leg=0.9");
+  sub->footer("Velocities are named after their coordinates with 'dot' (q1dot, xdot).\nExit status 2 on bad input.");
+  return [o, sub] {
+    if (sub->parsed()) run_derive(*o);
+  };
+}
+
+}  // namespace eom::cli

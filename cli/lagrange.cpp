@@ -1,0 +1,45 @@
+// eom lagrange: closed forms from kinetic and potential energy (the seed's
+// LagrangianDynamics as a command).
+#include <sstream>
+
+#include "commands.hpp"
+#include "eom/symbolic/lagrange.hpp"
+#include "eom/symbolic/output.hpp"
+#include "output_file.hpp"
+#include "values.hpp"
+
+namespace eom::cli {
+
+Run add_lagrange(CLI::App& app) {
+  struct Options {
+    std::string file, format = "text", keep, output;
+    std::vector<std::string> set;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand(
+      "lagrange", "Closed forms of D, C, G, B from energies T(q, qd), U(q) and actuated quantities");
+  sub->add_option("FILE", o->file, "Energy file (.yaml), see docs/model-format.md")->required();
+  add_equation_output_options(sub, o->format, o->output);
+  sub->add_option("--keep-symbolic", o->keep, "Parameters left as symbols: m_leg,l_leg or all");
+  sub->add_option("--set", o->set, "Override parameter values: m_leg=6");
+  sub->footer("D = d2T/dqd2, C by Christoffel symbols, G = dU/dq, B = (dq_act/dq)^T.\nExit status 2 on bad input.");
+  return [o, sub] {
+    if (!sub->parsed()) return;
+    ParameterValues overrides;
+    for (const std::string& s : o->set) {
+      for (const auto& [name, value] : parse_assignments(s)) overrides[name] = value;
+    }
+    KeepSymbolic keep;
+    std::string item;
+    std::istringstream in(o->keep);
+    while (std::getline(in, item, ',')) {
+      if (item == "all") keep.all = true;
+      else if (!item.empty()) keep.names.insert(item);
+    }
+    const EnergySpec spec = read_energy_yaml(o->file);
+    const Equations eq = lagrange_equations(spec, keep, overrides);
+    write_output(o->output, write_equations(eq, o->format, o->file));
+  };
+}
+
+}  // namespace eom::cli

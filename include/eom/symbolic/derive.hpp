@@ -1,0 +1,48 @@
+// The model route: closed forms from a model file, by running the numeric
+// algorithms on the TrigPoly scalar.
+#pragma once
+
+#include <set>
+#include <string>
+
+#include "eom/io/model_spec.hpp"
+#include "eom/model/model.hpp"
+#include "eom/symbolic/equations.hpp"
+#include "eom/symbolic/trig_poly.hpp"
+
+namespace eom {
+
+using SymModel = ModelTpl<TrigPoly>;
+
+/// Which parameters stay symbols: the named ones, or all.
+struct KeepSymbolic {
+  bool all = false;
+  std::set<std::string> names;
+};
+
+/// A model whose numbers are exact and whose kept parameters are symbols.
+struct SymbolicModel {
+  SymModel model;
+  std::vector<GiNaC::symbol> q;   // coordinate symbols, in q order
+  std::vector<GiNaC::symbol> qd;  // velocity symbols
+  std::vector<SymbolicParameter> parameters;  // kept
+  std::shared_ptr<AngleSet> angles;  // the revolute coordinates; make current with AngleScope
+};
+
+/// Builds the symbolic model. The file is first built numerically, so every
+/// check of build_model applies (with its file:line messages). Throws
+/// InputError for an unknown name in `keep`.
+SymbolicModel build_symbolic_model(const ModelSpec& spec, const KeepSymbolic& keep,
+                                   const ParameterValues& overrides = {});
+
+/// Derives the closed forms of P, Pdot, T, U, D, C, Cqd, G, B (those listed in
+/// `only`, or all when it is empty).
+Equations derive_equations(const SymbolicModel& model, const std::set<std::string>& only = {});
+
+/// The regressor: tau = Y(q, qd, qdd) pi, with pi the ten inertial parameters
+/// of every body (m, m cx, m cy, m cz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz about the
+/// link origin, link frame). Adds terms "Y" and "pi" (pi's entries as symbols,
+/// and "pi_value" with their values for this model).
+Equations derive_regressor(const SymbolicModel& model);
+
+}  // namespace eom

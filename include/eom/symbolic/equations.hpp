@@ -1,0 +1,55 @@
+// Closed-form equations of motion: what `eom derive` and `eom lagrange`
+// produce and every printer reads.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <ginac/ginac.h>
+
+namespace eom {
+
+/// A dense matrix of GiNaC expressions (a vector is one column, a scalar 1x1).
+struct ExMatrix {
+  int rows = 0;
+  int cols = 0;
+  std::vector<GiNaC::ex> entries;  // row-major
+
+  ExMatrix() = default;
+  ExMatrix(int r, int c) : rows(r), cols(c), entries(static_cast<std::size_t>(r * c), 0) {}
+  GiNaC::ex& operator()(int r, int c) { return entries[static_cast<std::size_t>(r * cols + c)]; }
+  const GiNaC::ex& operator()(int r, int c) const {
+    return entries[static_cast<std::size_t>(r * cols + c)];
+  }
+};
+
+/// A named symbolic parameter kept in the results, with the value the model
+/// file gives it (used to evaluate the closed forms).
+struct SymbolicParameter {
+  std::string name;
+  GiNaC::symbol symbol;
+  double value = 0;
+};
+
+/// The closed forms of a model's equations of motion.
+struct Equations {
+  std::string name;
+  std::vector<GiNaC::symbol> q;         // coordinates, in order
+  std::vector<GiNaC::symbol> qd;        // velocities, named q_i + "dot"
+  std::vector<GiNaC::symbol> qdd;       // accelerations, q_i + "ddot" (regressor only)
+  std::vector<SymbolicParameter> parameters;  // symbols left in the results
+  std::vector<std::string> bodies;      // columns of P and Pdot
+  std::vector<std::string> inputs;      // columns of B
+  std::vector<std::string> order;       // term names in output order
+  std::map<std::string, ExMatrix> terms;  // "P", "Pdot", "T", "U", "D", "C", "Cqd", "G", "B", ...
+  std::map<std::string, std::string> descriptions;  // one line per term
+
+  /// Substitutions {q = ..., qd = ..., parameter = default} for numeric checks.
+  GiNaC::lst point(const std::vector<double>& q_values, const std::vector<double>& qd_values) const;
+};
+
+/// Term names in the order outputs list them.
+const std::vector<std::string>& standard_term_order();
+
+}  // namespace eom

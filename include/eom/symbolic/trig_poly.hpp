@@ -1,0 +1,148 @@
+// TrigPoly: eom's symbolic scalar. A trigonometric polynomial in the angle
+// coordinates whose coefficients are GiNaC expressions in everything else
+// (parameters, velocities, sliding coordinates):
+//
+//     sum over integer frequency vectors k of  a_k cos(k.theta) + b_k sin(k.theta)
+//
+// This form is canonical: each product is expanded by the product-to-sum
+// identities and like terms merge, so sin^2 + cos^2 = 1, angle sums recombine
+// (cos q1 cos(q1+q2) + sin q1 sin(q1+q2) = cos q2) and exact zeros vanish
+// as the algorithms run, instead of swelling and being simplified afterwards.
+// The same templated algorithms that run on double run on TrigPoly.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <ginac/ginac.h>
+
+namespace eom {
+
+/// The angle variables of a derivation: the coordinates that appear inside
+/// sin and cos. Frequencies index into this list. Set one with AngleScope
+/// before creating TrigPolys that use angles; it is thread-local.
+class AngleSet {
+ public:
+  explicit AngleSet(std::vector<GiNaC::symbol> angles) : angles_(std::move(angles)) {}
+  const std::vector<GiNaC::symbol>& symbols() const { return angles_; }
+  /// Index of `s` among the angles, or -1.
+  int index_of(const GiNaC::ex& s) const;
+
+ private:
+  std::vector<GiNaC::symbol> angles_;
+};
+
+/// Makes `angles` current for this thread while the scope lives.
+class AngleScope {
+ public:
+  explicit AngleScope(const AngleSet& angles);
+  ~AngleScope();
+  AngleScope(const AngleScope&) = delete;
+  AngleScope& operator=(const AngleScope&) = delete;
+
+  /// The current angle set (an empty one if no scope is active).
+  static const AngleSet& current();
+
+ private:
+  const AngleSet* previous_;
+};
+
+/// Thrown when an expression is not a trigonometric polynomial in the angles
+/// (e.g. sin(q1^2), 1/cos(q1)).
+struct NotTrigPolynomial : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class TrigPoly {
+ public:
+  using Frequency = std::vector<int>;  // trailing zeros trimmed; first nonzero entry > 0
+  struct Term {
+    GiNaC::ex cos = 0;  // coefficient of cos(k.theta); the constant term when k = 0
+    GiNaC::ex sin = 0;  // coefficient of sin(k.theta); always 0 when k = 0
+  };
+
+  TrigPoly() = default;
+  TrigPoly(int c) : TrigPoly(GiNaC::ex(c)) {}             // NOLINT: scalar literal
+  TrigPoly(double c) : TrigPoly(GiNaC::ex(exact(c))) {}   // NOLINT
+  TrigPoly(const GiNaC::ex& constant);                     // NOLINT: no angle inside
+
+  /// Converts a GiNaC expression; sin and cos of integer combinations of the
+  /// current angles (plus a constant phase) become Fourier terms. Throws
+  /// NotTrigPolynomial for anything else that involves an angle.
+  static TrigPoly from_ex(const GiNaC::ex& e);
+  /// The expression sum a_k cos(k.theta) + b_k sin(k.theta), coefficients
+  /// factored for reading.
+  GiNaC::ex to_ex() const;
+
+  const std::map<Frequency, Term>& terms() const { return terms_; }
+  bool is_zero() const { return terms_.empty(); }
+  /// True if no angle appears (a single k = 0 term or zero).
+  bool is_constant() const;
+  /// The constant term's coefficient (the whole value when is_constant()).
+  GiNaC::ex constant_part() const;
+
+  /// d/ds for an angle or any other symbol.
+  TrigPoly diff(const GiNaC::symbol& s) const;
+  /// Replaces symbols in the coefficients (not the angles).
+  TrigPoly subs_coefficients(const GiNaC::ex& substitutions) const;
+  /// Value at numeric angles, with `substitutions` giving every coefficient symbol.
+  double evaluate(const std::vector<double>& angles, const GiNaC::ex& substitutions) const;
+
+  TrigPoly& operator+=(const TrigPoly& o);
+  TrigPoly& operator-=(const TrigPoly& o);
+  TrigPoly& operator*=(const TrigPoly& o);
+  TrigPoly& operator/=(const TrigPoly& o);  // o must be constant
+  TrigPoly operator-() const;
+
+  friend TrigPoly operator+(TrigPoly a, const TrigPoly& b) { return a += b; }
+  friend TrigPoly operator-(TrigPoly a, const TrigPoly& b) { return a -= b; }
+  friend TrigPoly operator*(const TrigPoly& a, const TrigPoly& b);
+  friend TrigPoly operator/(TrigPoly a, const TrigPoly& b) { return a /= b; }
+  friend bool operator==(const TrigPoly& a, const TrigPoly& b);
+  friend bool operator!=(const TrigPoly& a, const TrigPoly& b) { return !(a == b); }
+
+  /// Exact rational for a double literal used inside algorithms (2, 0.5).
+  static GiNaC::numeric exact(double c);
+
+ private:
+  void add_term(const Frequency& k, const GiNaC::ex& cos_coeff, const GiNaC::ex& sin_coeff);
+  std::map<Frequency, Term> terms_;
+};
+
+TrigPoly sin(const TrigPoly& x);
+TrigPoly cos(const TrigPoly& x);
+std::ostream& operator<<(std::ostream& os, const TrigPoly& p);
+
+// Eigen needs these to treat TrigPoly as a real scalar.
+inline const TrigPoly& conj(const TrigPoly& x) { return x; }
+inline const TrigPoly& real(const TrigPoly& x) { return x; }
+inline TrigPoly imag(const TrigPoly&) { return TrigPoly(0); }
+inline TrigPoly abs2(const TrigPoly& x) { return x * x; }
+
+}  // namespace eom
+
+#include <Eigen/Core>
+
+namespace Eigen {
+template <>
+struct NumTraits<eom::TrigPoly> : GenericNumTraits<eom::TrigPoly> {
+  using Real = eom::TrigPoly;
+  using NonInteger = eom::TrigPoly;
+  using Nested = eom::TrigPoly;
+  using Literal = eom::TrigPoly;
+  enum {
+    IsComplex = 0,
+    IsInteger = 0,
+    IsSigned = 1,
+    RequireInitialization = 1,
+    ReadCost = 1,
+    AddCost = 50,
+    MulCost = 200
+  };
+  static inline Real epsilon() { return Real(0); }
+  static inline Real dummy_precision() { return Real(0); }
+  static inline int digits10() { return 0; }
+};
+}  // namespace Eigen

@@ -1,0 +1,219 @@
+// The model route: the numeric model's structure, exact numbers and kept
+// symbols as TrigPolys, then the same algorithms as the numeric path.
+#include "eom/symbolic/derive.hpp"
+
+#include "eom/algorithm/coriolis.hpp"
+#include "eom/algorithm/energy.hpp"
+#include "eom/algorithm/gravity.hpp"
+#include "eom/algorithm/kinematics.hpp"
+#include "eom/algorithm/mass_matrix.hpp"
+#include "eom/algorithm/regressor.hpp"
+#include "eom/io/build_model.hpp"
+#include "eom/model/data.hpp"
+
+namespace eom {
+
+const std::vector<std::string>& standard_term_order() {
+  static const std::vector<std::string> order = {"P", "Pdot", "T", "U", "D", "C", "Cqd", "G", "B"};
+  return order;
+}
+
+GiNaC::lst Equations::point(const std::vector<double>& q_values,
+                            const std::vector<double>& qd_values) const {
+  GiNaC::lst out;
+  for (std::size_t k = 0; k < q.size() && k < q_values.size(); ++k) out.append(q[k] == q_values[k]);
+  for (std::size_t k = 0; k < qd.size() && k < qd_values.size(); ++k) out.append(qd[k] == qd_values[k]);
+  for (const SymbolicParameter& p : parameters) out.append(p.symbol == p.value);
+  return out;
+}
+
+namespace {
+
+using Sym = TrigPoly;
+
+Vec3<Sym> vec3(const Expr3& e, const GiNaC::ex& substitutions) {
+  return {Sym(e[0].subs(substitutions)), Sym(e[1].subs(substitutions)), Sym(e[2].subs(substitutions))};
+}
+
+ExMatrix to_ex(const MatX<Sym>& m) {
+  ExMatrix out(static_cast<int>(m.rows()), static_cast<int>(m.cols()));
+  for (int r = 0; r < out.rows; ++r)
+    for (int c = 0; c < out.cols; ++c) out(r, c) = m(r, c).to_ex();
+  return out;
+}
+
+ExMatrix scalar(const Sym& s) {
+  ExMatrix out(1, 1);
+  out(0, 0) = s.to_ex();
+  return out;
+}
+
+}  // namespace
+
+SymbolicModel build_symbolic_model(const ModelSpec& spec, const KeepSymbolic& keep,
+                                   const ParameterValues& overrides) {
+  const Model numeric = build_model(spec, overrides);  // every check, with lines
+
+  // parameters: kept ones stay symbols, the others become exact numbers
+  SymbolicModel out;
+  std::vector<std::string> names;
+  for (const ParameterSpec& p : spec.parameters) names.push_back(p.name);
+  for (const std::string& k : keep.names) {
+    if (std::find(names.begin(), names.end(), k) == names.end()) {
+      throw InputError({"--keep-symbolic", 0}, "unknown parameter '" + k + "'" + did_you_mean(k, names) +
+                                                   " in " + spec.file);
+    }
+  }
+  const std::vector<double> numbers = parameter_values(spec, overrides);
+  GiNaC::lst values;
+  for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
+    const ParameterSpec& p = spec.parameters[i];
+    const auto o = overrides.find(p.name);
+    const GiNaC::ex value = o != overrides.end() ? GiNaC::ex(TrigPoly::exact(o->second)) : p.value.subs(values);
+    if (keep.all || keep.names.count(p.name) != 0) {
+      out.parameters.push_back({p.name, p.symbol, numbers[i]});
+    } else {
+      values.append(p.symbol == value);
+    }
+  }
+
+  // coordinates: revolute ones are the angles
+  std::vector<GiNaC::symbol> angle_symbols;
+  for (const std::string& c : numeric.coordinate_name) {
+    out.q.push_back(spec.coordinate_symbols.at(c));
+    out.qd.push_back(GiNaC::symbol(c + "dot"));
+  }
+  for (int i = 0; i < numeric.nlink; ++i) {
+    if (numeric.joint_type[i] == JointType::kRevolute) {
+      angle_symbols.push_back(out.q[static_cast<std::size_t>(numeric.joint_q_index[i])]);
+    }
+  }
+  out.angles = std::make_shared<AngleSet>(angle_symbols);
+  const AngleScope scope(*out.angles);
+
+  // the same tree, with exact entries
+  SymModel& m = out.model;
+  m.name = numeric.name;
+  m.nq = numeric.nq;
+  m.nv = numeric.nv;
+  m.nu = numeric.nu;
+  m.nlink = numeric.nlink;
+  m.link_name = numeric.link_name;
+  m.link_parent = numeric.link_parent;
+  m.joint_type = numeric.joint_type;
+  m.joint_q_index = numeric.joint_q_index;
+  m.body_link = numeric.body_link;
+  m.coordinate_name = numeric.coordinate_name;
+  m.input_name = numeric.input_name;
+  m.gravity = vec3(spec.gravity, values);
+  for (const std::string& name : numeric.link_name) {
+    const LinkSpec& link = *std::find_if(spec.links.begin(), spec.links.end(),
+                                         [&](const LinkSpec& l) { return l.name == name; });
+    const Vec3<Sym> xyz = vec3(link.origin_xyz, values), rpy = vec3(link.origin_rpy, values);
+    m.joint_placement.push_back({rpy_rotation<Sym>(rpy[0], rpy[1], rpy[2]), xyz});
+    // exact unit axis: a / |a|
+    const GiNaC::ex ax = link.axis[0].subs(values), ay = link.axis[1].subs(values), az = link.axis[2].subs(values);
+    const GiNaC::ex norm = GiNaC::sqrt(ax * ax + ay * ay + az * az);
+    m.joint_axis.push_back(link.joint_type == JointType::kFixed
+                               ? Vec3<Sym>(Sym(ax), Sym(ay), Sym(az))
+                               : Vec3<Sym>(Sym(ax / norm), Sym(ay / norm), Sym(az / norm)));
+    if (link.has_mass) {
+      m.link_mass.push_back(Sym(link.mass.subs(values)));
+      m.link_com.push_back(vec3(link.com, values));
+      std::array<Sym, 6> v;
+      for (int k = 0; k < 6; ++k) v[k] = Sym(link.inertia[k].subs(values));
+      Mat3<Sym> I;
+      I << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
+      m.link_inertia.push_back(I);
+    } else {
+      m.link_mass.push_back(Sym(0));
+      m.link_com.push_back(Vec3<Sym>::Zero());
+      m.link_inertia.push_back(Mat3<Sym>::Zero());
+    }
+  }
+  m.input_matrix = MatX<Sym>::Zero(m.nv, m.nu);
+  for (int j = 0; j < m.nu; ++j) {
+    for (int k = 0; k < m.nq; ++k) {
+      m.input_matrix(k, j) = Sym(spec.inputs[static_cast<std::size_t>(j)].value.diff(out.q[static_cast<std::size_t>(k)]).subs(values));
+    }
+  }
+  return out;
+}
+
+Equations derive_equations(const SymbolicModel& sm, const std::set<std::string>& only) {
+  const AngleScope scope(*sm.angles);
+  const SymModel& model = sm.model;
+  const auto wanted = [&](const std::string& t) { return only.empty() || only.count(t) != 0; };
+  Equations eq;
+  eq.name = model.name;
+  eq.q = sm.q;
+  eq.qd = sm.qd;
+  eq.parameters = sm.parameters;
+  for (int i : model.body_link) eq.bodies.push_back(model.link_name[static_cast<std::size_t>(i)]);
+  eq.inputs = model.input_name;
+
+  DataTpl<Sym> data(model);
+  VecX<Sym> q(model.nq), qd(model.nv);
+  for (int k = 0; k < model.nq; ++k) {
+    q[k] = Sym(sm.q[static_cast<std::size_t>(k)]);
+    qd[k] = Sym(sm.qd[static_cast<std::size_t>(k)]);
+  }
+  const auto add = [&](const std::string& name, const std::string& description, ExMatrix value) {
+    eq.order.push_back(name);
+    eq.descriptions[name] = description;
+    eq.terms[name] = std::move(value);
+  };
+  if (wanted("P") || wanted("Pdot")) {
+    compute_velocities(model, data, q, qd);
+    if (wanted("P")) add("P", "centre of mass of each body, world frame (columns: bodies)", to_ex(data.P));
+    if (wanted("Pdot")) add("Pdot", "velocity of each centre of mass (columns: bodies)", to_ex(data.Pdot));
+  }
+  if (wanted("T")) add("T", "kinetic energy", scalar(compute_kinetic_energy(model, data, q, qd)));
+  if (wanted("U")) add("U", "potential energy", scalar(compute_potential_energy(model, data, q)));
+  if (wanted("D")) add("D", "mass matrix", to_ex(compute_mass_matrix(model, data, q)));
+  if (wanted("C")) add("C", "Coriolis matrix, Christoffel symbols of the first kind", to_ex(compute_coriolis_matrix(model, data, q, qd)));
+  if (wanted("Cqd")) add("Cqd", "C(q, qd) qd", to_ex(compute_coriolis_vector(model, data, q, qd)));
+  if (wanted("G")) add("G", "gravity vector dU/dq", to_ex(compute_gravity(model, data, q)));
+  if (wanted("B")) add("B", "input matrix (d q_act / d q)^T", to_ex(model.input_matrix));
+  return eq;
+}
+
+Equations derive_regressor(const SymbolicModel& sm) {
+  const AngleScope scope(*sm.angles);
+  const SymModel& model = sm.model;
+  Equations eq;
+  eq.name = model.name;
+  eq.q = sm.q;
+  eq.qd = sm.qd;
+  eq.parameters = sm.parameters;
+  for (int i : model.body_link) eq.bodies.push_back(model.link_name[static_cast<std::size_t>(i)]);
+  eq.inputs = model.input_name;
+  DataTpl<Sym> data(model);
+  VecX<Sym> q(model.nq), qd(model.nv), qdd(model.nv);
+  for (int k = 0; k < model.nq; ++k) {
+    eq.qdd.push_back(GiNaC::symbol(model.coordinate_name[static_cast<std::size_t>(k)] + "ddot"));
+    q[k] = Sym(sm.q[static_cast<std::size_t>(k)]);
+    qd[k] = Sym(sm.qd[static_cast<std::size_t>(k)]);
+    qdd[k] = Sym(eq.qdd.back());
+  }
+  MatX<Sym> Y;
+  compute_regressor(model, data, q, qd, qdd, Y);
+  VecX<Sym> pi_value;
+  inertial_parameters(model, pi_value);
+  // pi as named symbols: m_torso, mx_torso, ..., Izz_torso
+  static const char* kNames[10] = {"m", "mx", "my", "mz", "Ixx", "Ixy", "Ixz", "Iyy", "Iyz", "Izz"};
+  ExMatrix pi(static_cast<int>(pi_value.size()), 1);
+  for (std::size_t b = 0; b < eq.bodies.size(); ++b) {
+    for (int j = 0; j < 10; ++j) pi(static_cast<int>(10 * b) + j, 0) = GiNaC::symbol(std::string(kNames[j]) + "_" + eq.bodies[b]);
+  }
+  eq.order = {"Y", "pi", "pi_value"};
+  eq.descriptions["Y"] = "regressor: tau = Y(q, qd, qdd) pi";
+  eq.descriptions["pi"] = "inertial parameters of each body (about the link origin, link frame)";
+  eq.descriptions["pi_value"] = "their values in this model";
+  eq.terms["Y"] = to_ex(Y);
+  eq.terms["pi"] = pi;
+  eq.terms["pi_value"] = to_ex(pi_value);
+  return eq;
+}
+
+}  // namespace eom
