@@ -13,6 +13,7 @@ packages=(
   nlohmann-json3-dev     # JSON output
   libgtest-dev           # tests
   libbenchmark-dev       # benchmarks
+  python3-numpy python3-sympy  # tests run the generated Python and parse the JSON with SymPy
 )
 
 missing=()

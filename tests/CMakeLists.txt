@@ -5,6 +5,7 @@ add_library(eom_test_support STATIC
   support/random_model.cpp
   support/malloc_counter.cpp
   support/run_command.cpp
+  support/symbolic_eval.cpp
 )
 target_include_directories(eom_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eom_test_support PUBLIC eom::eom GTest::gtest)
@@ -23,6 +24,7 @@ add_executable(eom_tests
   algorithm/jacobian_test.cpp
   algorithm/no_allocation_test.cpp
   symbolic/trig_poly_test.cpp
+  symbolic/derive_test.cpp
 )
 target_link_libraries(eom_tests PRIVATE eom_test_support GTest::gtest_main)
 gtest_discover_tests(eom_tests DISCOVERY_TIMEOUT 60)

@@ -210,7 +210,8 @@ std::string ExpressionPrinter::sum(const GiNaC::ex& e) const {
   bool first = true;
   for (const GiNaC::ex& term : sorted(e, false)) {
     const bool negative = is_negative_term(term);
-    const std::string body = print(negative ? GiNaC::ex(-term) : term, kProduct);
+    const GiNaC::ex magnitude = negative ? GiNaC::ex(-term) : term;
+    const std::string body = print(magnitude, GiNaC::is_a<GiNaC::numeric>(magnitude) ? kSum : kProduct);
     if (first) {
       out = negative ? "-" + body : body;
     } else {
