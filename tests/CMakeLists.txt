@@ -25,11 +25,12 @@ add_executable(eom_tests
   algorithm/no_allocation_test.cpp
   symbolic/trig_poly_test.cpp
   symbolic/derive_test.cpp
+  symbolic/lagrange_test.cpp
 )
 target_link_libraries(eom_tests PRIVATE eom_test_support GTest::gtest_main)
 gtest_discover_tests(eom_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(eom_cli_tests cli/eval_cli_test.cpp cli/bad_input_cli_test.cpp docs/docs_test.cpp)
+add_executable(eom_cli_tests cli/eval_cli_test.cpp cli/bad_input_cli_test.cpp cli/derive_cli_test.cpp docs/docs_test.cpp)
 target_link_libraries(eom_cli_tests PRIVATE eom_test_support GTest::gtest_main)
 add_dependencies(eom_cli_tests eom_cli)
 gtest_discover_tests(eom_cli_tests DISCOVERY_TIMEOUT 60)
@@ -37,3 +38,21 @@ gtest_discover_tests(eom_cli_tests DISCOVERY_TIMEOUT 60)
 # packaging: install, then build a find_package(eom) consumer (fmt's habit)
 add_test(NAME packaging.find_package
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packaging/find_package_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+
+# generated code: `eom derive --format cpp` at build time, compiled into a test
+set(generated_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
+function(eom_generate_header name model)
+  add_custom_command(OUTPUT ${generated_dir}/${name}.hpp
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${generated_dir}
+    COMMAND eom_cli derive ${PROJECT_SOURCE_DIR}/examples/${model} --format cpp -o ${generated_dir}/${name}.hpp ${ARGN}
+    DEPENDS eom_cli ${PROJECT_SOURCE_DIR}/examples/${model}
+    COMMENT "eom derive ${model} --format cpp")
+endfunction()
+eom_generate_header(three_link three_link.yaml)
+eom_generate_header(three_link_regressor three_link.yaml --regressor)
+eom_generate_header(two_link_arm two_link_arm.yaml --keep-symbolic all)
+add_executable(eom_codegen_tests codegen/generated_code_test.cpp
+  ${generated_dir}/three_link.hpp ${generated_dir}/three_link_regressor.hpp ${generated_dir}/two_link_arm.hpp)
+target_include_directories(eom_codegen_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(eom_codegen_tests PRIVATE eom_test_support GTest::gtest_main)
+gtest_discover_tests(eom_codegen_tests DISCOVERY_TIMEOUT 60)

@@ -1,6 +1,7 @@
 #include "eom/io/error.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <numeric>
 
 namespace eom {
@@ -32,6 +33,15 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 }  // namespace
 
 std::string nearest_word(std::string_view word, const std::vector<std::string>& candidates) {
+  // a difference of case only is the likeliest typo
+  const auto lower = [](std::string_view s) {
+    std::string out(s);
+    for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return out;
+  };
+  for (const std::string& c : candidates) {
+    if (c != word && lower(c) == lower(word)) return c;
+  }
   std::string best;
   std::size_t best_distance = std::max<std::size_t>(2, word.size() / 3) + 1;
   for (const std::string& c : candidates) {

@@ -116,7 +116,7 @@ std::vector<int> ExpressionPrinter::key(const GiNaC::ex& e, bool factor) const {
     if (GiNaC::is_a<GiNaC::add>(e)) category = 4;
     out.push_back(category);
   } else {
-    out.push_back(static_cast<int>(state.size()));  // parameter-only terms first
+    out.push_back(state.empty() ? 0 : 1);  // parameter-only terms first
   }
   out.insert(out.end(), state.begin(), state.end());
   out.push_back(-1);

@@ -339,7 +339,7 @@ std::string write_cpp(const Equations& eq, const std::string& source) {
   for (std::size_t k = 0; k < eq.qd.size(); ++k) printer.rename(eq.qd[k], fmt::format("qd[{}]", k));
   for (std::size_t k = 0; k < eq.qdd.size(); ++k) printer.rename(eq.qdd[k], fmt::format("qdd[{}]", k));
   for (const SymbolicParameter& p : eq.parameters) printer.rename(p.symbol, "p." + identifier(p.name));
-  const std::string ns = identifier(eq.name.empty() ? "model" : eq.name);
+  const std::string ns = identifier(eq.name.empty() ? "model" : eq.name) + (eq.terms.count("Y") ? "_regressor" : "");
   const int n = static_cast<int>(eq.q.size());
   std::string out = header_comment(eq, source, "// ");
   out += "// Needs only Eigen; every function is allocation-free.\n";
@@ -357,16 +357,16 @@ std::string write_cpp(const Equations& eq, const std::string& source) {
     std::string args = "[[maybe_unused]] const Vector& q";
     if (ct.qd) args += ", [[maybe_unused]] const Vector& qd";
     if (ct.qdd) args += ", [[maybe_unused]] const Vector& qdd";
-    args += ", [[maybe_unused]] const Parameters& p = {}";
+    const std::string params = ", [[maybe_unused]] const Parameters& p = {}";
     out += "\n/// " + (eq.descriptions.count(t) ? eq.descriptions.at(t) : t) + "\n";
     const CodeBlock block = code_block(m, printer, "t");
     if (is_scalar(m)) {
-      out += "inline double " + std::string(ct.function) + "(" + args + ") {\n";
+      out += "inline double " + std::string(ct.function) + "(" + args + params + ") {\n";
       for (const auto& [name, value] : block.temps) out += "  const double " + name + " = " + value + ";\n";
       out += "  return " + (block.assignments.empty() ? std::string("0.0") : block.assignments[0].second) + ";\n}\n";
       continue;
     }
-    out += "inline void " + std::string(ct.function) + "(" + args + ", " + type + "& out) {\n";
+    out += "inline void " + std::string(ct.function) + "(" + args + ", " + type + "& out" + params + ") {\n";
     for (const auto& [name, value] : block.temps) out += "  const double " + name + " = " + value + ";\n";
     out += "  out.setZero();\n";
     for (const auto& [rc, value] : block.assignments) out += fmt::format("  out({}, {}) = {};\n", rc.first, rc.second, value);

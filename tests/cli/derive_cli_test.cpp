@@ -1,0 +1,170 @@
+// Tests `eom derive` and `eom lagrange` from the command line: the issue's
+// acceptance commands, every output format (the Python runs, the JSON parses
+// in SymPy, the LaTeX compiles where a TeX engine exists), and bad input.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "support/run_command.hpp"
+
+namespace eom {
+namespace {
+
+const std::string kBiped = std::string(EOM_SOURCE_DIR) + "/examples/three_link.yaml";
+const std::string kEnergy = std::string(EOM_SOURCE_DIR) + "/examples/three_link_absolute_energy.yaml";
+const std::string kState = "--q \"0.3 0.9 2.5 2.1 0.4\" --qd \"-0.2 0.1 0.5 -0.7 0.3\"";
+
+bool has_python_with(const std::string& modules) {
+  return std::system(("/usr/bin/python3 -c 'import " + modules + "' >/dev/null 2>&1").c_str()) == 0;
+}
+
+TEST(DeriveCli, AcceptanceTextHasTheSeedsEntries) {
+  const test::CommandResult r = test::run_eom("derive " + kBiped + " --format text");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* line : {"D[1,3] = 5/2*cos(q1+q3)\n", "G[2] = 981/5\n", "D[3,3] = 7/4\n", "D[5,5] = 41/8\n",
+                           "G[3] = -981/40*sin(q1+q3)\n", "B[3,1] = 1\n", "B[4,2] = 1\n",
+                           "C[1,3] = -5/2*sin(q1+q3)*(q1dot+q3dot)\n", "U = 981/5*y+981/40*cos(q1+q3)+981/40*cos(q2+q3)+981/40*cos(q3)\n"}) {
+    EXPECT_NE(r.out.find(line), std::string::npos) << "missing: " << line << "\n" << r.out;
+  }
+}
+
+TEST(DeriveCli, OnlyAndKeepSymbolic) {
+  const test::CommandResult r = test::run_eom("derive " + kBiped + " --only D --keep-symbolic m_leg,l_leg");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("D[1,1] = 10+2*m_leg\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("D[1,3] = 1/2*m_leg*l_leg*cos(q1+q3)\n"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("G["), std::string::npos);
+}
+
+TEST(LagrangeCli, AcceptanceReproducesSeedAbsoluteForms) {
+  const test::CommandResult r = test::run_eom("lagrange " + kEnergy);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* line : {"D[1,3] = -5/2*cos(th1)\n", "D[1,4] = 5/2*cos(th2)\n", "D[5,5] = 13/8\n",
+                           "G[4] = 981/40*sin(th2)\n", "G[5] = -981/40*sin(th3)\n", "B[4,2] = -1\n", "B[5,1] = -1\n"}) {
+    EXPECT_NE(r.out.find(line), std::string::npos) << "missing: " << line << "\n" << r.out;
+  }
+}
+
+// The JSON's strings, parsed by SymPy and evaluated, equal `eom eval`.
+TEST(DeriveCli, JsonParsesInSympyAndMatchesEval) {
+  if (!has_python_with("sympy")) GTEST_SKIP() << "python3 with sympy not installed";
+  const std::string json = test::write_temp_file("biped.json", test::run_eom("derive " + kBiped + " --format json").out);
+  const std::string script = test::write_temp_file("check.py", R"(
+import json, sys, sympy
+d = json.load(open(sys.argv[1]))
+q = [0.3, 0.9, 2.5, 2.1, 0.4]; qd = [-0.2, 0.1, 0.5, -0.7, 0.3]
+at = {sympy.Symbol(n): v for n, v in zip(d["coordinates"] + d["velocities"], q + qd)}
+val = lambda s: float(sympy.sympify(s).subs(at))
+print(json.dumps({"D": [[val(x) for x in row] for row in d["D"]], "G": [val(x) for x in d["G"]],
+                  "T": val(d["T"]), "Cqd": [val(x) for x in d["Cqd"]]}))
+)");
+  const test::CommandResult py = [&] {
+    test::CommandResult out;
+    const std::string cmd = "/usr/bin/python3 " + script + " " + json + " > " + json + ".out 2>&1";
+    out.status = std::system(cmd.c_str());
+    return out;
+  }();
+  ASSERT_EQ(py.status, 0);
+  std::ifstream in(json + ".out");
+  const nlohmann::json sym = nlohmann::json::parse(in);
+  const nlohmann::json num = nlohmann::json::parse(test::run_eom("eval " + kBiped + " " + kState + " --format json").out);
+  for (int r = 0; r < 5; ++r) {
+    for (int c = 0; c < 5; ++c) EXPECT_NEAR(sym["D"][r][c].get<double>(), num["D"][r][c].get<double>(), 1e-12);
+    EXPECT_NEAR(sym["G"][r].get<double>(), num["G"][r].get<double>(), 1e-12);
+    EXPECT_NEAR(sym["Cqd"][r].get<double>(), num["Cqd"][r].get<double>(), 1e-12);
+  }
+  EXPECT_NEAR(sym["T"].get<double>(), num["T"].get<double>(), 1e-12);
+}
+
+TEST(DeriveCli, PythonModuleRunsAndMatchesEval) {
+  if (!has_python_with("numpy")) GTEST_SKIP() << "python3 with numpy not installed";
+  const std::string module = test::write_temp_file("biped_eom.py", "");
+  ASSERT_EQ(test::run_eom("derive " + kBiped + " --format python -o " + module).status, 0);
+  const std::string out = module + ".out";
+  const std::string cmd = "cd $(dirname " + module + ") && /usr/bin/python3 -c 'import json, numpy as np, biped_eom as m; "
+                          "q = np.array([0.3, 0.9, 2.5, 2.1, 0.4]); qd = np.array([-0.2, 0.1, 0.5, -0.7, 0.3]); "
+                          "print(json.dumps({\"D\": m.mass_matrix(q).tolist(), \"C\": m.coriolis_matrix(q, qd).tolist(), "
+                          "\"G\": m.gravity_vector(q).tolist(), \"T\": m.kinetic_energy(q, qd)}))' > " + out + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  std::ifstream in(out);
+  const nlohmann::json py = nlohmann::json::parse(in);
+  const nlohmann::json num = nlohmann::json::parse(test::run_eom("eval " + kBiped + " " + kState + " --format json").out);
+  for (int r = 0; r < 5; ++r) {
+    for (int c = 0; c < 5; ++c) {
+      EXPECT_NEAR(py["D"][r][c].get<double>(), num["D"][r][c].get<double>(), 1e-12);
+      EXPECT_NEAR(py["C"][r][c].get<double>(), num["C"][r][c].get<double>(), 1e-12);
+    }
+    EXPECT_NEAR(py["G"][r].get<double>(), num["G"][r].get<double>(), 1e-12);
+  }
+  EXPECT_NEAR(py["T"].get<double>(), num["T"].get<double>(), 1e-12);
+}
+
+TEST(DeriveCli, LatexIsACompleteDocument) {
+  const test::CommandResult r = test::run_eom("derive " + kBiped + " --format latex");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("\\documentclass"), std::string::npos);
+  EXPECT_NE(r.out.find("\\begin{bmatrix}"), std::string::npos);
+  EXPECT_NE(r.out.find("\\frac{5}{2} \\cos\\left(q_{1} + q_{3}\\right)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\\end{document}"), std::string::npos);
+  if (std::system("which pdflatex >/dev/null 2>&1") != 0) GTEST_SKIP() << "no TeX engine (pdflatex) installed";
+  const std::string tex = test::write_temp_file("biped.tex", r.out);
+  const std::string cmd = "cd $(dirname " + tex + ") && pdflatex -interaction=nonstopmode -halt-on-error biped.tex >/dev/null 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << "pdflatex failed on the generated document";
+}
+
+TEST(DeriveCli, MatlabIsAFunctionFile) {
+  const test::CommandResult r = test::run_eom("derive " + kBiped + " --format matlab");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("function [D, C, G, B, P, Pdot, T, U, Cqd] = three_link_biped_dynamics(q, qd)\n", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("D(1,3) = 5/2*"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\nend\n"), std::string::npos);
+}
+
+TEST(DeriveCli, OutputFileIsWholeOrAbsent) {
+  const std::string path = test::write_temp_file("absent.txt", "") + ".new";
+  const test::CommandResult bad = test::run_eom("derive " + kBiped + " --only X -o " + path);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(std::system(("test -e " + path).c_str()), 0) << "a failed run left " << path;
+  const test::CommandResult good = test::run_eom("derive " + kBiped + " --only G -o " + path);
+  EXPECT_EQ(good.status, 0) << good.err;
+  EXPECT_EQ(good.out, "");
+  EXPECT_EQ(std::system(("grep -q 'G\\[2\\] = 981/5' " + path).c_str()), 0);
+}
+
+struct BadRun {
+  const char* name;
+  std::string args;
+  const char* message;
+};
+void PrintTo(const BadRun& b, std::ostream* os) { *os << b.name; }
+
+class SymbolicBadInput : public ::testing::TestWithParam<BadRun> {};
+
+TEST_P(SymbolicBadInput, ExitTwoOneLineNoOutput) {
+  const test::CommandResult r = test::run_eom(GetParam().args);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+  EXPECT_NE(r.err.find(GetParam().message), std::string::npos) << r.err;
+}
+
+const std::string kBadEnergy = test::write_temp_file("bad_energy.yaml", "coordinates: [a, a]\nkinetic_energy: adot^2\npotential_energy: 0\n");
+const std::string kVelocityU = test::write_temp_file("velocity_u.yaml", "coordinates: [a]\nkinetic_energy: adot^2\npotential_energy: adot\n");
+const std::string kBadExpr = test::write_temp_file("bad_expr.yaml", "coordinates: [a]\nkinetic_energy: adot^2 +* 2\npotential_energy: 0\n");
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, SymbolicBadInput,
+    ::testing::Values(
+        BadRun{"unknown_term", "derive " + kBiped + " --only D,X", "--only: error: unknown term 'X'"},
+        BadRun{"unknown_kept", "derive " + kBiped + " --keep-symbolic m_lg", "did you mean 'm_leg'?"},
+        BadRun{"unknown_format", "derive " + kBiped + " --format word", "--format"},
+        BadRun{"coordinate_twice", "lagrange " + kBadEnergy, "bad_energy.yaml:1: error: coordinate 'a' is named twice"},
+        BadRun{"velocity_in_U", "lagrange " + kVelocityU, "velocity_u.yaml:3: error: potential_energy depends on a velocity"},
+        BadRun{"unparsable", "lagrange " + kBadExpr, "bad_expr.yaml:2: error: kinetic_energy 'adot^2 +* 2': expected a value before '*' (column 9)"},
+        BadRun{"missing_file", "lagrange /nonexistent.yaml", "cannot open"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace eom
