@@ -100,21 +100,7 @@ ModelSpec read(const YAML::Node& root, const std::string& file) {
 
   // parameters, each may use the ones before it
   SymbolTable params;
-  if (root["parameters"]) {
-    const YAML::Node node = root["parameters"];
-    if (!node.IsMap()) r.fail(node, "'parameters' must map names to values, like 'm_leg: 5'");
-    for (const auto& item : node) {
-      ParameterSpec p;
-      p.name = item.first.as<std::string>();
-      p.where = r.at(item.first);
-      if (params.count(p.name) != 0) r.fail(item.first, "parameter '" + p.name + "' is defined twice");
-      if (p.name == "pi" || p.name == "world") r.fail(item.first, "'" + p.name + "' is a reserved name");
-      p.value = r.expression(item.second, "parameter '" + p.name + "'", params);
-      p.symbol = GiNaC::symbol(p.name);
-      params[p.name] = p.symbol;
-      spec.parameters.push_back(p);
-    }
-  }
+  read_parameters(r, root["parameters"], params, spec.parameters);
 
   if (root["gravity"]) {
     spec.gravity = r.vector3(root["gravity"], "gravity", params);
@@ -166,12 +152,7 @@ ModelSpec read(const YAML::Node& root, const std::string& file) {
 }  // namespace
 
 ModelSpec read_model_yaml_string(const std::string& text, const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError({file, e.mark.line >= 0 ? e.mark.line + 1 : 0}, "malformed YAML: " + e.msg);
-  }
+  const YAML::Node root = load_yaml(text, file);
   try {
     return read(root, file);
   } catch (const YAML::Exception& e) {

@@ -71,4 +71,32 @@ class Reader {
   std::string file_;
 };
 
+/// Parses YAML text; a syntax error becomes "file:line: malformed YAML: ...".
+inline YAML::Node load_yaml(const std::string& text, const std::string& file) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError({file, e.mark.line >= 0 ? e.mark.line + 1 : 0}, "malformed YAML: " + e.msg);
+  }
+}
+
+/// Reads `parameters:` (name: value, each value may use the earlier names)
+/// into `out`, adding each symbol to `symbols`.
+inline void read_parameters(const Reader& r, const YAML::Node& node, SymbolTable& symbols,
+                            std::vector<ParameterSpec>& out) {
+  if (!node) return;
+  if (!node.IsMap()) r.fail(node, "'parameters' must map names to values, like 'm_leg: 5'");
+  for (const auto& item : node) {
+    ParameterSpec p;
+    p.name = item.first.as<std::string>();
+    p.where = r.at(item.first);
+    if (symbols.count(p.name) != 0) r.fail(item.first, "parameter '" + p.name + "' is defined twice");
+    if (p.name == "pi" || p.name == "world") r.fail(item.first, "'" + p.name + "' is a reserved name");
+    p.value = r.expression(item.second, "parameter '" + p.name + "'", symbols);
+    p.symbol = GiNaC::symbol(p.name);
+    symbols[p.name] = p.symbol;
+    out.push_back(p);
+  }
+}
+
 }  // namespace eom

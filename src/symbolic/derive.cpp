@@ -48,6 +48,34 @@ ExMatrix scalar(const Sym& s) {
   return out;
 }
 
+// The parts of Equations every derivation shares: names and symbols.
+Equations equations_of(const SymbolicModel& sm) {
+  Equations eq;
+  eq.name = sm.model.name;
+  eq.q = sm.q;
+  eq.qd = sm.qd;
+  eq.parameters = sm.parameters;
+  for (int i : sm.model.body_link) eq.bodies.push_back(sm.model.link_name[static_cast<std::size_t>(i)]);
+  eq.inputs = sm.model.input_name;
+  return eq;
+}
+
+// The symbolic state: q and qd as TrigPolys of their symbols.
+void symbolic_state(const SymbolicModel& sm, VecX<Sym>& q, VecX<Sym>& qd) {
+  q.resize(sm.model.nq);
+  qd.resize(sm.model.nv);
+  for (int k = 0; k < sm.model.nq; ++k) {
+    q[k] = Sym(sm.q[static_cast<std::size_t>(k)]);
+    qd[k] = Sym(sm.qd[static_cast<std::size_t>(k)]);
+  }
+}
+
+void add_term(Equations& eq, const std::string& name, const std::string& description, ExMatrix value) {
+  eq.order.push_back(name);
+  eq.descriptions[name] = description;
+  eq.terms[name] = std::move(value);
+}
+
 }  // namespace
 
 SymbolicModel build_symbolic_model(const ModelSpec& spec, const KeepSymbolic& keep,
@@ -144,24 +172,12 @@ Equations derive_equations(const SymbolicModel& sm, const std::set<std::string>&
   const AngleScope scope(*sm.angles);
   const SymModel& model = sm.model;
   const auto wanted = [&](const std::string& t) { return only.empty() || only.count(t) != 0; };
-  Equations eq;
-  eq.name = model.name;
-  eq.q = sm.q;
-  eq.qd = sm.qd;
-  eq.parameters = sm.parameters;
-  for (int i : model.body_link) eq.bodies.push_back(model.link_name[static_cast<std::size_t>(i)]);
-  eq.inputs = model.input_name;
-
+  Equations eq = equations_of(sm);
   DataTpl<Sym> data(model);
-  VecX<Sym> q(model.nq), qd(model.nv);
-  for (int k = 0; k < model.nq; ++k) {
-    q[k] = Sym(sm.q[static_cast<std::size_t>(k)]);
-    qd[k] = Sym(sm.qd[static_cast<std::size_t>(k)]);
-  }
+  VecX<Sym> q, qd;
+  symbolic_state(sm, q, qd);
   const auto add = [&](const std::string& name, const std::string& description, ExMatrix value) {
-    eq.order.push_back(name);
-    eq.descriptions[name] = description;
-    eq.terms[name] = std::move(value);
+    add_term(eq, name, description, std::move(value));
   };
   if (wanted("P") || wanted("Pdot")) {
     compute_velocities(model, data, q, qd);
@@ -181,19 +197,12 @@ Equations derive_equations(const SymbolicModel& sm, const std::set<std::string>&
 Equations derive_regressor(const SymbolicModel& sm) {
   const AngleScope scope(*sm.angles);
   const SymModel& model = sm.model;
-  Equations eq;
-  eq.name = model.name;
-  eq.q = sm.q;
-  eq.qd = sm.qd;
-  eq.parameters = sm.parameters;
-  for (int i : model.body_link) eq.bodies.push_back(model.link_name[static_cast<std::size_t>(i)]);
-  eq.inputs = model.input_name;
+  Equations eq = equations_of(sm);
   DataTpl<Sym> data(model);
-  VecX<Sym> q(model.nq), qd(model.nv), qdd(model.nv);
+  VecX<Sym> q, qd, qdd(model.nv);
+  symbolic_state(sm, q, qd);
   for (int k = 0; k < model.nq; ++k) {
     eq.qdd.push_back(GiNaC::symbol(model.coordinate_name[static_cast<std::size_t>(k)] + "ddot"));
-    q[k] = Sym(sm.q[static_cast<std::size_t>(k)]);
-    qd[k] = Sym(sm.qd[static_cast<std::size_t>(k)]);
     qdd[k] = Sym(eq.qdd.back());
   }
   MatX<Sym> Y;
@@ -206,13 +215,9 @@ Equations derive_regressor(const SymbolicModel& sm) {
   for (std::size_t b = 0; b < eq.bodies.size(); ++b) {
     for (int j = 0; j < 10; ++j) pi(static_cast<int>(10 * b) + j, 0) = GiNaC::symbol(std::string(kNames[j]) + "_" + eq.bodies[b]);
   }
-  eq.order = {"Y", "pi", "pi_value"};
-  eq.descriptions["Y"] = "regressor: tau = Y(q, qd, qdd) pi";
-  eq.descriptions["pi"] = "inertial parameters of each body (about the link origin, link frame)";
-  eq.descriptions["pi_value"] = "their values in this model";
-  eq.terms["Y"] = to_ex(Y);
-  eq.terms["pi"] = pi;
-  eq.terms["pi_value"] = to_ex(pi_value);
+  add_term(eq, "Y", "regressor: tau = Y(q, qd, qdd) pi", to_ex(Y));
+  add_term(eq, "pi", "inertial parameters of each body (about the link origin, link frame)", pi);
+  add_term(eq, "pi_value", "their values in this model", to_ex(pi_value));
   return eq;
 }
 

@@ -204,22 +204,27 @@ std::string ExpressionPrinter::print(const GiNaC::ex& e, int context) const {
   return s.str();
 }
 
-std::string ExpressionPrinter::sum(const GiNaC::ex& e) const {
+std::vector<std::string> ExpressionPrinter::print_terms(const GiNaC::ex& e) const {
+  if (!GiNaC::is_a<GiNaC::add>(e) || substitutions_.count(e) != 0) return {print(e)};
   const bool spaced = syntax_ != Syntax::kText;
-  std::string out;
-  bool first = true;
+  std::vector<std::string> out;
   for (const GiNaC::ex& term : sorted(e, false)) {
     const bool negative = is_negative_term(term);
     const GiNaC::ex magnitude = negative ? GiNaC::ex(-term) : term;
     const std::string body = print(magnitude, GiNaC::is_a<GiNaC::numeric>(magnitude) ? kSum : kProduct);
-    if (first) {
-      out = negative ? "-" + body : body;
+    if (out.empty()) {
+      out.push_back(negative ? "-" + body : body);
     } else {
-      out += spaced ? (negative ? " - " : " + ") : (negative ? "-" : "+");
-      out += body;
+      out.push_back((spaced ? (negative ? "- " : "+ ") : (negative ? "-" : "+")) + body);
     }
-    first = false;
   }
+  return out;
+}
+
+std::string ExpressionPrinter::sum(const GiNaC::ex& e) const {
+  const bool spaced = syntax_ != Syntax::kText;
+  std::string out;
+  for (const std::string& term : print_terms(e)) out += out.empty() || !spaced ? term : " " + term;
   return out;
 }
 

@@ -58,12 +58,7 @@ void collect_angles(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& q, boo
 }  // namespace
 
 EnergySpec read_energy_yaml_string(const std::string& text, const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError({file, e.mark.line >= 0 ? e.mark.line + 1 : 0}, "malformed YAML: " + e.msg);
-  }
+  const YAML::Node root = load_yaml(text, file);
   const Reader r(file);
   EnergySpec spec;
   spec.file = file;
@@ -72,20 +67,7 @@ EnergySpec read_energy_yaml_string(const std::string& text, const std::string& f
   if (root["name"]) spec.name = r.text(root["name"], "name");
 
   SymbolTable symbols;
-  if (root["parameters"]) {
-    const YAML::Node node = root["parameters"];
-    if (!node.IsMap()) r.fail(node, "'parameters' must map names to values, like 'm_leg: 5'");
-    for (const auto& item : node) {
-      ParameterSpec p;
-      p.name = item.first.as<std::string>();
-      p.where = r.at(item.first);
-      if (symbols.count(p.name) != 0) r.fail(item.first, "parameter '" + p.name + "' is defined twice");
-      p.value = r.expression(item.second, "parameter '" + p.name + "'", symbols);
-      p.symbol = GiNaC::symbol(p.name);
-      symbols[p.name] = p.symbol;
-      spec.parameters.push_back(p);
-    }
-  }
+  read_parameters(r, root["parameters"], symbols, spec.parameters);
   SymbolTable parameters_only = symbols;
 
   if (!root["coordinates"] || !root["coordinates"].IsSequence() || root["coordinates"].size() == 0) {

@@ -37,6 +37,9 @@ class ExpressionPrinter {
   void substitute(const GiNaC::ex& e, std::string name);
 
   std::string print(const GiNaC::ex& e) const;
+  /// The terms of a sum, each printed with its sign ("-x", "+y"; the first
+  /// without "+"): for breaking long formulas across lines.
+  std::vector<std::string> print_terms(const GiNaC::ex& e) const;
 
   /// LaTeX for a symbol name: q1 -> q_{1}, q1dot -> \dot{q}_{1}, th2 -> \theta_{2}.
   static std::string latex_name(const std::string& name);
