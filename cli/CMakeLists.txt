@@ -6,6 +6,8 @@ add_executable(eom_cli
   eval.cpp
   derive.cpp
   lagrange.cpp
+  inertia.cpp
+  symbolic_values.cpp
   output_file.cpp
   values.cpp
   text_table.cpp

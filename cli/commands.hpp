@@ -18,6 +18,8 @@ Run add_eval(CLI::App& app);
 Run add_derive(CLI::App& app);
 /// `eom lagrange`: closed forms from energies.
 Run add_lagrange(CLI::App& app);
+/// `eom inertia`: inertia tensors.
+Run add_inertia(CLI::App& app);
 
 /// Closed forms in one of the output formats (shared by derive and lagrange).
 std::string write_equations(const Equations& eq, const std::string& format, const std::string& source);
