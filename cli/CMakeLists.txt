@@ -7,6 +7,7 @@ add_executable(eom_cli
   derive.cpp
   lagrange.cpp
   inertia.cpp
+  jacobian.cpp
   symbolic_values.cpp
   output_file.cpp
   values.cpp

@@ -17,6 +17,8 @@ struct DeriveOptions {
   std::string keep;
   std::string only;
   bool regressor = false;
+  std::string form = "lagrange";
+  bool partials = false;
   std::vector<std::string> set;
   std::string output;
 };
@@ -57,7 +59,10 @@ void run_derive(const DeriveOptions& o) {
   }
   const ModelSpec spec = read_model_spec(o.model);
   const SymbolicModel model = build_symbolic_model(spec, keep, overrides);
-  const Equations eq = o.regressor ? derive_regressor(model) : derive_equations(model, only);
+  if (o.partials && o.form != "craig") throw InputError({"--partials", 0}, "goes with --form craig");
+  const Equations eq = o.regressor        ? derive_regressor(model)
+                       : o.form == "craig" ? derive_craig(model, o.partials)
+                                           : derive_equations(model, only);
   const AngleScope scope(*model.angles);
   write_output(o.output, write_equations(eq, o.format, o.model));
 }
@@ -86,6 +91,9 @@ Run add_derive(CLI::App& app) {
   add_equation_output_options(sub, o->format, o->output);
   sub->add_option("--keep-symbolic", o->keep, "Parameters left as symbols: m_leg,l_leg or all (default: none, numbers substituted)");
   sub->add_option("--only", o->only, "Terms to derive, e.g. D,C,G (default: all)");
+  sub->add_option("--form", o->form, "lagrange (default: D, C, G, B) or craig (M, centrifugal, Coriolis, G)")
+      ->check(CLI::IsMember({"lagrange", "craig"}));
+  sub->add_flag("--partials", o->partials, "With --form craig: also the partial derivatives m_ijk = dM_ij/dq_k");
   sub->add_flag("--regressor", o->regressor, "Instead: the regressor Y(q, qd, qdd) and parameters pi with tau = Y pi");
   sub->add_option("--set", o->set, "Override parameter values: m_leg=6,l_leg=0.9");
   sub->footer("Velocities are named after their coordinates with 'dot' (q1dot, xdot).\nExit status 2 on bad input.");

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   runs.push_back(eom::cli::add_derive(app));
   runs.push_back(eom::cli::add_lagrange(app));
   runs.push_back(eom::cli::add_inertia(app));
+  runs.push_back(eom::cli::add_jacobian(app));
 
   try {
     app.parse(argc, argv);

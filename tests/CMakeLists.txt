@@ -16,6 +16,8 @@ target_compile_definitions(eom_test_support PUBLIC
 # one binary for the library, one for the command line, to keep links few
 add_executable(eom_tests
   spatial/spatial_test.cpp
+  spatial/inertia_test.cpp
+  io/dh_test.cpp
   io/expression_test.cpp
   io/yaml_test.cpp
   model/inertia_check_test.cpp

@@ -144,7 +144,11 @@ Model build_model(const ModelSpec& spec, const ParameterValues& overrides) {
     // joint placement and axis
     const Vec3<double> xyz = eval.vector(link.origin_xyz, link.joint_where, what + " origin xyz");
     const Vec3<double> rpy = eval.vector(link.origin_rpy, link.joint_where, what + " origin rpy");
-    model.joint_placement.push_back({rpy_rotation(rpy[0], rpy[1], rpy[2]), xyz});
+    Mat3<double> R = rpy_rotation(rpy[0], rpy[1], rpy[2]);
+    if (link.origin_rotation) {
+      for (int k = 0; k < 9; ++k) R(k / 3, k % 3) = eval.value((*link.origin_rotation)[k], link.joint_where, what + " origin");
+    }
+    model.joint_placement.push_back({R, xyz});
     Vec3<double> axis = eval.vector(link.axis, link.joint_where, what + " joint axis");
     if (link.joint_type != JointType::kFixed) {
       if (axis.norm() < 1e-12) throw InputError(link.joint_where, what + ": the joint axis is zero");

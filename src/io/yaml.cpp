@@ -15,11 +15,16 @@ namespace eom {
 namespace {
 
 const std::vector<std::string> kTopKeys = {"name",        "gravity",  "parameters",
-                                           "coordinates", "actuated", "links"};
+                                           "coordinates", "actuated", "links", "dh"};
+const std::vector<std::string> kDhKeys = {"convention", "rows"};
+const std::vector<std::string> kDhRowKeys = {"name", "joint", "coordinate", "mass", "com", "inertia"};
 const std::vector<std::string> kLinkKeys = {"name", "parent", "joint", "mass", "com", "inertia"};
 const std::vector<std::string> kJointKeys = {"type", "axis", "origin", "coordinate"};
 const std::vector<std::string> kOriginKeys = {"xyz", "rpy"};
 const std::vector<std::string> kInertiaKeys = {"ixx", "iyy", "izz", "ixy", "ixz", "iyz"};
+
+void read_inertial(const Reader& r, const YAML::Node& node, const std::string& what,
+                   const SymbolTable& params, LinkSpec& link);
 
 LinkSpec read_link(const Reader& r, const YAML::Node& node, const SymbolTable& params) {
   r.expect_map(node, "a link", kLinkKeys);
@@ -67,7 +72,13 @@ LinkSpec read_link(const Reader& r, const YAML::Node& node, const SymbolTable& p
     if (origin["rpy"]) link.origin_rpy = r.vector3(origin["rpy"], what + " origin rpy", params);
   }
 
-  // inertial parameters
+  read_inertial(r, node, what, params, link);
+  return link;
+}
+
+// mass, com and inertia of a link (or a DH row), in its frame
+void read_inertial(const Reader& r, const YAML::Node& node, const std::string& what,
+                   const SymbolTable& params, LinkSpec& link) {
   if (node["mass"]) {
     link.has_mass = true;
     link.mass = r.expression(node["mass"], what + " mass", params);
@@ -87,7 +98,87 @@ LinkSpec read_link(const Reader& r, const YAML::Node& node, const SymbolTable& p
     r.fail(node["com"] ? node["com"] : node["inertia"],
            what + " has a com or inertia but no 'mass'");
   }
-  return link;
+}
+
+// A Denavit-Hartenberg table as links. Every joint moves along or about its
+// frame's z axis. Modified (Craig): joint i sits in frame {i-1} at
+// Rx(alpha) Tx(a) Rz(theta) Tz(d) and its link frame is {i}. Standard (Spong):
+// {i} = {i-1} Rz(theta) Tz(d) Tx(a) Rx(alpha): the joint moves a massless frame
+// at {i-1}, and the body, in frame {i}, hangs from it by a fixed joint.
+void read_dh(const Reader& r, const YAML::Node& dh, const SymbolTable& params, ModelSpec& spec) {
+  r.expect_map(dh, "the DH table", kDhKeys);
+  const std::string convention = dh["convention"] ? r.text(dh["convention"], "DH convention") : "";
+  if (convention != "standard" && convention != "modified") {
+    r.fail(dh["convention"] ? dh["convention"] : dh,
+           "the DH convention must be 'standard' (Spong: columns type, a, alpha, d, theta) or "
+           "'modified' (Craig: columns type, alpha, a, d, theta)");
+  }
+  const bool modified = convention == "modified";
+  if (!dh["rows"] || !dh["rows"].IsSequence() || dh["rows"].size() == 0) {
+    r.fail(dh["rows"] ? dh["rows"] : dh, "the DH table needs a list of 'rows'");
+  }
+  std::string parent = "world";
+  int index = 0;
+  for (const auto& row : dh["rows"]) {
+    ++index;
+    r.expect_map(row, "a DH row", kDhRowKeys);
+    const std::string name = row["name"] ? r.text(row["name"], "DH row name") : "link" + std::to_string(index);
+    const std::string what = "DH row '" + name + "'";
+    if (!row["joint"]) r.fail(row, what + " has no 'joint' [type, " + (modified ? "alpha, a, d, theta]" : "a, alpha, d, theta]"));
+    const YAML::Node j = row["joint"];
+    if (!j.IsSequence() || j.size() != 5) {
+      r.fail(j, what + ": 'joint' needs 5 columns [type, " + std::string(modified ? "alpha, a, d, theta" : "a, alpha, d, theta") +
+                    "], got " + std::to_string(j.IsSequence() ? j.size() : 1));
+    }
+    const std::string type = r.text(j[0], "DH joint type");
+    if (type != "revolute" && type != "prismatic") {
+      r.fail(j[0], "unknown DH joint type '" + type + "'" + did_you_mean(type, {"revolute", "prismatic"}) +
+                       "; a DH row is revolute or prismatic");
+    }
+    const GiNaC::ex a = r.expression(j[modified ? 2 : 1], what + " a", params);
+    const GiNaC::ex alpha = r.expression(j[modified ? 1 : 2], what + " alpha", params);
+    const GiNaC::ex d = r.expression(j[3], what + " d", params);
+    const GiNaC::ex theta = r.expression(j[4], what + " theta", params);
+
+    LinkSpec joint_link;
+    joint_link.name = modified ? name : name + "_joint";
+    joint_link.where = r.at(row);
+    joint_link.parent = parent;
+    joint_link.parent_where = r.at(row);
+    joint_link.joint_type = type == "revolute" ? JointType::kRevolute : JointType::kPrismatic;
+    joint_link.joint_where = r.at(j);
+    joint_link.coordinate = row["coordinate"] ? r.text(row["coordinate"], "coordinate name") : (type == "revolute" ? "theta" : "d") + std::to_string(index);
+    joint_link.axis = {0, 0, 1};
+    if (modified) {
+      // Rx(alpha) Tx(a), then the joint's constant part Rz(theta) Tz(d), which commutes with its motion
+      joint_link.origin_xyz = {a, -d * GiNaC::sin(alpha), d * GiNaC::cos(alpha)};
+      const GiNaC::ex ca = GiNaC::cos(alpha), sa = GiNaC::sin(alpha), ct = GiNaC::cos(theta), st = GiNaC::sin(theta);
+      joint_link.origin_rotation = std::array<GiNaC::ex, 9>{ct, -st, 0, ca * st, ca * ct, -sa, sa * st, sa * ct, ca};
+      read_inertial(r, row, what, params, joint_link);
+      spec.links.push_back(joint_link);
+      parent = name;
+    } else {
+      spec.links.push_back(joint_link);  // at frame {i-1}: the previous body's frame
+      // the body in frame {i}: Rz(theta) Tz(d) Tx(a) Rx(alpha) after the joint's motion
+      LinkSpec body;
+      body.name = name;
+      body.where = r.at(row);
+      body.parent = joint_link.name;
+      body.parent_where = r.at(row);
+      body.joint_type = JointType::kFixed;
+      body.joint_where = r.at(j);
+      const GiNaC::ex offset = type == "revolute" ? theta : GiNaC::ex(0);
+      const GiNaC::ex lift = type == "prismatic" ? d : GiNaC::ex(0);
+      // revolute: theta is the offset of q, d fixed; prismatic: d is the offset, theta fixed
+      const GiNaC::ex th = type == "revolute" ? offset : theta;
+      const GiNaC::ex dz = type == "revolute" ? d : lift;
+      body.origin_xyz = {a * GiNaC::cos(th), a * GiNaC::sin(th), dz};
+      body.origin_rpy = {alpha, 0, th};
+      read_inertial(r, row, what, params, body);
+      spec.links.push_back(body);
+      parent = name;
+    }
+  }
 }
 
 ModelSpec read(const YAML::Node& root, const std::string& file) {
@@ -107,10 +198,15 @@ ModelSpec read(const YAML::Node& root, const std::string& file) {
     spec.gravity_where = r.at(root["gravity"]);
   }
 
-  if (!root["links"] || !root["links"].IsSequence() || root["links"].size() == 0) {
-    r.fail(root["links"] ? root["links"] : root, "the model needs a list of 'links'");
+  if (root["dh"]) {
+    if (root["links"]) r.fail(root["links"], "give either 'links' or a 'dh' table, not both");
+    read_dh(r, root["dh"], params, spec);
+  } else {
+    if (!root["links"] || !root["links"].IsSequence() || root["links"].size() == 0) {
+      r.fail(root["links"] ? root["links"] : root, "the model needs a list of 'links' (or a 'dh' table)");
+    }
+    for (const auto& node : root["links"]) spec.links.push_back(read_link(r, node, params));
   }
-  for (const auto& node : root["links"]) spec.links.push_back(read_link(r, node, params));
 
   // coordinates: every joint's coordinate becomes a symbol for `actuated`
   SymbolTable coordinates;

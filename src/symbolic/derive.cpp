@@ -138,7 +138,11 @@ SymbolicModel build_symbolic_model(const ModelSpec& spec, const KeepSymbolic& ke
     const LinkSpec& link = *std::find_if(spec.links.begin(), spec.links.end(),
                                          [&](const LinkSpec& l) { return l.name == name; });
     const Vec3<Sym> xyz = vec3(link.origin_xyz, values), rpy = vec3(link.origin_rpy, values);
-    m.joint_placement.push_back({rpy_rotation<Sym>(rpy[0], rpy[1], rpy[2]), xyz});
+    Mat3<Sym> R = rpy_rotation<Sym>(rpy[0], rpy[1], rpy[2]);
+    if (link.origin_rotation) {
+      for (int k = 0; k < 9; ++k) R(k / 3, k % 3) = Sym((*link.origin_rotation)[k].subs(values));
+    }
+    m.joint_placement.push_back({R, xyz});
     // exact unit axis: a / |a|
     const GiNaC::ex ax = link.axis[0].subs(values), ay = link.axis[1].subs(values), az = link.axis[2].subs(values);
     const GiNaC::ex norm = GiNaC::sqrt(ax * ax + ay * ay + az * az);
@@ -191,6 +195,49 @@ Equations derive_equations(const SymbolicModel& sm, const std::set<std::string>&
   if (wanted("Cqd")) add("Cqd", "C(q, qd) qd", to_ex(compute_coriolis_vector(model, data, q, qd)));
   if (wanted("G")) add("G", "gravity vector dU/dq", to_ex(compute_gravity(model, data, q)));
   if (wanted("B")) add("B", "input matrix (d q_act / d q)^T", to_ex(model.input_matrix));
+  return eq;
+}
+
+Equations derive_craig(const SymbolicModel& sm, bool partials) {
+  const AngleScope scope(*sm.angles);
+  const SymModel& model = sm.model;
+  Equations eq = equations_of(sm);
+  DataTpl<Sym> data(model);
+  VecX<Sym> q, qd;
+  symbolic_state(sm, q, qd);
+  const MatX<Sym> M = compute_mass_matrix(model, data, q);
+  const int n = model.nv;
+  // m_ijk = dM_ij / dq_k, exact (TrigPoly differentiates its canonical form)
+  std::vector<MatX<Sym>> dM(static_cast<std::size_t>(n), MatX<Sym>(n, n));
+  for (int k = 0; k < n; ++k)
+    for (int i = 0; i < n; ++i)
+      for (int j = i; j < n; ++j) dM[k](i, j) = dM[k](j, i) = M(i, j).diff(sm.q[static_cast<std::size_t>(k)]);
+  const auto m = [&](int i, int j, int k) -> const Sym& { return dM[static_cast<std::size_t>(k)](i, j); };
+  MatX<Sym> centrifugal(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) centrifugal(i, j) = m(i, j, j) - m(j, j, i) / Sym(2);
+  const int pairs = n * (n - 1) / 2;
+  MatX<Sym> coriolis(n, pairs);
+  ExMatrix pair_list(pairs, 1);
+  int column = 0;
+  for (int j = 0; j < n; ++j) {
+    for (int k = j + 1; k < n; ++k, ++column) {
+      pair_list(column, 0) = sm.qd[static_cast<std::size_t>(j)] * sm.qd[static_cast<std::size_t>(k)];
+      for (int i = 0; i < n; ++i) coriolis(i, column) = m(i, j, k) + m(i, k, j) - m(j, k, i);
+    }
+  }
+  add_term(eq, "M", "mass matrix", to_ex(M));
+  add_term(eq, "centrifugal", "centrifugal matrix: coefficients of qd_j^2", to_ex(centrifugal));
+  add_term(eq, "coriolis", "Coriolis matrix: coefficients of the products in coriolis_pairs", to_ex(coriolis));
+  add_term(eq, "coriolis_pairs", "the velocity products qd_j qd_k, j < k, in column order", pair_list);
+  add_term(eq, "G", "gravity vector", to_ex(compute_gravity(model, data, q)));
+  if (partials) {
+    for (int k = 0; k < n; ++k) {
+      add_term(eq, "dM_d" + model.coordinate_name[static_cast<std::size_t>(k)],
+               "partial derivatives m_ijk = dM_ij/dq_k for q_k = " + model.coordinate_name[static_cast<std::size_t>(k)],
+               to_ex(dM[static_cast<std::size_t>(k)]));
+    }
+  }
   return eq;
 }
 

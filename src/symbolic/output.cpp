@@ -172,7 +172,8 @@ std::string write_text(const Equations& eq, const std::string& source) {
       out += ")\n" + name + " = " + printer.print(m(0, 0)) + "\n";
       continue;
     }
-    out += fmt::format("; {}x{}, entries not listed are 0)\n", m.rows, m.cols);
+    const bool all_zero = std::all_of(m.entries.begin(), m.entries.end(), [](const GiNaC::ex& e) { return e.is_zero(); });
+    out += fmt::format("; {}x{}, {})\n", m.rows, m.cols, all_zero ? "all entries 0" : "entries not listed are 0");
     for (int r = 0; r < m.rows; ++r) {
       for (int c = 0; c < m.cols; ++c) {
         if (m(r, c).is_zero()) continue;
@@ -268,7 +269,21 @@ std::string write_json(const Equations& eq, const std::string& source) {
   out["inputs"] = eq.inputs;
   for (const std::string& name : eq.order) {
     const ExMatrix& m = eq.terms.at(name);
-    if (is_scalar(m) && name != "pi" && name != "pi_value") {
+    const bool matrix = name == "coriolis" || name == "M" || name == "centrifugal" || name.rfind("dM_d", 0) == 0;
+    const bool list = name == "coriolis_pairs" || name == "G";
+    if (matrix) {
+      nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+      for (int r = 0; r < m.rows; ++r) {
+        std::vector<std::string> row;
+        for (int c = 0; c < m.cols; ++c) row.push_back(printer.print(m(r, c)));
+        rows.push_back(row);
+      }
+      out[name] = rows;
+    } else if (list) {
+      std::vector<std::string> v;
+      for (const GiNaC::ex& e : m.entries) v.push_back(printer.print(e));
+      out[name] = v;
+    } else if (is_scalar(m) && name != "pi" && name != "pi_value") {
       out[name] = printer.print(m(0, 0));
     } else if (m.cols == 1 && name != "P" && name != "Pdot") {
       std::vector<std::string> v;

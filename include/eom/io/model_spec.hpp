@@ -39,6 +39,7 @@ struct LinkSpec {
   Expr3 axis = {GiNaC::ex(0), GiNaC::ex(0), GiNaC::ex(1)};  // in the joint frame
   Expr3 origin_xyz = {GiNaC::ex(0), GiNaC::ex(0), GiNaC::ex(0)};  // joint frame in parent
   Expr3 origin_rpy = {GiNaC::ex(0), GiNaC::ex(0), GiNaC::ex(0)};  // URDF roll-pitch-yaw
+  std::optional<std::array<GiNaC::ex, 9>> origin_rotation;  // row-major; replaces rpy when set
 
   bool has_mass = false;  // a link without `mass` is a massless frame
   GiNaC::ex mass = 0;

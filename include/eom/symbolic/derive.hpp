@@ -39,6 +39,15 @@ SymbolicModel build_symbolic_model(const ModelSpec& spec, const KeepSymbolic& ke
 /// `only`, or all when it is empty).
 Equations derive_equations(const SymbolicModel& model, const std::set<std::string>& only = {});
 
+/// Craig's form M(q) qdd + C(q) [qd^2] + B(q) [qd qd] + G(q) = tau: M, the
+/// centrifugal matrix C (coefficients of qd_j^2), the Coriolis matrix B
+/// (coefficients of qd_j qd_k, j < k, in the order of the term
+/// "coriolis_pairs"), and G. With `partials`, also dM/dq_k for every k
+/// (terms "dM_d<coordinate>": the m_ijk = dM_ij/dq_k of Craig's derivation).
+/// Uses the Christoffel symbols: centrifugal_ij = m_ijj - 1/2 m_jji,
+/// coriolis_i,(jk) = m_ijk + m_ikj - m_jki.
+Equations derive_craig(const SymbolicModel& model, bool partials = false);
+
 /// The regressor: tau = Y(q, qd, qdd) pi, with pi the ten inertial parameters
 /// of every body (m, m cx, m cy, m cz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz about the
 /// link origin, link frame). Adds terms "Y" and "pi" (pi's entries as symbols,
