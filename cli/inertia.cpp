@@ -59,6 +59,7 @@ bool numeric(const Mat3<S>& m, Mat3<double>& out) {
 void check_physical(const std::string& option, const Mat3<S>& I) {
   Mat3<double> v;
   if (!numeric(I, v)) return;  // symbolic: nothing to check
+  if (v.isZero(0)) return;      // a point mass
   const std::string problem = inertia_problem(v);
   if (!problem.empty()) throw InputError({option, 0}, problem);
 }

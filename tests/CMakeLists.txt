@@ -32,7 +32,7 @@ add_executable(eom_tests
 target_link_libraries(eom_tests PRIVATE eom_test_support GTest::gtest_main)
 gtest_discover_tests(eom_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(eom_cli_tests cli/eval_cli_test.cpp cli/bad_input_cli_test.cpp cli/derive_cli_test.cpp docs/docs_test.cpp)
+add_executable(eom_cli_tests cli/eval_cli_test.cpp cli/bad_input_cli_test.cpp cli/derive_cli_test.cpp cli/mechanics_cli_test.cpp docs/docs_test.cpp)
 target_link_libraries(eom_cli_tests PRIVATE eom_test_support GTest::gtest_main)
 add_dependencies(eom_cli_tests eom_cli)
 gtest_discover_tests(eom_cli_tests DISCOVERY_TIMEOUT 60)

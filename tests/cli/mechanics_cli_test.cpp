@@ -1,0 +1,125 @@
+// Tests `eom inertia`, `eom jacobian` and `eom derive --form craig` from the
+// command line: seed 002's numbers and forms, and bad input.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "support/run_command.hpp"
+
+namespace eom {
+namespace {
+
+const std::string kRp = std::string(EOM_SOURCE_DIR) + "/examples/rp_manipulator.yaml";
+const std::string kSeedTransform =
+    "--transform \"1/sqrt(2) -1/sqrt(2) 0 1; 1/sqrt(2) 1/sqrt(2) 0 1; 0 0 1 2; 0 0 0 1\"";
+
+nlohmann::json json_of(const std::string& args) {
+  const test::CommandResult r = test::run_eom(args);
+  EXPECT_EQ(r.status, 0) << r.err;
+  return nlohmann::json::parse(r.out);
+}
+
+TEST(InertiaCli, SeedBox) {
+  const nlohmann::json j = json_of("inertia --format json box --mass 12 --size \"4 6 2\"");
+  EXPECT_EQ(j["inertia"], nlohmann::json({{40, 0, 0}, {0, 20, 0}, {0, 0, 52}}));
+}
+
+TEST(InertiaCli, AcceptanceTransformGivesSeedTensor) {
+  const nlohmann::json j = json_of("inertia --format json transform --mass 12 --inertia \"40 0 0; 0 20 0; 0 0 52\" " + kSeedTransform);
+  const std::vector<std::vector<double>> expected = {{90, -2, -24}, {-2, 90, -24}, {-24, -24, 76}};
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(j["inertia"][r][c].get<double>(), expected[r][c], 1e-12);
+  const std::vector<double> diagonal = {30, 30, 52};
+  for (int r = 0; r < 3; ++r) EXPECT_NEAR(j["rotated"][r][r].get<double>(), diagonal[r], 1e-12);
+  // the same with rpy and a translation, and back with --inverse
+  const nlohmann::json k = json_of("inertia --format json transform --mass 12 --inertia \"40 20 52\" --rpy \"0 0 45deg\" --translation \"1 1 2\"");
+  EXPECT_NEAR(k["inertia"][0][1].get<double>(), -2, 1e-12);
+  const nlohmann::json back = json_of("inertia --format json transform --inverse --mass 12 --inertia \"90 -2 -24; -2 90 -24; -24 -24 76\" " + kSeedTransform);
+  EXPECT_NEAR(back["inertia"][0][0].get<double>(), 40, 1e-12);
+  EXPECT_NEAR(back["inertia"][1][1].get<double>(), 20, 1e-12);
+  EXPECT_NEAR(back["inertia"][0][1].get<double>(), 0, 1e-12);
+}
+
+TEST(InertiaCli, SymbolicLinkInertiaOfSeedTwoD) {
+  const test::CommandResult r = test::run_eom("inertia box --mass m1 --size \"L1 h h\"");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("1/6*h^2*m1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1/12*m1*(L1^2+h^2)"), std::string::npos) << r.out;
+}
+
+TEST(InertiaCli, Composite) {
+  const nlohmann::json j = json_of("inertia --format json composite --part \"1 | 1 0 0 | 0 0 0\" --part \"1 | -1 0 0 | 0 0 0\"");
+  EXPECT_EQ(j["mass"], 2);
+  EXPECT_EQ(j["inertia"][1][1], 2);
+}
+
+TEST(CraigCli, AcceptanceRpManipulator) {
+  const test::CommandResult r = test::run_eom("derive " + kRp + " --form craig --keep-symbolic all");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("M[1,1] = 1/3*m1*L1^2+1/12*m1*h^2+m2*L1^2+1/6*m2*h^2\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("M[2,2] = m2\n"), std::string::npos);
+  EXPECT_NE(r.out.find("centrifugal (centrifugal matrix: coefficients of qd_j^2; 2x2, all entries 0)"), std::string::npos);
+  EXPECT_NE(r.out.find("coriolis (Coriolis matrix: coefficients of the products in coriolis_pairs; 2x1, all entries 0)"), std::string::npos);
+  EXPECT_NE(r.out.find("G[2] = m2*g\n"), std::string::npos);
+  const nlohmann::json j = json_of("derive " + kRp + " --form craig --format json --partials");
+  for (const char* key : {"M", "centrifugal", "coriolis", "coriolis_pairs", "G", "dM_dtheta1", "dM_dd2"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["coriolis_pairs"], nlohmann::json({"theta1dot*d2dot"}));
+}
+
+TEST(CraigCli, TwoLinkArmHasCraigsCentrifugalAndCoriolisTerms) {
+  const test::CommandResult r = test::run_eom("derive " + std::string(EOM_SOURCE_DIR) + "/examples/two_link_arm.yaml --form craig --keep-symbolic all");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("centrifugal[1,2] = -m2*l1*lc2*sin(q2)\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("centrifugal[2,1] = m2*l1*lc2*sin(q2)\n"), std::string::npos);
+  EXPECT_NE(r.out.find("coriolis[1] = -2*m2*l1*lc2*sin(q2)\n"), std::string::npos);
+}
+
+TEST(JacobianCli, SeedRpJacobians) {
+  const test::CommandResult r = test::run_eom("jacobian " + kRp + " --body link2 --keep-symbolic all");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* line : {"Jv[1,1] = -L1*sin(theta1)\n", "Jv[2,1] = L1*cos(theta1)\n", "Jv[3,2] = 1\n", "Jw[3,1] = 1\n", "Jw[3,2] = 0\n"}) {
+    EXPECT_NE(r.out.find(line), std::string::npos) << line << r.out;
+  }
+  const nlohmann::json j = json_of("jacobian " + kRp + " --body link1 --q \"0.7 0.3\" --format json");
+  EXPECT_NEAR(j["Jv"][0][0].get<double>(), -0.25 * std::sin(0.7), 1e-14);
+  // in C1's frame, Jw is (0, 0, 1) for theta1: the seed's C1_Jw1
+  const nlohmann::json k = json_of("jacobian " + kRp + " --body link1 --frame link1 --q \"0.7 0.3\" --format json");
+  EXPECT_NEAR(k["Jw"][2][0].get<double>(), 1.0, 1e-14);
+  EXPECT_NEAR(k["Jv"][1][0].get<double>(), 0.25, 1e-14);
+}
+
+struct BadRun {
+  const char* name;
+  std::string args;
+  const char* message;
+};
+void PrintTo(const BadRun& b, std::ostream* os) { *os << b.name; }
+class MechanicsBadInput : public ::testing::TestWithParam<BadRun> {};
+
+TEST_P(MechanicsBadInput, ExitTwoOneLineNoOutput) {
+  const test::CommandResult r = test::run_eom(GetParam().args);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+  EXPECT_NE(r.err.find(GetParam().message), std::string::npos) << r.err;
+}
+
+const std::string kBadDh = test::write_temp_file("bad_dh.yaml", "dh:\n  convention: modified\n  rows:\n    - {name: a, joint: [revolute, 0, 0]}\n");
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, MechanicsBadInput,
+    ::testing::Values(
+        BadRun{"triangle", "inertia transform --mass 1 --inertia \"1 1 3\" --rpy \"0 0 0\"", "triangle inequality"},
+        BadRun{"negative_definite", "inertia check --inertia \"1 -1 1\"", "not positive definite"},
+        BadRun{"not_a_rotation", "inertia transform --mass 1 --inertia \"1 1 1\" --rotation \"1 0 0; 0 2 0; 0 0 1\"", "not a rotation"},
+        BadRun{"zero_mass", "inertia box --mass 0 --size \"1 1 1\"", "--mass: error: must be positive"},
+        BadRun{"bad_transform_row", "inertia transform --mass 1 --inertia \"1 1 1\" --transform \"1 0 0 0; 0 1 0 0; 0 0 1 0; 1 0 0 1\"", "0 0 0 1"},
+        BadRun{"dh_columns", "derive " + kBadDh, "bad_dh.yaml:4: error: DH row 'a': 'joint' needs 5 columns"},
+        BadRun{"unknown_body", "jacobian " + kRp + " --body link3", "no link 'link3'"},
+        BadRun{"partials_without_craig", "derive " + kRp + " --partials", "--partials: error: goes with --form craig"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace eom
