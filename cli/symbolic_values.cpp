@@ -11,6 +11,15 @@
 #include "values.hpp"
 
 namespace eom::cli {
+namespace {
+
+// Symbols in the order the command line first names them: the printing order.
+std::vector<GiNaC::symbol>& declared() {
+  static std::vector<GiNaC::symbol> symbols;
+  return symbols;
+}
+
+}  // namespace
 
 TrigPoly parse_value(const std::string& option, const std::string& text, SymbolTable& symbols) {
   static const std::set<std::string> reserved = {"sin",  "cos",  "tan", "asin", "acos", "atan", "atan2", "sinh",
@@ -22,7 +31,11 @@ TrigPoly parse_value(const std::string& option, const std::string& text, SymbolT
       std::size_t j = i;
       while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_')) ++j;
       const std::string name = text.substr(i, j - i);
-      if (!unit && reserved.count(name) == 0 && symbols.count(name) == 0) symbols[name] = GiNaC::symbol(name);
+      if (!unit && reserved.count(name) == 0 && symbols.count(name) == 0) {
+        const GiNaC::symbol s(name);
+        symbols[name] = s;
+        declared().push_back(s);
+      }
       i = j;
     } else if (std::isdigit(static_cast<unsigned char>(text[i]))) {
       while (i < text.size() && (std::isalnum(static_cast<unsigned char>(text[i])) || text[i] == '.')) ++i;
@@ -99,7 +112,7 @@ std::string format_value(const TrigPoly& value, int precision) {
     if (s == "-0") s = "0";
     return s;
   }
-  return ExpressionPrinter(Syntax::kText, {}).print(e);
+  return ExpressionPrinter(Syntax::kText, declared()).print(e);
 }
 
 std::string format_matrix(const std::vector<std::vector<std::string>>& rows, int indent) {

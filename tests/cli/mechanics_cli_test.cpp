@@ -43,7 +43,7 @@ TEST(InertiaCli, AcceptanceTransformGivesSeedTensor) {
 TEST(InertiaCli, SymbolicLinkInertiaOfSeedTwoD) {
   const test::CommandResult r = test::run_eom("inertia box --mass m1 --size \"L1 h h\"");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("1/6*h^2*m1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1/6*m1*h^2"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("1/12*m1*(L1^2+h^2)"), std::string::npos) << r.out;
 }
 
