@@ -44,6 +44,7 @@ add_library(eom
   src/symbolic/expression_printer.cpp
   src/symbolic/output.cpp
   src/symbolic/lagrange.cpp
+  src/symbolic/change_of_coordinates.cpp
 )
 add_library(eom::eom ALIAS eom)
 target_compile_features(eom PUBLIC cxx_std_20)

@@ -8,6 +8,7 @@ add_executable(eom_cli
   lagrange.cpp
   inertia.cpp
   jacobian.cpp
+  transform.cpp
   symbolic_values.cpp
   output_file.cpp
   values.cpp

@@ -4,6 +4,7 @@
 #include "commands.hpp"
 #include "eom/io/build_model.hpp"
 #include "eom/symbolic/derive.hpp"
+#include "eom/symbolic/lagrange.hpp"
 #include "eom/symbolic/output.hpp"
 #include "output_file.hpp"
 #include "values.hpp"
@@ -56,6 +57,12 @@ void run_derive(const DeriveOptions& o) {
                                           "; the terms are P, Pdot, T, U, D, C, Cqd, G, B");
     }
     only.insert(t);
+  }
+  if (is_energy_file(o.model)) {  // the energy route, as `eom lagrange`
+    if (o.regressor || o.form == "craig") throw InputError({o.model, 0}, "--regressor and --form craig need a model file, not an energy file");
+    const Equations eq = lagrange_equations(read_energy_yaml(o.model), keep, overrides);
+    write_output(o.output, write_equations(eq, o.format, o.model));
+    return;
   }
   const ModelSpec spec = read_model_spec(o.model);
   const SymbolicModel model = build_symbolic_model(spec, keep, overrides);

@@ -7,6 +7,9 @@
 
 #include "commands.hpp"
 #include "eom/eom.hpp"
+#include "eom/io/expression.hpp"
+#include "eom/symbolic/lagrange.hpp"
+#include <Eigen/Cholesky>
 #include "text_table.hpp"
 #include "values.hpp"
 
@@ -51,10 +54,71 @@ std::string joined(const std::vector<std::string>& names) {
   return out;
 }
 
+// An energy file: the closed forms of the energy route, evaluated.
+void run_eval_energy(const EvalOptions& o, const ParameterValues& overrides) {
+  const EnergySpec spec = read_energy_yaml(o.model);
+  const Equations eq = lagrange_equations(spec, {}, overrides);
+  std::vector<std::string> names, velocity_names;
+  for (const auto& s : eq.q) names.push_back(s.get_name());
+  for (const auto& s : eq.qd) velocity_names.push_back(s.get_name());
+  const Eigen::VectorXd q = parse_vector("--q", o.q, names);
+  const Eigen::VectorXd qd = o.qd.empty() ? Eigen::VectorXd::Zero(q.size()) : parse_vector("--qd", o.qd, velocity_names);
+  const GiNaC::lst at = eq.point({q.data(), q.data() + q.size()}, {qd.data(), qd.data() + qd.size()});
+  const auto value = [&](const ExMatrix& m) {
+    Eigen::MatrixXd out(m.rows, m.cols);
+    for (int r = 0; r < m.rows; ++r)
+      for (int c = 0; c < m.cols; ++c) out(r, c) = expression_value(m(r, c).subs(at));
+    return out;
+  };
+  const Eigen::MatrixXd D = value(eq.terms.at("D")), C = value(eq.terms.at("C")), B = value(eq.terms.at("B"));
+  const Eigen::VectorXd Cqd = value(eq.terms.at("Cqd")), G = value(eq.terms.at("G"));
+  const double T = value(eq.terms.at("T"))(0, 0), U = value(eq.terms.at("U"))(0, 0);
+  Eigen::VectorXd tau, qdd;
+  if (!o.qdd.empty()) {
+    std::vector<std::string> n;
+    for (const auto& c : names) n.push_back(c + "ddot");
+    tau = D * parse_vector("--qdd", o.qdd, n) + Cqd + G;
+  }
+  if (!o.u.empty()) qdd = D.llt().solve(B * parse_vector("--u", o.u, eq.inputs) - Cqd - G);
+  if (o.format == "json") {
+    const int p = o.precision;
+    nlohmann::json out;
+    out["model"] = eq.name;
+    out["coordinates"] = names;
+    out["velocities"] = velocity_names;
+    out["inputs"] = eq.inputs;
+    out["q"] = json_vector(q, p);
+    out["qd"] = json_vector(qd, p);
+    out["T"] = rounded(T, p);
+    out["U"] = rounded(U, p);
+    out["D"] = json_matrix(D, p);
+    out["C"] = json_matrix(C, p);
+    out["Cqd"] = json_vector(Cqd, p);
+    out["G"] = json_vector(G, p);
+    out["B"] = json_matrix(B, p);
+    if (tau.size() > 0) out["tau"] = json_vector(tau, p);
+    if (qdd.size() > 0) out["qdd"] = json_vector(qdd, p);
+    std::cout << out.dump(2) << "\n";
+    return;
+  }
+  const int p = o.precision < 0 ? 4 : o.precision;
+  std::string text = fmt::format("energy file {}: coordinates q = ({})\n\n", o.model, joined(names));
+  text += fmt::format("T = {} J (kinetic energy)\nU = {} J (potential energy)\n\n", format_number(T, p), format_number(U, p));
+  text += labelled("D", "mass matrix", D, p) + labelled("C", "Coriolis matrix, Christoffel symbols", C, p) +
+          labelled("Cqd", "C(q, qd) qd", Cqd, p) + labelled("G", "gravity vector", G, p) + labelled("B", "input matrix", B, p);
+  if (tau.size() > 0) text += labelled("tau", "inverse dynamics D qdd + C qd + G", tau, p);
+  if (qdd.size() > 0) text += labelled("qdd", "forward dynamics D^-1 (B u - C qd - G)", qdd, p);
+  std::cout << text;
+}
+
 void run_eval(const EvalOptions& o) {
   ParameterValues overrides;
   for (const std::string& s : o.set) {
     for (const auto& [name, value] : parse_assignments(s)) overrides[name] = value;
+  }
+  if (is_energy_file(o.model)) {
+    run_eval_energy(o, overrides);
+    return;
   }
   const Model model = load_model(o.model, overrides);
   std::vector<std::string> velocity_names;

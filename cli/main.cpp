@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   runs.push_back(eom::cli::add_lagrange(app));
   runs.push_back(eom::cli::add_inertia(app));
   runs.push_back(eom::cli::add_jacobian(app));
+  runs.push_back(eom::cli::add_transform(app));
 
   try {
     app.parse(argc, argv);

@@ -145,6 +145,15 @@ EnergySpec read_energy_yaml_string(const std::string& text, const std::string& f
   return spec;
 }
 
+bool is_energy_file(const std::string& path) {
+  try {
+    const YAML::Node root = YAML::LoadFile(path);
+    return root.IsMap() && root["kinetic_energy"];
+  } catch (const std::exception&) {
+    return false;  // the model reader will say what is wrong
+  }
+}
+
 EnergySpec read_energy_yaml(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError({path, 0}, "cannot open the energy file");

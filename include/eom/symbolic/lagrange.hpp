@@ -35,6 +35,9 @@ struct EnergySpec {
 EnergySpec read_energy_yaml(const std::string& path);
 EnergySpec read_energy_yaml_string(const std::string& text, const std::string& file);
 
+/// True if the YAML file at `path` is an energy file (has `kinetic_energy`).
+bool is_energy_file(const std::string& path);
+
 /// The closed forms T, U, D, C, Cqd, G, B from the energies.
 Equations lagrange_equations(const EnergySpec& spec, const KeepSymbolic& keep = {},
                              const ParameterValues& overrides = {});
