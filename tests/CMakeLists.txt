@@ -28,6 +28,7 @@ add_executable(eom_tests
   symbolic/trig_poly_test.cpp
   symbolic/derive_test.cpp
   symbolic/lagrange_test.cpp
+  symbolic/change_of_coordinates_test.cpp
 )
 target_link_libraries(eom_tests PRIVATE eom_test_support GTest::gtest_main)
 gtest_discover_tests(eom_tests DISCOVERY_TIMEOUT 60)

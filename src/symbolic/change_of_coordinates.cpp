@@ -78,7 +78,8 @@ CoordinateMap parse_coordinate_map(const std::string& text, const std::vector<Gi
     const auto eq = item.find('=');
     std::string name = eq == std::string::npos ? item : item.substr(0, eq);
     name.erase(name.find_last_not_of(" \t") + 1);
-    const std::string expression = eq == std::string::npos ? item : item.substr(eq + 1);
+    std::string expression = eq == std::string::npos ? item : item.substr(eq + 1);
+    expression.erase(0, expression.find_first_not_of(" \t"));
     if (name.empty() || !(std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_') ||
         name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") != std::string::npos) {
       throw InputError(kTo, "'" + item + "' should be 'name = expression' or an old coordinate's name");

@@ -123,3 +123,56 @@ INSTANTIATE_TEST_SUITE_P(
 
 }  // namespace
 }  // namespace eom
+
+namespace eom {
+namespace {
+
+const std::string kBiped3 = std::string(EOM_SOURCE_DIR) + "/examples/three_link.yaml";
+const std::string kTo = "--to \"x, y, th1 = q1 + q3 - pi, th2 = pi - q2 - q3, th3 = q3\"";
+
+TEST(TransformCli, AcceptanceSeedStates) {
+  const nlohmann::json j = json_of("transform " + kBiped3 + " " + kTo +
+                                   " --q \"0.3420 0.9397 170deg 20deg 30deg\" --qd \"-0.1225 -0.2369 0.5310 0.5904 0.6263\" --format json");
+  const std::vector<double> qt = {0.3420, 0.9397, 0.3491, 2.2689, 0.5236}, qtd = {-0.1225, -0.2369, 1.1573, -1.2167, 0.6263};
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_NEAR(j["qt"][k].get<double>(), qt[k], 0.5e-4);
+    EXPECT_NEAR(j["qtdot"][k].get<double>(), qtd[k], 0.5e-4);
+  }
+  EXPECT_NEAR(j["D"][0][3].get<double>(), -1.6070, 0.5e-4);
+  EXPECT_NEAR(j["G"][3].get<double>(), 18.7872, 0.5e-4);
+  EXPECT_NEAR(j["Cqd"][0].get<double>(), -2.1802, 0.5e-4);
+  EXPECT_EQ(j["B"][4], nlohmann::json({-1.0, -1.0}));
+  EXPECT_EQ(j["affine"], true);
+}
+
+TEST(TransformCli, ClosedFormsAndEnergyFileRoundTrip) {
+  const std::string file = test::write_temp_file("absolute.yaml", "");
+  const test::CommandResult r = test::run_eom("transform " + kBiped3 + " " + kTo + " --write " + file);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("det T = -1\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("q1 = pi+th1-th3\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("D[1,4] = 5/2*cos(th2)\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("G[5] = -981/40*sin(th3)\n"), std::string::npos) << r.out;
+  // the written energy file works with lagrange and eval
+  const test::CommandResult l = test::run_eom("lagrange " + file);
+  ASSERT_EQ(l.status, 0) << l.err;
+  EXPECT_NE(l.out.find("D[1,4] = 5/2*cos(th2)\n"), std::string::npos) << l.out;
+  EXPECT_NE(l.out.find("B[5,2] = -1\n"), std::string::npos) << l.out;
+  const nlohmann::json e = json_of("eval " + file + " --q \"0.5 sqrt(3)/2 0 30deg 30deg\" --qd \"-0.8049 -0.4430 1.0236 -1.8448 0.9298\" --format json");
+  EXPECT_NEAR(e["D"][0][3].get<double>(), 2.1651, 0.5e-4);
+  EXPECT_NEAR(e["T"].get<double>(), 18.2289, 0.5e-4);
+}
+
+TEST(TransformCli, BadMapsExitTwo) {
+  for (const std::string& args : {"transform " + kBiped3 + " --to \"x, y, a = q1 + q2, b = 2*q1 + 2*q2, c = q3\"",
+                                  "transform " + kBiped3 + " --to \"x, y, a = q1^3, b = q2, c = q3\" --q \"0 0 0 1 1\"",
+                                  "transform " + kBiped3 + " --to \"x, y, a = q1^3, b = q2, c = q3\""}) {
+    const test::CommandResult r = test::run_eom(args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+    EXPECT_EQ(r.out, "");
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace eom
