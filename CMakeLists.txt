@@ -45,6 +45,8 @@ add_library(eom
   src/symbolic/output.cpp
   src/symbolic/lagrange.cpp
   src/symbolic/change_of_coordinates.cpp
+  src/trajectory/polynomial.cpp
+  src/plot/svg_plot.cpp
 )
 add_library(eom::eom ALIAS eom)
 target_compile_features(eom PUBLIC cxx_std_20)

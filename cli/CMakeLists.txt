@@ -9,6 +9,7 @@ add_executable(eom_cli
   inertia.cpp
   jacobian.cpp
   transform.cpp
+  trajectory.cpp
   symbolic_values.cpp
   output_file.cpp
   values.cpp

@@ -26,6 +26,7 @@ add_executable(eom_tests
   algorithm/jacobian_test.cpp
   algorithm/no_allocation_test.cpp
   symbolic/trig_poly_test.cpp
+  trajectory/polynomial_test.cpp
   symbolic/derive_test.cpp
   symbolic/lagrange_test.cpp
   symbolic/change_of_coordinates_test.cpp

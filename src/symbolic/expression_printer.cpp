@@ -121,18 +121,39 @@ std::vector<int> ExpressionPrinter::key(const GiNaC::ex& e, bool factor) const {
   out.insert(out.end(), state.begin(), state.end());
   out.push_back(-1);
   out.insert(out.end(), parameters.begin(), parameters.end());
+  out.push_back(-1);
+  out.push_back(GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1))
+                    ? static_cast<int>(GiNaC::ex_to<GiNaC::numeric>(e.op(1)).to_double())
+                    : 0);  // lower powers first: 1 - 3 t^2 + 2 t^3
+  if (GiNaC::is_a<GiNaC::mul>(e)) {
+    int degree = 0;
+    for (std::size_t i = 0; i < e.nops(); ++i) {
+      const GiNaC::ex f = e.op(i);
+      if (GiNaC::is_a<GiNaC::symbol>(f)) degree += 1;
+      if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1))) {
+        degree += std::max(0, static_cast<int>(GiNaC::ex_to<GiNaC::numeric>(f.op(1)).to_double()));  // numerator degree
+      }
+    }
+    out.back() = degree;
+  }
   return out;
 }
 
 std::vector<GiNaC::ex> ExpressionPrinter::sorted(const GiNaC::ex& e, bool factors) const {
-  std::vector<std::pair<std::vector<int>, GiNaC::ex>> items;
-  for (std::size_t i = 0; i < e.nops(); ++i) items.emplace_back(key(e.op(i), factors), e.op(i));
-  std::stable_sort(items.begin(), items.end(), [](const auto& a, const auto& b) {
-    if (a.first != b.first) return a.first < b.first;
-    return GiNaC::ex_is_less()(a.second, b.second);
+  // ties break on the printed text: GiNaC's own order changes from run to run
+  struct Item {
+    std::vector<int> key;
+    std::string text;
+    GiNaC::ex e;
+  };
+  std::vector<Item> items;
+  for (std::size_t i = 0; i < e.nops(); ++i) items.push_back({key(e.op(i), factors), print(e.op(i), kAtom), e.op(i)});
+  std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
+    if (a.key != b.key) return a.key < b.key;
+    return a.text < b.text;
   });
   std::vector<GiNaC::ex> out;
-  for (auto& item : items) out.push_back(item.second);
+  for (auto& item : items) out.push_back(item.e);
   return out;
 }
 

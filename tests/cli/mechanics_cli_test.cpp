@@ -2,6 +2,9 @@
 // command line: seed 002's numbers and forms, and bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <fstream>
+
 #include <nlohmann/json.hpp>
 
 #include "support/run_command.hpp"
@@ -167,6 +170,57 @@ TEST(TransformCli, BadMapsExitTwo) {
   for (const std::string& args : {"transform " + kBiped3 + " --to \"x, y, a = q1 + q2, b = 2*q1 + 2*q2, c = q3\"",
                                   "transform " + kBiped3 + " --to \"x, y, a = q1^3, b = q2, c = q3\" --q \"0 0 0 1 1\"",
                                   "transform " + kBiped3 + " --to \"x, y, a = q1^3, b = q2, c = q3\""}) {
+    const test::CommandResult r = test::run_eom(args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+    EXPECT_EQ(r.out, "");
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace eom
+
+namespace eom {
+namespace {
+
+TEST(TrajectoryCli, AcceptanceCubicWithPlot) {
+  const std::string svg = test::write_temp_file("t.svg", "");
+  const test::CommandResult r = test::run_eom("trajectory cubic --q0 0 --qf 1 --qd0 0 --qdf 0 --tf 2 --plot " + svg);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* line : {"f0(t) = 1-3*t^2+2*t^3\n", "f2(t) = t-2*t^2+t^3\n", "g3(t) = -t^2/tf+t^3/tf^2\n", "a0 = th0\n", "a1 = thd0\n",
+                           "a2 = 0.75  a3 = -0.25"}) {
+    EXPECT_NE(r.out.find(line), std::string::npos) << line << r.out;
+  }
+  // the plot is well-formed SVG with labelled axes and three panels
+  std::ifstream in(svg);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\"", 0), 0u);
+  for (const char* label : {"t (s)", "position q (rad or m)", "velocity dq/dt (per s)", "acceleration (per s^2)", "joint 1"}) {
+    EXPECT_NE(text.find(label), std::string::npos) << label;
+  }
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n') > 10, true);
+  if (std::system("/usr/bin/python3 -c 'import xml.etree.ElementTree' 2>/dev/null") == 0) {
+    EXPECT_EQ(std::system(("/usr/bin/python3 -c 'import sys, xml.etree.ElementTree as E; r = E.parse(sys.argv[1]).getroot(); "
+                           "sys.exit(0 if len(r.findall(\"{http://www.w3.org/2000/svg}polyline\")) == 3 else 1)' " + svg).c_str()),
+              0);
+  }
+}
+
+TEST(TrajectoryCli, SamplesAsCsvAndJson) {
+  const test::CommandResult csv = test::run_eom("trajectory cubic --q0 \"0 1\" --qf \"1 -1\" --tf 2 --format csv --samples 5");
+  ASSERT_EQ(csv.status, 0) << csv.err;
+  EXPECT_EQ(csv.out.rfind("t,q1,qd1,qdd1,q2,qd2,qdd2\n0,0,0,1.5,1,0,-3\n", 0), 0u) << csv.out;
+  const nlohmann::json j = json_of("trajectory spline --times \"0 1 3\" --points \"0 1 0\" --natural --format json --samples 3");
+  EXPECT_EQ(j["segments"][0].size(), 2u);
+  EXPECT_NEAR(j["qdd"][0][0].get<double>(), 0, 1e-12);
+  EXPECT_NEAR(j["q"][0][2].get<double>(), 0, 1e-12);
+}
+
+TEST(TrajectoryCli, BadInputExitTwo) {
+  for (const std::string& args : {std::string("trajectory cubic --q0 0 --qf 1 --tf 0"), std::string("trajectory cubic --q0 0 --qf 1 --tf -2"),
+                                  std::string("trajectory spline --times \"0 2 1\" --points \"0 1 2\" --natural"),
+                                  std::string("trajectory spline --times \"0 1 2\" --points \"0 1 2\""),
+                                  std::string("trajectory cubic --q0 \"0 1\" --qf 1 --tf 1")}) {
     const test::CommandResult r = test::run_eom(args);
     EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
     EXPECT_EQ(r.out, "");

@@ -1,0 +1,114 @@
+#include "eom/plot/svg_plot.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace eom {
+namespace {
+
+const char* const kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf"};
+
+std::string escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '&': out += "&amp;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+// "Nice" tick positions covering [lo, hi] (Heckbert's rule of 1, 2, 5).
+std::vector<double> ticks(double lo, double hi, int target = 5) {
+  const double range = hi - lo;
+  const double rough = range / target;
+  const double magnitude = std::pow(10.0, std::floor(std::log10(rough)));
+  double step = magnitude;
+  for (double m : {1.0, 2.0, 5.0, 10.0}) {
+    step = m * magnitude;
+    if (step >= rough) break;
+  }
+  std::vector<double> out;
+  for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + 1e-9 * range; t += step) out.push_back(std::abs(t) < 1e-12 * step ? 0.0 : t);
+  return out;
+}
+
+std::string tick_label(double v) {
+  std::string s = fmt::format("{:.4g}", v);
+  return s == "-0" ? "0" : s;
+}
+
+}  // namespace
+
+std::string svg_plot(const Plot& plot) {
+  const double width = 900, left = 80, right = 170, top = 50, panel_height = 190, gap = 45, bottom = 50;
+  const double height = top + plot.panels.size() * panel_height + (plot.panels.size() - 1) * gap + bottom;
+  const double plot_width = width - left - right;
+  const double x0 = plot.x.front(), x1 = plot.x.back();
+  std::string out = fmt::format(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" "
+      "font-family=\"sans-serif\" font-size=\"13\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n",
+      width, height);
+  out += fmt::format("<text x=\"{}\" y=\"28\" text-anchor=\"middle\" font-size=\"17\" font-weight=\"bold\">{}</text>\n",
+                     left + plot_width / 2, escape(plot.title));
+  const auto sx = [&](double x) { return left + (x - x0) / (x1 - x0) * plot_width; };
+  for (std::size_t p = 0; p < plot.panels.size(); ++p) {
+    const PlotPanel& panel = plot.panels[p];
+    const double y_top = top + p * (panel_height + gap), y_bottom = y_top + panel_height;
+    double lo = INFINITY, hi = -INFINITY;
+    for (const PlotSeries& s : panel.series)
+      for (double v : s.y) {
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+    if (!(hi > lo)) {  // a constant: give it some room
+      lo -= 1;
+      hi += 1;
+    }
+    const double pad = 0.05 * (hi - lo);
+    lo -= pad;
+    hi += pad;
+    const auto sy = [&](double y) { return y_bottom - (y - lo) / (hi - lo) * panel_height; };
+    // frame, grid and ticks
+    out += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#444\"/>\n", left, y_top, plot_width, panel_height);
+    for (double t : ticks(lo, hi)) {
+      out += fmt::format("<line x1=\"{0}\" x2=\"{1}\" y1=\"{2:.2f}\" y2=\"{2:.2f}\" stroke=\"#ddd\"/>\n", left, left + plot_width, sy(t));
+      out += fmt::format("<text x=\"{}\" y=\"{:.2f}\" text-anchor=\"end\" dominant-baseline=\"middle\">{}</text>\n", left - 6, sy(t), tick_label(t));
+    }
+    for (double t : ticks(x0, x1)) {
+      out += fmt::format("<line x1=\"{0:.2f}\" x2=\"{0:.2f}\" y1=\"{1}\" y2=\"{2}\" stroke=\"#ddd\"/>\n", sx(t), y_top, y_bottom);
+      out += fmt::format("<text x=\"{:.2f}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", sx(t), y_bottom + 16, tick_label(t));
+    }
+    for (double m : plot.markers) {
+      out += fmt::format("<line x1=\"{0:.2f}\" x2=\"{0:.2f}\" y1=\"{1}\" y2=\"{2}\" stroke=\"#999\" stroke-dasharray=\"4 3\"/>\n", sx(m), y_top, y_bottom);
+    }
+    if (lo < 0 && hi > 0) {
+      out += fmt::format("<line x1=\"{0}\" x2=\"{1}\" y1=\"{2:.2f}\" y2=\"{2:.2f}\" stroke=\"#888\"/>\n", left, left + plot_width, sy(0));
+    }
+    out += fmt::format("<text transform=\"translate({},{:.2f}) rotate(-90)\" text-anchor=\"middle\">{}</text>\n", 22, (y_top + y_bottom) / 2,
+                       escape(panel.y_label));
+    // curves and legend
+    for (std::size_t s = 0; s < panel.series.size(); ++s) {
+      const PlotSeries& series = panel.series[s];
+      const char* color = kColors[s % (sizeof kColors / sizeof *kColors)];
+      std::string points;
+      for (std::size_t i = 0; i < plot.x.size() && i < series.y.size(); ++i) points += fmt::format("{:.2f},{:.2f} ", sx(plot.x[i]), sy(series.y[i]));
+      out += fmt::format("<polyline fill=\"none\" stroke=\"{}\" stroke-width=\"2\" points=\"{}\"/>\n", color, points);
+      const double ly = y_top + 14 + 18 * static_cast<double>(s);
+      out += fmt::format("<line x1=\"{0}\" x2=\"{1}\" y1=\"{2}\" y2=\"{2}\" stroke=\"{3}\" stroke-width=\"3\"/>\n", left + plot_width + 12,
+                         left + plot_width + 34, ly, color);
+      out += fmt::format("<text x=\"{}\" y=\"{}\" dominant-baseline=\"middle\">{}</text>\n", left + plot_width + 40, ly, escape(series.label));
+    }
+  }
+  out += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", left + plot_width / 2, height - 12, escape(plot.x_label));
+  out += "</svg>\n";
+  return out;
+}
+
+}  // namespace eom
