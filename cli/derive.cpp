@@ -41,14 +41,6 @@ void run_derive(const DeriveOptions& o) {
   for (const std::string& s : o.set) {
     for (const auto& [name, value] : parse_assignments(s)) overrides[name] = value;
   }
-  KeepSymbolic keep;
-  for (const std::string& name : split_list(o.keep)) {
-    if (name == "all") {
-      keep.all = true;
-    } else {
-      keep.names.insert(name);
-    }
-  }
   std::set<std::string> only;
   for (const std::string& t : split_list(o.only)) {
     const auto& known = standard_term_order();
@@ -60,12 +52,12 @@ void run_derive(const DeriveOptions& o) {
   }
   if (is_energy_file(o.model)) {  // the energy route, as `eom lagrange`
     if (o.regressor || o.form == "craig") throw InputError({o.model, 0}, "--regressor and --form craig need a model file, not an energy file");
-    const Equations eq = lagrange_equations(read_energy_yaml(o.model), keep, overrides);
+    const Equations eq = lagrange_equations(read_energy_yaml(o.model), parse_keep(o.keep, nullptr), overrides);
     write_output(o.output, write_equations(eq, o.format, o.model));
     return;
   }
   const ModelSpec spec = read_model_spec(o.model);
-  const SymbolicModel model = build_symbolic_model(spec, keep, overrides);
+  const SymbolicModel model = build_symbolic_model(spec, parse_keep(o.keep, &spec), overrides);
   if (o.partials && o.form != "craig") throw InputError({"--partials", 0}, "goes with --form craig");
   const Equations eq = o.regressor        ? derive_regressor(model)
                        : o.form == "craig" ? derive_craig(model, o.partials)
@@ -96,7 +88,7 @@ Run add_derive(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("derive", "Closed forms of P, Pdot, T, U, D, C, C qd, G, B from a model file");
   sub->add_option("MODEL", o->model, "Model file (.yaml)")->required();
   add_equation_output_options(sub, o->format, o->output);
-  sub->add_option("--keep-symbolic", o->keep, "Parameters left as symbols: m_leg,l_leg or all (default: none, numbers substituted)");
+  sub->add_option("--keep-symbolic", o->keep, "Parameters left as symbols: m_leg,l_leg, all or none (default: the model file's 'symbolic:', else none)");
   sub->add_option("--only", o->only, "Terms to derive, e.g. D,C,G (default: all)");
   sub->add_option("--form", o->form, "lagrange (default: D, C, G, B) or craig (M, centrifugal, Coriolis, G)")
       ->check(CLI::IsMember({"lagrange", "craig"}));

@@ -74,11 +74,7 @@ void run_jacobian(const JacobianOptions& o) {
   }
 
   // closed forms
-  KeepSymbolic keep;
-  for (const std::string& k : split_values(o.keep)) {
-    if (k == "all") keep.all = true; else keep.names.insert(k);
-  }
-  const SymbolicModel sm = build_symbolic_model(spec, keep, overrides);
+  const SymbolicModel sm = build_symbolic_model(spec, parse_keep(o.keep, &spec), overrides);
   const AngleScope scope(*sm.angles);
   DataTpl<TrigPoly> data(sm.model);
   VecX<TrigPoly> q(sm.model.nq);

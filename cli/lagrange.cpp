@@ -29,13 +29,7 @@ Run add_lagrange(CLI::App& app) {
     for (const std::string& s : o->set) {
       for (const auto& [name, value] : parse_assignments(s)) overrides[name] = value;
     }
-    KeepSymbolic keep;
-    std::string item;
-    std::istringstream in(o->keep);
-    while (std::getline(in, item, ',')) {
-      if (item == "all") keep.all = true;
-      else if (!item.empty()) keep.names.insert(item);
-    }
+    const KeepSymbolic keep = parse_keep(o->keep, nullptr);
     const EnergySpec spec = read_energy_yaml(o->file);
     const Equations eq = lagrange_equations(spec, keep, overrides);
     write_output(o->output, write_equations(eq, o->format, o->file));

@@ -17,6 +17,7 @@ namespace {
 
 struct TransformOptions {
   std::string model, to, q, qd, format = "text", keep, write, output;
+  bool from_new = false;
   std::vector<std::string> set;
   int precision = 4;
 };
@@ -60,11 +61,8 @@ void run_transform(const TransformOptions& o) {
   for (const std::string& s : o.set) {
     for (const auto& [name, value] : parse_assignments(s)) overrides[name] = value;
   }
-  KeepSymbolic keep;
-  for (const std::string& k : split_values(o.keep)) {
-    if (k == "all") keep.all = true; else keep.names.insert(k);
-  }
   const ModelSpec spec = read_model_spec(o.model);
+  const KeepSymbolic keep = parse_keep(o.keep, &spec);
   const Model model = build_model(spec, overrides);
   std::vector<GiNaC::symbol> old_q;
   for (const std::string& c : model.coordinate_name) old_q.push_back(spec.coordinate_symbols.at(c));
@@ -104,8 +102,17 @@ void run_transform(const TransformOptions& o) {
     // numbers at a state given in the old coordinates
     std::vector<std::string> velocity_names;
     for (const auto& c : model.coordinate_name) velocity_names.push_back(c + "dot");
-    const Eigen::VectorXd q = parse_vector("--q", o.q, model.coordinate_name);
-    const Eigen::VectorXd qd = o.qd.empty() ? Eigen::VectorXd::Zero(model.nv) : parse_vector("--qd", o.qd, velocity_names);
+    std::vector<std::string> new_velocity_names;
+    for (const auto& c : new_names) new_velocity_names.push_back(c + "dot");
+    Eigen::VectorXd q = parse_vector("--q", o.q, o.from_new ? new_names : model.coordinate_name);
+    Eigen::VectorXd qd = o.qd.empty() ? Eigen::VectorXd::Zero(model.nv) : parse_vector("--qd", o.qd, o.from_new ? new_velocity_names : velocity_names);
+    if (o.from_new) {  // the state was given in the new coordinates: map it back
+      const Eigen::VectorXd qt = q, qtd = qd;
+      old_state(map, qt, qtd, Eigen::VectorXd::Zero(model.nq), q, qd);
+      text += "\n" + labelled("q", "the state in the old coordinates", q, o.precision) + labelled("qdot", "its velocities", qd, o.precision);
+      j["q"] = std::vector<double>(q.data(), q.data() + q.size());
+      j["qdot"] = std::vector<double>(qd.data(), qd.data() + qd.size());
+    }
     const TransformedState s = transform_at_state(model, map, q, qd);
     const int p = o.precision;
     if (o.format == "json") {
@@ -159,6 +166,7 @@ Run add_transform(CLI::App& app) {
   sub->add_option("--to", o->to, "New coordinates: \"x, y, th1 = q1 + q3 - pi, th2 = pi - q2 - q3, th3 = q3\"")->required();
   sub->add_option("--q", o->q, "Evaluate at this state (old coordinates); any smooth invertible map");
   sub->add_option("--qd", o->qd, "Velocities at that state (old coordinates)");
+  sub->add_flag("--from-new", o->from_new, "--q and --qd are in the new coordinates: also print the old state");
   sub->add_option("--format", o->format, "text, json (and, for closed forms, latex, matlab, cpp, python)")
       ->check(CLI::IsMember({"text", "json", "latex", "matlab", "cpp", "python"}));
   sub->add_option("--precision", o->precision, "Decimals at a state (default 4)")->check(CLI::Range(0, 17));

@@ -84,6 +84,20 @@ Eigen::VectorXd parse_vector(const std::string& option, const std::string& text,
   return out;
 }
 
+KeepSymbolic parse_keep(const std::string& text, const ModelSpec* spec) {
+  KeepSymbolic keep;
+  if (text.empty() && spec != nullptr) {
+    keep.all = spec->symbolic_all;
+    keep.names.insert(spec->symbolic.begin(), spec->symbolic.end());
+    return keep;
+  }
+  for (const std::string& name : split_values(text)) {
+    if (name == "all") keep.all = true;
+    else if (name != "none") keep.names.insert(name);
+  }
+  return keep;
+}
+
 ParameterValues parse_assignments(const std::string& text) {
   ParameterValues out;
   std::size_t start = 0;

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "eom/io/model_spec.hpp"
+#include "eom/symbolic/derive.hpp"
 
 namespace eom::cli {
 
@@ -20,6 +21,10 @@ std::vector<std::string> split_values(const std::string& text);
 /// (numbers, pi, deg/rad units, functions). Errors name the option and the entry.
 Eigen::VectorXd parse_vector(const std::string& option, const std::string& text,
                              const std::vector<std::string>& names);
+
+/// --keep-symbolic: "m_leg,l_leg", "all", "none", or "" for the model file's
+/// own `symbolic:` default (spec may be null).
+KeepSymbolic parse_keep(const std::string& text, const ModelSpec* spec);
 
 /// Parses "m_leg=6,l_leg=0.9" (values may be expressions).
 ParameterValues parse_assignments(const std::string& text);

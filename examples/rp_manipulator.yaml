@@ -14,6 +14,7 @@ parameters:
   g: 9.81
 gravity: [0, 0, -g]
 actuated: [theta1, d2]
+symbolic: all      # closed forms keep every parameter as a symbol (--keep-symbolic none substitutes)
 dh:
   convention: modified
   rows:

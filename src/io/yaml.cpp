@@ -15,7 +15,7 @@ namespace eom {
 namespace {
 
 const std::vector<std::string> kTopKeys = {"name",        "gravity",  "parameters",
-                                           "coordinates", "actuated", "links", "dh"};
+                                           "coordinates", "actuated", "links", "dh", "symbolic"};
 const std::vector<std::string> kDhKeys = {"convention", "rows"};
 const std::vector<std::string> kDhRowKeys = {"name", "joint", "coordinate", "mass", "com", "inertia"};
 const std::vector<std::string> kLinkKeys = {"name", "parent", "joint", "mass", "com", "inertia"};
@@ -192,6 +192,20 @@ ModelSpec read(const YAML::Node& root, const std::string& file) {
   // parameters, each may use the ones before it
   SymbolTable params;
   read_parameters(r, root["parameters"], params, spec.parameters);
+  if (root["symbolic"]) {  // parameters kept as symbols by default in closed forms
+    const YAML::Node node = root["symbolic"];
+    if (node.IsScalar() && node.Scalar() == "all") {
+      spec.symbolic_all = true;
+    } else if (node.IsSequence()) {
+      for (const auto& n : node) {
+        const std::string name = r.text(n, "symbolic parameter");
+        if (params.count(name) == 0) r.fail(n, "'" + name + "' in 'symbolic' is not a parameter");
+        spec.symbolic.push_back(name);
+      }
+    } else {
+      r.fail(node, "'symbolic' must be 'all' or a list of parameter names");
+    }
+  }
 
   if (root["gravity"]) {
     spec.gravity = r.vector3(root["gravity"], "gravity", params);

@@ -250,6 +250,36 @@ TransformedState transform_at_state(const Model& model, const CoordinateMap& map
   return s;
 }
 
+void old_state(const CoordinateMap& map, const Eigen::VectorXd& qt, const Eigen::VectorXd& qtd,
+               const Eigen::VectorXd& guess, Eigen::VectorXd& q, Eigen::VectorXd& qd) {
+  const int n = static_cast<int>(map.old_q.size());
+  const auto evaluate = [&](const Eigen::VectorXd& x, Eigen::VectorXd& h, Eigen::MatrixXd& T) {
+    GiNaC::lst at;
+    for (int k = 0; k < n; ++k) at.append(map.old_q[static_cast<std::size_t>(k)] == x[k]);
+    h.resize(n);
+    T.resize(n, n);
+    for (int i = 0; i < n; ++i) {
+      h[i] = number(map.h[static_cast<std::size_t>(i)], at);
+      for (int k = 0; k < n; ++k) T(i, k) = number(map.T(i, k), at);
+    }
+  };
+  q = guess;
+  Eigen::VectorXd h;
+  Eigen::MatrixXd T;
+  // Newton: T(q) dq = qt - h(q); exact in one step when the map is affine
+  for (int iteration = 0; iteration < 100; ++iteration) {
+    evaluate(q, h, T);
+    const Eigen::VectorXd residual = qt - h;
+    if (residual.norm() <= 1e-13 * (1 + qt.norm())) break;
+    const Eigen::FullPivLU<Eigen::MatrixXd> lu(T);
+    if (!lu.isInvertible()) throw InputError({"--q", 0}, "the map is singular on the way to this state; no old state found");
+    q += lu.solve(residual);
+    if (iteration == 99) throw InputError({"--q", 0}, "no old state found for this state (Newton's method did not converge)");
+  }
+  evaluate(q, h, T);
+  qd = T.fullPivLu().solve(qtd);
+}
+
 std::string write_energy_file(const Equations& eq, const std::vector<std::string>& actuated, const std::string& source) {
   std::vector<GiNaC::symbol> order = eq.q;
   order.insert(order.end(), eq.qd.begin(), eq.qd.end());

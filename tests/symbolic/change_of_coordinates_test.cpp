@@ -193,3 +193,28 @@ TEST(ChangeOfCoordinates, BadMaps) {
 
 }  // namespace
 }  // namespace eom
+
+namespace eom {
+namespace {
+
+TEST(ChangeOfCoordinates, StatesMapBothWays) {
+  const Biped b;
+  // affine: exact
+  const CoordinateMap affine = parse_coordinate_map(kSeedMap, b.q, {});
+  Eigen::VectorXd q(5), qd(5), back_q, back_qd;
+  q << 0.5, 0.8, 2.6, 2.1, 0.5;
+  qd << -0.8, -0.4, 0.1, 0.9, 0.9;
+  const TransformedState t = transform_at_state(b.model, affine, q, qd);
+  old_state(affine, t.qt, t.qtd, Eigen::VectorXd::Zero(5), back_q, back_qd);
+  EXPECT_MATRIX_NEAR(back_q, q, 1e-13);
+  EXPECT_MATRIX_NEAR(back_qd, qd, 1e-13);
+  // nonlinear: Newton's method
+  const CoordinateMap curved = parse_coordinate_map("x, y, a = q1 + 0.3*sin(q3), b = q2 - 0.2*cos(q1), c = q3", b.q, {});
+  const TransformedState u = transform_at_state(b.model, curved, q, qd);
+  old_state(curved, u.qt, u.qtd, Eigen::VectorXd::Zero(5), back_q, back_qd);
+  EXPECT_MATRIX_NEAR(back_q, q, 1e-10);
+  EXPECT_MATRIX_NEAR(back_qd, qd, 1e-10);
+}
+
+}  // namespace
+}  // namespace eom

@@ -62,6 +62,9 @@ struct ModelSpec {
   std::string file;
   std::string name;
   std::vector<ParameterSpec> parameters;
+  // parameters that closed forms keep as symbols unless told otherwise (`symbolic:`)
+  bool symbolic_all = false;
+  std::vector<std::string> symbolic;
   Expr3 gravity = {GiNaC::ex(0), GiNaC::ex(0), GiNaC::ex(GiNaC::numeric(-981, 100))};
   SourceLocation gravity_where;
   std::vector<std::string> coordinates;  // order of q; empty means tree order

@@ -53,6 +53,12 @@ struct TransformedState {
 TransformedState transform_at_state(const Model& model, const CoordinateMap& map, const Eigen::VectorXd& q,
                                     const Eigen::VectorXd& qd);
 
+/// The old state (q, qd) of a new one (qt, qtdot): exact for affine maps,
+/// Newton's method from `guess` otherwise. Throws InputError (`--q`) if it
+/// does not converge or the map is singular on the way.
+void old_state(const CoordinateMap& map, const Eigen::VectorXd& qt, const Eigen::VectorXd& qtd,
+               const Eigen::VectorXd& guess, Eigen::VectorXd& q, Eigen::VectorXd& qd);
+
 /// An energy file (see docs/model-format.md) of the transformed system, so
 /// that `eom lagrange` and `eom eval` work in the new coordinates.
 std::string write_energy_file(const Equations& transformed, const std::vector<std::string>& actuated,
