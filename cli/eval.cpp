@@ -54,61 +54,132 @@ std::string joined(const std::vector<std::string>& names) {
   return out;
 }
 
-// An energy file: the closed forms of the energy route, evaluated.
-void run_eval_energy(const EvalOptions& o, const ParameterValues& overrides) {
-  const EnergySpec spec = read_energy_yaml(o.model);
-  const Equations eq = lagrange_equations(spec, {}, overrides);
-  std::vector<std::string> names, velocity_names;
-  for (const auto& s : eq.q) names.push_back(s.get_name());
-  for (const auto& s : eq.qd) velocity_names.push_back(s.get_name());
-  const Eigen::VectorXd q = parse_vector("--q", o.q, names);
-  const Eigen::VectorXd qd = o.qd.empty() ? Eigen::VectorXd::Zero(q.size()) : parse_vector("--qd", o.qd, velocity_names);
-  const GiNaC::lst at = eq.point({q.data(), q.data() + q.size()}, {qd.data(), qd.data() + qd.size()});
-  const auto value = [&](const ExMatrix& m) {
-    Eigen::MatrixXd out(m.rows, m.cols);
-    for (int r = 0; r < m.rows; ++r)
-      for (int c = 0; c < m.cols; ++c) out(r, c) = expression_value(m(r, c).subs(at));
-    return out;
-  };
-  const Eigen::MatrixXd D = value(eq.terms.at("D")), C = value(eq.terms.at("C")), B = value(eq.terms.at("B"));
-  const Eigen::VectorXd Cqd = value(eq.terms.at("Cqd")), G = value(eq.terms.at("G"));
-  const double T = value(eq.terms.at("T"))(0, 0), U = value(eq.terms.at("U"))(0, 0);
-  Eigen::VectorXd tau, qdd;
-  if (!o.qdd.empty()) {
-    std::vector<std::string> n;
-    for (const auto& c : names) n.push_back(c + "ddot");
-    tau = D * parse_vector("--qdd", o.qdd, n) + Cqd + G;
-  }
-  if (!o.u.empty()) qdd = D.llt().solve(B * parse_vector("--u", o.u, eq.inputs) - Cqd - G);
+// Everything `eval` prints, from either kind of file.
+struct EvalResult {
+  std::string header;  // first line of the text output
+  std::string model;
+  std::vector<std::string> coordinates, velocities, bodies, inputs;
+  bool has_bodies = false;  // model files have P and Pdot; energy files do not
+  Eigen::VectorXd q, qd;
+  Eigen::MatrixXd P, Pdot, D, C, B;
+  double T = 0, U = 0;
+  Eigen::VectorXd Cqd, G, tau, qdd;
+};
+
+void print_result(const EvalOptions& o, const EvalResult& r) {
   if (o.format == "json") {
     const int p = o.precision;
     nlohmann::json out;
-    out["model"] = eq.name;
-    out["coordinates"] = names;
-    out["velocities"] = velocity_names;
-    out["inputs"] = eq.inputs;
-    out["q"] = json_vector(q, p);
-    out["qd"] = json_vector(qd, p);
-    out["T"] = rounded(T, p);
-    out["U"] = rounded(U, p);
-    out["D"] = json_matrix(D, p);
-    out["C"] = json_matrix(C, p);
-    out["Cqd"] = json_vector(Cqd, p);
-    out["G"] = json_vector(G, p);
-    out["B"] = json_matrix(B, p);
-    if (tau.size() > 0) out["tau"] = json_vector(tau, p);
-    if (qdd.size() > 0) out["qdd"] = json_vector(qdd, p);
+    out["model"] = r.model;
+    out["coordinates"] = r.coordinates;
+    out["velocities"] = r.velocities;
+    if (r.has_bodies) out["bodies"] = r.bodies;
+    out["inputs"] = r.inputs;
+    out["q"] = json_vector(r.q, p);
+    out["qd"] = json_vector(r.qd, p);
+    if (r.has_bodies) {
+      out["P"] = json_matrix(r.P, p);
+      out["Pdot"] = json_matrix(r.Pdot, p);
+    }
+    out["T"] = rounded(r.T, p);
+    out["U"] = rounded(r.U, p);
+    out["D"] = json_matrix(r.D, p);
+    out["C"] = json_matrix(r.C, p);
+    out["Cqd"] = json_vector(r.Cqd, p);
+    out["G"] = json_vector(r.G, p);
+    out["B"] = json_matrix(r.B, p);
+    if (r.tau.size() > 0) out["tau"] = json_vector(r.tau, p);
+    if (r.qdd.size() > 0) out["qdd"] = json_vector(r.qdd, p);
     std::cout << out.dump(2) << "\n";
     return;
   }
   const int p = o.precision < 0 ? 4 : o.precision;
-  std::string text = fmt::format("energy file {}: coordinates q = ({})\n\n", o.model, joined(names));
-  text += fmt::format("T = {} J (kinetic energy)\nU = {} J (potential energy)\n\n", format_number(T, p), format_number(U, p));
-  text += labelled("D", "mass matrix", D, p) + labelled("C", "Coriolis matrix, Christoffel symbols", C, p) +
-          labelled("Cqd", "C(q, qd) qd", Cqd, p) + labelled("G", "gravity vector", G, p) + labelled("B", "input matrix", B, p);
-  if (tau.size() > 0) text += labelled("tau", "inverse dynamics D qdd + C qd + G", tau, p);
-  if (qdd.size() > 0) text += labelled("qdd", "forward dynamics D^-1 (B u - C qd - G)", qdd, p);
+  std::string text = r.header + "\n\n";
+  if (r.has_bodies) {
+    const std::string columns = "columns " + joined(r.bodies);
+    text += labelled("P", "centre of mass of each body, m; " + columns, r.P, p);
+    text += labelled("Pdot", "velocity of each centre of mass, m/s; " + columns, r.Pdot, p);
+  }
+  text += fmt::format("T = {} J (kinetic energy)\n", format_number(r.T, p));
+  text += fmt::format("U = {} J (potential energy)\n\n", format_number(r.U, p));
+  text += labelled("D", "mass matrix", r.D, p);
+  text += labelled("C", "Coriolis matrix, Christoffel symbols", r.C, p);
+  text += labelled("Cqd", "C(q, qd) qd", r.Cqd, p);
+  text += labelled("G", "gravity vector", r.G, p);
+  text += labelled("B", "input matrix; columns " + joined(r.inputs), r.B, p);
+  if (r.tau.size() > 0) text += labelled("tau", "inverse dynamics D qdd + C qd + G", r.tau, p);
+  if (r.qdd.size() > 0) text += labelled("qdd", "forward dynamics D^-1 (B u - C qd - G)", r.qdd, p);
   std::cout << text;
+}
+
+std::vector<std::string> suffixed(const std::vector<std::string>& names, const std::string& suffix) {
+  std::vector<std::string> out;
+  for (const auto& n : names) out.push_back(n + suffix);
+  return out;
+}
+
+// An energy file: the closed forms of the energy route, evaluated.
+EvalResult eval_energy(const EvalOptions& o, const ParameterValues& overrides) {
+  const Equations eq = lagrange_equations(read_energy_yaml(o.model), {}, overrides);
+  EvalResult r;
+  r.model = eq.name;
+  for (const auto& s : eq.q) r.coordinates.push_back(s.get_name());
+  r.velocities = suffixed(r.coordinates, "dot");
+  r.inputs = eq.inputs;
+  r.header = fmt::format("energy file {}: coordinates q = ({}), inputs u = ({})", o.model, joined(r.coordinates), joined(r.inputs));
+  r.q = parse_vector("--q", o.q, r.coordinates);
+  r.qd = o.qd.empty() ? Eigen::VectorXd::Zero(r.q.size()) : parse_vector("--qd", o.qd, r.velocities);
+  const GiNaC::lst at = eq.point({r.q.data(), r.q.data() + r.q.size()}, {r.qd.data(), r.qd.data() + r.qd.size()});
+  const auto value = [&](const std::string& term) {
+    const ExMatrix& m = eq.terms.at(term);
+    Eigen::MatrixXd out(m.rows, m.cols);
+    for (int i = 0; i < m.rows; ++i)
+      for (int c = 0; c < m.cols; ++c) out(i, c) = expression_value(m(i, c).subs(at));
+    return out;
+  };
+  r.D = value("D");
+  r.C = value("C");
+  r.B = value("B");
+  r.Cqd = value("Cqd");
+  r.G = value("G");
+  r.T = value("T")(0, 0);
+  r.U = value("U")(0, 0);
+  if (!o.qdd.empty()) r.tau = r.D * parse_vector("--qdd", o.qdd, suffixed(r.coordinates, "ddot")) + r.Cqd + r.G;
+  if (!o.u.empty()) r.qdd = r.D.llt().solve(r.B * parse_vector("--u", o.u, r.inputs) - r.Cqd - r.G);
+  return r;
+}
+
+// A model file: the numeric algorithms.
+EvalResult eval_model(const EvalOptions& o, const ParameterValues& overrides) {
+  const Model model = load_model(o.model, overrides);
+  EvalResult r;
+  r.model = model.name;
+  r.coordinates = model.coordinate_name;
+  r.velocities = suffixed(r.coordinates, "dot");
+  r.inputs = model.input_name;
+  r.has_bodies = true;
+  for (int i : model.body_link) r.bodies.push_back(model.link_name[i]);
+  r.header = fmt::format("model {}: coordinates q = ({}), bodies {}, inputs u = ({})", model.name.empty() ? o.model : model.name,
+                         joined(r.coordinates), joined(r.bodies), joined(r.inputs));
+  r.q = parse_vector("--q", o.q, r.coordinates);
+  r.qd = o.qd.empty() ? Eigen::VectorXd::Zero(model.nv) : parse_vector("--qd", o.qd, r.velocities);
+  // compute everything before printing anything
+  Data data(model);
+  compute_velocities(model, data, r.q, r.qd);
+  r.P = data.P;
+  r.Pdot = data.Pdot;
+  r.T = compute_kinetic_energy(model, data, r.q, r.qd);
+  r.U = compute_potential_energy(model, data, r.q);
+  r.D = compute_mass_matrix(model, data, r.q);
+  r.C = compute_coriolis_matrix(model, data, r.q, r.qd);
+  r.Cqd = compute_coriolis_vector(model, data, r.q, r.qd);
+  r.G = compute_gravity(model, data, r.q);
+  r.B = model.input_matrix;
+  if (!o.qdd.empty()) {
+    r.tau = compute_inverse_dynamics(model, data, r.q, r.qd, parse_vector("--qdd", o.qdd, suffixed(r.coordinates, "ddot")));
+  }
+  if (!o.u.empty()) r.qdd = compute_forward_dynamics(model, data, r.q, r.qd, parse_vector("--u", o.u, r.inputs));
+  return r;
 }
 
 void run_eval(const EvalOptions& o) {
@@ -116,84 +187,7 @@ void run_eval(const EvalOptions& o) {
   for (const std::string& s : o.set) {
     for (const auto& [name, value] : parse_assignments(s)) overrides[name] = value;
   }
-  if (is_energy_file(o.model)) {
-    run_eval_energy(o, overrides);
-    return;
-  }
-  const Model model = load_model(o.model, overrides);
-  std::vector<std::string> velocity_names;
-  for (const auto& c : model.coordinate_name) velocity_names.push_back(c + "dot");
-
-  const Eigen::VectorXd q = parse_vector("--q", o.q, model.coordinate_name);
-  const Eigen::VectorXd qd = o.qd.empty() ? Eigen::VectorXd::Zero(model.nv)
-                                          : parse_vector("--qd", o.qd, velocity_names);
-
-  // compute everything before printing anything
-  Data data(model);
-  compute_velocities(model, data, q, qd);
-  const Eigen::MatrixXd P = data.P, Pdot = data.Pdot;
-  const double T = compute_kinetic_energy(model, data, q, qd);
-  const double U = compute_potential_energy(model, data, q);
-  const Eigen::MatrixXd D = compute_mass_matrix(model, data, q);
-  const Eigen::MatrixXd C = compute_coriolis_matrix(model, data, q, qd);
-  const Eigen::VectorXd Cqd = compute_coriolis_vector(model, data, q, qd);
-  const Eigen::VectorXd G = compute_gravity(model, data, q);
-  const Eigen::MatrixXd& B = model.input_matrix;
-  Eigen::VectorXd tau, qdd;
-  if (!o.qdd.empty()) {
-    std::vector<std::string> names;
-    for (const auto& c : model.coordinate_name) names.push_back(c + "ddot");
-    tau = compute_inverse_dynamics(model, data, q, qd, parse_vector("--qdd", o.qdd, names));
-  }
-  if (!o.u.empty()) {
-    qdd = compute_forward_dynamics(model, data, q, qd, parse_vector("--u", o.u, model.input_name));
-  }
-  std::vector<std::string> bodies;
-  for (int i : model.body_link) bodies.push_back(model.link_name[i]);
-
-  if (o.format == "json") {
-    const int p = o.precision;
-    nlohmann::json out;
-    out["model"] = model.name;
-    out["coordinates"] = model.coordinate_name;
-    out["velocities"] = velocity_names;
-    out["bodies"] = bodies;
-    out["inputs"] = model.input_name;
-    out["q"] = json_vector(q, p);
-    out["qd"] = json_vector(qd, p);
-    out["P"] = json_matrix(P, p);
-    out["Pdot"] = json_matrix(Pdot, p);
-    out["T"] = rounded(T, p);
-    out["U"] = rounded(U, p);
-    out["D"] = json_matrix(D, p);
-    out["C"] = json_matrix(C, p);
-    out["Cqd"] = json_vector(Cqd, p);
-    out["G"] = json_vector(G, p);
-    out["B"] = json_matrix(B, p);
-    if (tau.size() > 0) out["tau"] = json_vector(tau, p);
-    if (qdd.size() > 0) out["qdd"] = json_vector(qdd, p);
-    std::cout << out.dump(2) << "\n";
-    return;
-  }
-
-  const int p = o.precision < 0 ? 4 : o.precision;
-  std::string text = fmt::format("model {}: coordinates q = ({}), bodies {}, inputs u = ({})\n\n",
-                                 model.name.empty() ? o.model : model.name,
-                                 joined(model.coordinate_name), joined(bodies),
-                                 joined(model.input_name));
-  const std::string columns = "columns " + joined(bodies);
-  text += labelled("P", "centre of mass of each body, m; " + columns, P, p);
-  text += labelled("Pdot", "velocity of each centre of mass, m/s; " + columns, Pdot, p);
-  text += fmt::format("T = {} J (kinetic energy)\n", format_number(T, p));
-  text += fmt::format("U = {} J (potential energy)\n\n", format_number(U, p));
-  text += labelled("D", "mass matrix", D, p);
-  text += labelled("C", "Coriolis matrix, Christoffel symbols", C, p);
-  text += labelled("Cqd", "C(q, qd) qd", Cqd, p);
-  text += labelled("G", "gravity vector", G, p);
-  text += labelled("B", "input matrix; columns " + joined(model.input_name), B, p);
-  if (tau.size() > 0) text += labelled("tau", "inverse dynamics D qdd + C qd + G", tau, p);
-  if (qdd.size() > 0) text += labelled("qdd", "forward dynamics D^-1 (B u - C qd - G)", qdd, p);
-  std::cout << text;
+  print_result(o, is_energy_file(o.model) ? eval_energy(o, overrides) : eval_model(o, overrides));
 }
 
 }  // namespace

@@ -45,16 +45,6 @@ double number(const GiNaC::ex& e, const GiNaC::lst& at) {
   return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
 }
 
-// Coordinates inside a function's argument: the angles of the new set.
-void collect_angles(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& q, bool inside, std::vector<bool>& found) {
-  if (inside) {
-    for (std::size_t i = 0; i < q.size(); ++i) found[i] = found[i] || e.has(q[i]);
-    return;
-  }
-  const bool function = GiNaC::is_a<GiNaC::function>(e);
-  for (std::size_t i = 0; i < e.nops(); ++i) collect_angles(e.op(i), q, function, found);
-}
-
 }  // namespace
 
 CoordinateMap parse_coordinate_map(const std::string& text, const std::vector<GiNaC::symbol>& old_q,
@@ -144,13 +134,7 @@ Equations transform_equations(const Equations& eq, const CoordinateMap& map) {
   for (const auto& [name, m] : eq.terms) {
     for (const GiNaC::ex& e : m.entries) substituted.push_back(e.subs(back, GiNaC::subs_options::no_pattern));
   }
-  std::vector<bool> found(n, false);
-  for (const GiNaC::ex& e : substituted) collect_angles(e, map.new_q, false, found);
-  std::vector<GiNaC::symbol> angles;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (found[i]) angles.push_back(map.new_q[i]);
-  }
-  const AngleSet angle_set(angles);
+  const AngleSet angle_set(angles_in(substituted, map.new_q));
   const AngleScope scope(angle_set);
   const auto poly = [&](const ExMatrix& m) {
     std::vector<TrigPoly> out;

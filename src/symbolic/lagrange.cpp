@@ -44,17 +44,6 @@ bool has_any(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& symbols) {
   return false;
 }
 
-// Coordinates that occur inside a function's argument: the angles.
-void collect_angles(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& q, bool inside,
-                    std::vector<bool>& found) {
-  if (inside) {
-    for (std::size_t i = 0; i < q.size(); ++i) found[i] = found[i] || e.has(q[i]);
-    return;
-  }
-  const bool function = GiNaC::is_a<GiNaC::function>(e);
-  for (std::size_t i = 0; i < e.nops(); ++i) collect_angles(e.op(i), q, function, found);
-}
-
 }  // namespace
 
 EnergySpec read_energy_yaml_string(const std::string& text, const std::string& file) {
@@ -197,14 +186,7 @@ Equations lagrange_equations(const EnergySpec& spec, const KeepSymbolic& keep,
   const GiNaC::ex T = spec.T.subs(values), U = spec.U.subs(values);
 
   // angles: the coordinates inside sin and cos
-  std::vector<bool> found(spec.q.size(), false);
-  collect_angles(T, spec.q, false, found);
-  collect_angles(U, spec.q, false, found);
-  std::vector<GiNaC::symbol> angle_symbols;
-  for (std::size_t i = 0; i < spec.q.size(); ++i) {
-    if (found[i]) angle_symbols.push_back(spec.q[i]);
-  }
-  const AngleSet angles(angle_symbols);
+  const AngleSet angles(angles_in({T, U}, spec.q));
   const AngleScope scope(angles);
   const auto poly = [&](const GiNaC::ex& e, const SourceLocation& where, const std::string& what) {
     try {

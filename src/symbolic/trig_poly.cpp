@@ -61,7 +61,26 @@ GiNaC::ex readable(const GiNaC::ex& c) {
   return GiNaC::collect_common_factors(c);
 }
 
+void collect_angles(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& q, bool inside, std::vector<bool>& found) {
+  if (inside) {
+    for (std::size_t i = 0; i < q.size(); ++i) found[i] = found[i] || e.has(q[i]);
+    return;
+  }
+  const bool function = GiNaC::is_a<GiNaC::function>(e);
+  for (std::size_t i = 0; i < e.nops(); ++i) collect_angles(e.op(i), q, function, found);
+}
+
 }  // namespace
+
+std::vector<GiNaC::symbol> angles_in(const std::vector<GiNaC::ex>& expressions, const std::vector<GiNaC::symbol>& q) {
+  std::vector<bool> found(q.size(), false);
+  for (const GiNaC::ex& e : expressions) collect_angles(e, q, false, found);
+  std::vector<GiNaC::symbol> out;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    if (found[i]) out.push_back(q[i]);
+  }
+  return out;
+}
 
 int AngleSet::index_of(const GiNaC::ex& s) const {
   for (std::size_t i = 0; i < angles_.size(); ++i) {

@@ -43,17 +43,7 @@ Eigen::VectorXd vec(std::initializer_list<double> v) {
   return out;
 }
 
-Eigen::MatrixXd mat(std::initializer_list<std::initializer_list<double>> rows) {
-  Eigen::MatrixXd out(static_cast<Eigen::Index>(rows.size()),
-                      static_cast<Eigen::Index>(rows.begin()->size()));
-  Eigen::Index r = 0;
-  for (const auto& row : rows) {
-    Eigen::Index c = 0;
-    for (double x : row) out(r, c++) = x;
-    ++r;
-  }
-  return out;
-}
+Eigen::MatrixXd mat(std::initializer_list<std::initializer_list<double>> r) { return test::matrix(r); }
 
 SeedCase configuration_1() {
   SeedCase s;

@@ -36,6 +36,18 @@ template <typename A, typename B>
   return ::testing::AssertionFailure() << s.str();
 }
 
+/// A matrix from rows: matrix({{1, 2}, {3, 4}}).
+inline Eigen::MatrixXd matrix(std::initializer_list<std::initializer_list<double>> rows) {
+  Eigen::MatrixXd out(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(rows.begin()->size()));
+  Eigen::Index r = 0;
+  for (const auto& row : rows) {
+    Eigen::Index c = 0;
+    for (double x : row) out(r, c++) = x;
+    ++r;
+  }
+  return out;
+}
+
 }  // namespace eom::test
 
 #define EXPECT_MATRIX_NEAR(a, b, tol) EXPECT_TRUE(::eom::test::matrix_near((a), (b), (tol)))

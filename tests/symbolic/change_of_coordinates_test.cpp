@@ -56,16 +56,7 @@ struct SeedState {
 };
 void PrintTo(const SeedState& s, std::ostream* os) { *os << s.name; }
 
-Eigen::MatrixXd rows(std::initializer_list<std::initializer_list<double>> r) {
-  Eigen::MatrixXd out(static_cast<Eigen::Index>(r.size()), static_cast<Eigen::Index>(r.begin()->size()));
-  Eigen::Index i = 0;
-  for (const auto& row : r) {
-    Eigen::Index j = 0;
-    for (double x : row) out(i, j++) = x;
-    ++i;
-  }
-  return out;
-}
+Eigen::MatrixXd rows(std::initializer_list<std::initializer_list<double>> r) { return test::matrix(r); }
 
 const double kDeg = std::numbers::pi / 180;
 

@@ -17,16 +17,7 @@ namespace {
 
 constexpr double kPrinted = 0.5e-4 + 1e-12;
 
-Eigen::MatrixXd mat(std::initializer_list<std::initializer_list<double>> rows) {
-  Eigen::MatrixXd out(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(rows.begin()->size()));
-  Eigen::Index r = 0;
-  for (const auto& row : rows) {
-    Eigen::Index c = 0;
-    for (double x : row) out(r, c++) = x;
-    ++r;
-  }
-  return out;
-}
+Eigen::MatrixXd mat(std::initializer_list<std::initializer_list<double>> r) { return test::matrix(r); }
 
 struct AbsoluteCase {
   const char* name;

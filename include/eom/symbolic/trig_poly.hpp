@@ -34,6 +34,12 @@ class AngleSet {
   std::vector<GiNaC::symbol> angles_;
 };
 
+/// The coordinates among `q` that occur inside a function's argument in any of
+/// `expressions` (sin(q1 + q3) makes q1 and q3 angles): the angles to use when
+/// converting those expressions to TrigPoly.
+std::vector<GiNaC::symbol> angles_in(const std::vector<GiNaC::ex>& expressions,
+                                     const std::vector<GiNaC::symbol>& q);
+
 /// Makes `angles` current for this thread while the scope lives.
 class AngleScope {
  public:
