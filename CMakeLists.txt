@@ -19,6 +19,7 @@ pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(urdfdom REQUIRED)
 
 # the library: algorithms, model building, file readers
 add_library(eom
@@ -39,6 +40,7 @@ add_library(eom
   src/io/expression.cpp
   src/io/yaml.cpp
   src/io/build_model.cpp
+  src/io/urdf.cpp
   src/symbolic/trig_poly.cpp
   src/symbolic/derive.cpp
   src/symbolic/expression_printer.cpp
@@ -53,7 +55,8 @@ target_compile_features(eom PUBLIC cxx_std_20)
 target_include_directories(eom PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(eom PUBLIC Eigen3::Eigen PkgConfig::GINAC PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(eom PUBLIC Eigen3::Eigen PkgConfig::GINAC PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json ${urdfdom_LIBRARIES} console_bridge)
+target_include_directories(eom SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 set_target_properties(eom PROPERTIES POSITION_INDEPENDENT_CODE ON)
 eom_set_warnings(eom)
 

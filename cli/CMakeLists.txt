@@ -10,6 +10,7 @@ add_executable(eom_cli
   jacobian.cpp
   transform.cpp
   trajectory.cpp
+  info.cpp
   symbolic_values.cpp
   output_file.cpp
   values.cpp

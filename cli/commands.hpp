@@ -26,6 +26,8 @@ Run add_jacobian(CLI::App& app);
 Run add_transform(CLI::App& app);
 /// `eom trajectory`: polynomial trajectories.
 Run add_trajectory(CLI::App& app);
+/// `eom info`: a model's summary.
+Run add_info(CLI::App& app);
 
 /// Closed forms in one of the output formats (shared by derive and lagrange).
 std::string write_equations(const Equations& eq, const std::string& format, const std::string& source);

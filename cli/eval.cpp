@@ -22,6 +22,7 @@ struct EvalOptions {
   std::string format = "text";
   int precision = -1;  // -1: 4 decimals in text, full precision in JSON
   std::vector<std::string> set;
+  bool strict = false;
 };
 
 // JSON numbers, rounded to `precision` decimals when one is asked for.
@@ -151,7 +152,7 @@ EvalResult eval_energy(const EvalOptions& o, const ParameterValues& overrides) {
 
 // A model file: the numeric algorithms.
 EvalResult eval_model(const EvalOptions& o, const ParameterValues& overrides) {
-  const Model model = load_model(o.model, overrides);
+  const Model model = load_model_for_cli(o.model, o.strict, overrides);
   EvalResult r;
   r.model = model.name;
   r.coordinates = model.coordinate_name;
@@ -196,7 +197,7 @@ Run add_eval(CLI::App& app) {
   auto options = std::make_shared<EvalOptions>();
   CLI::App* sub = app.add_subcommand(
       "eval", "Evaluate P, Pdot, T, U, D, C, C qd, G, B (and inverse or forward dynamics) at a state");
-  sub->add_option("MODEL", options->model, "Model file (.yaml)")->required();
+  sub->add_option("MODEL", options->model, "Model file (.yaml, .urdf) or energy file")->required();
   sub->add_option("--q", options->q,
                   "Coordinates, in the model's order; expressions allowed: \"0.5 sqrt(3)/2 150deg\"")
       ->required();
@@ -209,6 +210,7 @@ Run add_eval(CLI::App& app) {
                   "Decimals (text default 4; JSON default full precision)")
       ->check(CLI::Range(0, 17));
   sub->add_option("--set", options->set, "Override parameters for this run: m_leg=6,l_leg=0.9");
+  sub->add_flag("--strict", options->strict, "Refuse degenerate inertias (URDF placeholders) instead of warning");
   sub->footer(
       "Values are separated by spaces or commas and may be expressions: numbers, pi, "
       "sqrt(3)/2, 150deg.\nExit status 2 on bad input, with one line on stderr saying what and "

@@ -5,7 +5,9 @@
 #include <fmt/format.h>
 
 #include "eom/io/error.hpp"
+#include "eom/io/build_model.hpp"
 #include "eom/io/expression.hpp"
+#include <iostream>
 
 namespace eom::cli {
 namespace {
@@ -82,6 +84,30 @@ Eigen::VectorXd parse_vector(const std::string& option, const std::string& text,
     }
   }
   return out;
+}
+
+namespace {
+
+Model read_and_build(const std::string& path, bool strict, const ParameterValues& overrides, ModelSpec& spec) {
+  std::vector<std::string> warnings;
+  spec = read_model_spec(path, &warnings);
+  if (strict) spec.degenerate_inertia_is_warning = false;
+  const Model model = build_model(spec, overrides, &warnings);  // errors first, then warnings
+  for (const std::string& w : warnings) std::cerr << w << "\n";
+  return model;
+}
+
+}  // namespace
+
+ModelSpec read_spec_for_cli(const std::string& path, bool strict, const ParameterValues& overrides) {
+  ModelSpec spec;
+  read_and_build(path, strict, overrides, spec);
+  return spec;
+}
+
+Model load_model_for_cli(const std::string& path, bool strict, const ParameterValues& overrides) {
+  ModelSpec spec;
+  return read_and_build(path, strict, overrides, spec);
 }
 
 KeepSymbolic parse_keep(const std::string& text, const ModelSpec* spec) {

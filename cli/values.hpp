@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "eom/io/model_spec.hpp"
+#include "eom/model/model.hpp"
 #include "eom/symbolic/derive.hpp"
 
 namespace eom::cli {
@@ -25,6 +26,12 @@ Eigen::VectorXd parse_vector(const std::string& option, const std::string& text,
 /// --keep-symbolic: "m_leg,l_leg", "all", "none", or "" for the model file's
 /// own `symbolic:` default (spec may be null).
 KeepSymbolic parse_keep(const std::string& text, const ModelSpec* spec);
+
+/// Reads a model file (YAML or URDF) for a command: reader and builder
+/// warnings go to stderr, one line each; `strict` makes degenerate inertias
+/// errors. The numeric model is built too, so every check runs.
+ModelSpec read_spec_for_cli(const std::string& path, bool strict, const ParameterValues& overrides = {});
+Model load_model_for_cli(const std::string& path, bool strict, const ParameterValues& overrides = {});
 
 /// Parses "m_leg=6,l_leg=0.9" (values may be expressions).
 ParameterValues parse_assignments(const std::string& text);

@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev          # linear algebra
   libginac-dev libcln-dev  # computer algebra (expressions, symbolic derivation)
   libyaml-cpp-dev        # model files
+  liburdfdom-dev         # URDF robot descriptions
   libcli11-dev           # command line
   libfmt-dev             # formatting
   nlohmann-json3-dev     # JSON output

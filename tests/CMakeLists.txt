@@ -1,4 +1,6 @@
 find_package(GTest REQUIRED)
+# real robots for the URDF tests: read from shared/, never copied into the repository
+set(EOM_ROBOTS_DIR "${PROJECT_SOURCE_DIR}/../shared/robots" CACHE PATH "Folder of the shared robot URDFs")
 include(GoogleTest)
 
 add_library(eom_test_support STATIC
@@ -11,7 +13,8 @@ target_include_directories(eom_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eom_test_support PUBLIC eom::eom GTest::gtest)
 target_compile_definitions(eom_test_support PUBLIC
   EOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  EOM_BINARY="$<TARGET_FILE:eom_cli>")
+  EOM_BINARY="$<TARGET_FILE:eom_cli>"
+  EOM_ROBOTS_DIR="${EOM_ROBOTS_DIR}")
 
 # one binary for the library, one for the command line, to keep links few
 add_executable(eom_tests
@@ -34,7 +37,7 @@ add_executable(eom_tests
 target_link_libraries(eom_tests PRIVATE eom_test_support GTest::gtest_main)
 gtest_discover_tests(eom_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(eom_cli_tests cli/eval_cli_test.cpp cli/bad_input_cli_test.cpp cli/derive_cli_test.cpp cli/mechanics_cli_test.cpp docs/docs_test.cpp)
+add_executable(eom_cli_tests cli/eval_cli_test.cpp cli/bad_input_cli_test.cpp cli/derive_cli_test.cpp cli/mechanics_cli_test.cpp io/urdf_test.cpp docs/docs_test.cpp)
 target_link_libraries(eom_cli_tests PRIVATE eom_test_support GTest::gtest_main)
 add_dependencies(eom_cli_tests eom_cli)
 gtest_discover_tests(eom_cli_tests DISCOVERY_TIMEOUT 60)

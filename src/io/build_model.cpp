@@ -8,6 +8,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "eom/io/expression.hpp"
+#include "eom/io/urdf.hpp"
 #include "eom/io/yaml.hpp"
 #include "eom/model/inertia_check.hpp"
 
@@ -119,7 +120,7 @@ Tree read_tree(const ModelSpec& spec) {
 
 }  // namespace
 
-Model build_model(const ModelSpec& spec, const ParameterValues& overrides) {
+Model build_model(const ModelSpec& spec, const ParameterValues& overrides, std::vector<std::string>* warnings) {
   const Evaluator eval(spec, overrides);
   Model model;
   model.name = spec.name;
@@ -162,7 +163,7 @@ Model build_model(const ModelSpec& spec, const ParameterValues& overrides) {
     Mat3<double> inertia = Mat3<double>::Zero();
     if (link.has_mass) {
       mass = eval.value(link.mass, link.mass_where, what + " mass");
-      if (!(mass > 0)) {
+      if (mass < 0 || !(mass > 0 || spec.degenerate_inertia_is_warning)) {
         throw InputError(link.mass_where, what + ": mass must be positive, got " + std::to_string(mass) +
                                                " kg (leave out 'mass' for a massless frame)");
       }
@@ -171,7 +172,12 @@ Model build_model(const ModelSpec& spec, const ParameterValues& overrides) {
       for (int k = 0; k < 6; ++k) v[k] = eval.value(link.inertia[k], link.inertia_where, what + " inertia");
       inertia << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
       const std::string problem = inertia_problem(inertia);
-      if (!problem.empty()) throw InputError(link.inertia_where, what + ": " + problem);
+      if (!problem.empty()) {
+        if (!spec.degenerate_inertia_is_warning || !inertia_is_degenerate_only(inertia)) {
+          throw InputError(link.inertia_where, what + ": " + problem);
+        }
+        if (warnings) warnings->push_back(link.inertia_where.str() + ": warning: " + what + ": " + problem + "; accepted as published (--strict refuses it)");
+      }
     }
     model.link_mass.push_back(mass);
     model.link_com.push_back(com);
@@ -237,12 +243,13 @@ std::vector<double> parameter_values(const ModelSpec& spec, const ParameterValue
   return out;
 }
 
-ModelSpec read_model_spec(const std::string& path) {
+ModelSpec read_model_spec(const std::string& path, std::vector<std::string>* warnings) {
   const auto ends_with = [&](const std::string& suffix) {
     return path.size() >= suffix.size() && path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
   };
   if (ends_with(".yaml") || ends_with(".yml")) return read_model_yaml(path);
-  throw InputError({path, 0}, "unknown model file type (expected .yaml or .yml)");
+  if (ends_with(".urdf")) return read_model_urdf(path, warnings);
+  throw InputError({path, 0}, "unknown model file type (expected .yaml, .yml or .urdf)");
 }
 
 Model load_model(const std::string& path, const ParameterValues& overrides) {

@@ -28,4 +28,12 @@ std::string inertia_problem(const Mat3<double>& I) {
   return "";
 }
 
+bool inertia_is_degenerate_only(const Mat3<double>& I) {
+  const double scale = std::max(I.cwiseAbs().maxCoeff(), 1e-300);
+  if ((I - I.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale) return false;
+  const Eigen::SelfAdjointEigenSolver<Mat3<double>> solver(I, Eigen::EigenvaluesOnly);
+  // round-off on a (near-)zero tensor leaves eigenvalues like -1e-20: zero for any real link
+  return solver.eigenvalues()[0] >= -std::max(1e-12 * scale, 1e-15);
+}
+
 }  // namespace eom

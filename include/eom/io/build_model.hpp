@@ -16,16 +16,20 @@ namespace eom {
 /// missing parent, a cycle, a non-positive mass, an inertia that is not
 /// symmetric positive definite or breaks the triangle inequality, a zero axis,
 /// an input that is not affine in q, an unknown parameter in `overrides`.
-Model build_model(const ModelSpec& spec, const ParameterValues& overrides = {});
+/// Degenerate inertias of a spec with degenerate_inertia_is_warning become one
+/// warning line each in `warnings` ("file:line: warning: ...").
+Model build_model(const ModelSpec& spec, const ParameterValues& overrides = {},
+                  std::vector<std::string>* warnings = nullptr);
 
 /// The value of each of the file's parameters (spec.parameters order), with
 /// `overrides` applied.
 std::vector<double> parameter_values(const ModelSpec& spec, const ParameterValues& overrides = {});
 
-/// Reads and builds a model file (by extension: .yaml or .yml).
+/// Reads and builds a model file (by extension: .yaml, .yml or .urdf).
 Model load_model(const std::string& path, const ParameterValues& overrides = {});
 
-/// Reads a model file into its spec (by extension).
-ModelSpec read_model_spec(const std::string& path);
+/// Reads a model file into its spec (by extension: .yaml, .yml or .urdf);
+/// reader warnings (URDF) go to `warnings`.
+ModelSpec read_model_spec(const std::string& path, std::vector<std::string>* warnings = nullptr);
 
 }  // namespace eom

@@ -72,6 +72,9 @@ struct ModelSpec {
   std::map<std::string, GiNaC::symbol> coordinate_symbols;  // for `inputs` expressions
   std::vector<InputSpec> inputs;
   std::vector<LinkSpec> links;  // in file order
+  // published URDFs carry placeholder tensors (rank one, point masses): accept
+  // those with a warning instead of an error (--strict turns this off)
+  bool degenerate_inertia_is_warning = false;
 };
 
 /// Parameter values that replace the file's (`--set m_leg=6`), by name.

@@ -1,0 +1,60 @@
+// eom info: what a model file describes: coordinates, bodies, mass, warnings.
+#include <iostream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "eom/eom.hpp"
+#include "output_file.hpp"
+
+namespace eom::cli {
+
+Run add_info(CLI::App& app) {
+  struct Options {
+    std::string model, format = "text";
+    bool strict = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand("info", "Summarise a model: coordinates, velocities, bodies, total mass, warnings");
+  sub->add_option("MODEL", o->model, "Model file (.yaml or .urdf)")->required();
+  sub->add_option("--format", o->format, "text or json")->check(CLI::IsMember({"text", "json"}));
+  sub->add_flag("--strict", o->strict, "Refuse degenerate inertias instead of warning");
+  return [o, sub] {
+    if (!sub->parsed()) return;
+    std::vector<std::string> warnings;
+    ModelSpec spec = read_model_spec(o->model, &warnings);
+    if (o->strict) spec.degenerate_inertia_is_warning = false;
+    const Model model = build_model(spec, {}, &warnings);
+    std::vector<std::string> velocities, bodies, links;
+    for (const auto& c : model.coordinate_name) velocities.push_back(c + "dot");
+    for (int i : model.body_link) bodies.push_back(model.link_name[static_cast<std::size_t>(i)]);
+    if (o->format == "json") {
+      nlohmann::ordered_json j;
+      j["model"] = model.name;
+      j["nq"] = model.nq;
+      j["nv"] = model.nv;
+      j["nu"] = model.nu;
+      j["nlink"] = model.nlink;
+      j["coordinates"] = model.coordinate_name;
+      j["velocities"] = velocities;
+      j["bodies"] = bodies;
+      j["links"] = model.link_name;
+      j["inputs"] = model.input_name;
+      j["total_mass"] = model.total_mass();
+      j["warnings"] = warnings;
+      write_output("", j.dump(2) + "\n");
+      return;
+    }
+    for (const std::string& w : warnings) std::cerr << w << "\n";
+    std::string text = fmt::format("model {} ({})\n", model.name, o->model);
+    text += fmt::format("  {} coordinates (nq = nv = {}): {}\n", model.nq, model.nv, fmt::join(model.coordinate_name, " "));
+    text += fmt::format("  {} links, {} with mass: {}\n", model.nlink, bodies.size(), fmt::join(bodies, " "));
+    text += fmt::format("  {} inputs: {}\n", model.nu, fmt::join(model.input_name, " "));
+    text += fmt::format("  total mass {:.6g} kg, gravity ({:g}, {:g}, {:g}) m/s^2\n", model.total_mass(), model.gravity[0], model.gravity[1], model.gravity[2]);
+    if (!warnings.empty()) text += fmt::format("  {} warnings (on stderr)\n", warnings.size());
+    write_output("", text);
+  };
+}
+
+}  // namespace eom::cli

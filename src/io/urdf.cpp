@@ -1,0 +1,178 @@
+// URDF -> ModelSpec. urdfdom parses; this file maps its model onto eom's and
+// turns urdfdom's console messages into one located error line.
+#include "eom/io/urdf.hpp"
+
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <fstream>
+#include <cmath>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "eom/spatial/rotation.hpp"
+
+namespace eom {
+namespace {
+
+// Collects urdfdom's messages instead of letting them reach stderr.
+class Capture : public console_bridge::OutputHandler {
+ public:
+  Capture() { console_bridge::useOutputHandler(this); }
+  ~Capture() override { console_bridge::restorePreviousOutputHandler(); }
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error.empty()) first_error = text;
+  }
+  std::string first_error;
+};
+
+// The line of the first `<tag ... name="name"` in the file, or 0.
+int line_of(const std::string& text, const std::string& tag, const std::string& name) {
+  const std::regex pattern("<" + tag + "\\b[^>]*\\bname\\s*=\\s*\"" + std::regex_replace(name, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") + "\"");
+  std::smatch m;
+  if (!std::regex_search(text, m, pattern)) return 0;
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + m.position(0), '\n'));
+}
+
+GiNaC::ex num(double x) { return GiNaC::numeric(x); }
+
+// urdfdom reads "1.x" as 1 without a word; every numeric attribute must be numbers.
+void check_numbers(const std::string& text, const std::string& path) {
+  static const std::regex attribute(
+      R"re(\b(value|xyz|rpy|ixx|ixy|ixz|iyy|iyz|izz|lower|upper|effort|velocity|damping|friction|multiplier|offset)\s*=\s*"([^"]*)")re");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), attribute); it != std::sregex_iterator(); ++it) {
+    std::istringstream words((*it)[2].str());
+    std::string word;
+    while (words >> word) {
+      char* end = nullptr;
+      const double v = std::strtod(word.c_str(), &end);
+      if (end != word.c_str() + word.size() || !std::isfinite(v)) {
+        const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + it->position(0), '\n'));
+        throw InputError({path, line}, "'" + word + "' in " + (*it)[1].str() + "=\"" + (*it)[2].str() + "\" is not a finite number");
+      }
+    }
+  }
+}
+
+Mat3<double> rotation(const urdf::Rotation& r) {
+  double x, y, z, w;
+  r.getQuaternion(x, y, z, w);
+  return Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
+}
+
+}  // namespace
+
+ModelSpec read_model_urdf(const std::string& path, std::vector<std::string>* warnings) {
+  std::ifstream in(path);
+  if (!in) throw InputError({path, 0}, "cannot open the URDF file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  const auto warn = [&](int line, const std::string& message) {
+    if (warnings) warnings->push_back(SourceLocation{path, line}.str() + ": warning: " + message);
+  };
+
+  check_numbers(text, path);
+  urdf::ModelInterfaceSharedPtr urdf;
+  {
+    Capture capture;
+    urdf = urdf::parseURDF(text);
+    if (!urdf) {
+      std::string message = capture.first_error.empty() ? "malformed URDF" : capture.first_error;
+      message = message.substr(0, message.find('\n'));
+      // point at the element the message names, when it names one
+      int line = 0;
+      const std::regex named("(link|joint) [\\['\"]([^\\]'\"]+)[\\]'\"]");
+      for (auto it = std::sregex_iterator(message.begin(), message.end(), named); it != std::sregex_iterator() && line == 0; ++it) {
+        line = line_of(text, (*it)[1], (*it)[2]);
+      }
+      // the first sentence says what is wrong
+      const auto stop = message.find(".  ");
+      if (stop != std::string::npos) message = message.substr(0, stop + 1);
+      throw InputError({path, line}, "malformed URDF: " + message);
+    }
+  }
+
+  ModelSpec spec;
+  spec.file = path;
+  spec.name = urdf->getName();
+  const urdf::LinkConstSharedPtr root = urdf->getRoot();
+  const bool world_root = root->name == "world";
+  // links in tree order from the root; the root hangs from the world by a fixed joint
+  std::vector<urdf::LinkConstSharedPtr> stack = {root};
+  std::set<std::string> visited;
+  while (!stack.empty()) {
+    const urdf::LinkConstSharedPtr link = stack.back();
+    stack.pop_back();
+    if (!visited.insert(link->name).second) {
+      throw InputError({path, line_of(text, "link", link->name)},
+                       "link '" + link->name + "' is reached twice from the root: the joints form a closed loop, which a tree cannot hold");
+    }
+    for (auto it = link->child_links.rbegin(); it != link->child_links.rend(); ++it) stack.push_back(*it);
+    if (link == root && world_root) {
+      if (link->inertial && link->inertial->mass > 0) warn(line_of(text, "link", link->name), "the root link 'world' has a mass; it is ignored (it stands for the world)");
+      continue;
+    }
+    LinkSpec l;
+    l.name = link->name;
+    l.where = {path, line_of(text, "link", link->name)};
+    const urdf::JointConstSharedPtr joint = link->parent_joint;
+    if (!joint) {
+      l.parent = "world";
+      l.joint_type = JointType::kFixed;
+      l.joint_where = l.where;
+    } else {
+      l.parent = joint->parent_link_name == "world" && world_root ? "world" : joint->parent_link_name;
+      l.joint_where = {path, line_of(text, "joint", joint->name)};
+      l.parent_where = l.joint_where;
+      switch (joint->type) {
+        case urdf::Joint::REVOLUTE:
+        case urdf::Joint::CONTINUOUS: l.joint_type = JointType::kRevolute; break;
+        case urdf::Joint::PRISMATIC: l.joint_type = JointType::kPrismatic; break;
+        case urdf::Joint::FIXED: l.joint_type = JointType::kFixed; break;
+        default:
+          throw InputError(l.joint_where, "joint '" + joint->name + "' is " +
+                                              (joint->type == urdf::Joint::FLOATING ? "floating" : joint->type == urdf::Joint::PLANAR ? "planar" : "of unknown type") +
+                                              "; eom supports revolute, continuous, prismatic and fixed joints");
+      }
+      if (l.joint_type != JointType::kFixed) {
+        l.coordinate = joint->name;
+        l.axis = {num(joint->axis.x), num(joint->axis.y), num(joint->axis.z)};
+      }
+      const urdf::Pose& X = joint->parent_to_joint_origin_transform;
+      l.origin_xyz = {num(X.position.x), num(X.position.y), num(X.position.z)};
+      const Mat3<double> R = rotation(X.rotation);
+      std::array<GiNaC::ex, 9> r;
+      for (int k = 0; k < 9; ++k) r[k] = num(R(k / 3, k % 3));
+      l.origin_rotation = r;
+      if (joint->mimic) warn(l.joint_where.line, "joint '" + joint->name + "' mimics '" + joint->mimic->joint_name + "'; eom ignores <mimic> and keeps it an independent coordinate");
+    }
+    if (link->inertial && link->inertial->mass != 0) {
+      const urdf::Inertial& I = *link->inertial;
+      l.has_mass = true;
+      l.mass = num(I.mass);
+      l.mass_where = l.where;
+      l.inertia_where = l.where;
+      l.com = {num(I.origin.position.x), num(I.origin.position.y), num(I.origin.position.z)};
+      // the tensor is given in the inertial frame: rotate it into the link frame
+      Mat3<double> tensor;
+      tensor << I.ixx, I.ixy, I.ixz, I.ixy, I.iyy, I.iyz, I.ixz, I.iyz, I.izz;
+      const Mat3<double> R = rotation(I.origin.rotation);
+      const Mat3<double> T = R * tensor * R.transpose();
+      l.inertia = {num(T(0, 0)), num(T(1, 1)), num(T(2, 2)), num(T(0, 1)), num(T(0, 2)), num(T(1, 2))};
+    }
+    spec.links.push_back(l);
+  }
+  // every movable joint is actuated, in tree order
+  for (const LinkSpec& l : spec.links) {
+    if (l.coordinate.empty()) continue;
+    const GiNaC::symbol s(l.coordinate);
+    spec.coordinate_symbols.emplace(l.coordinate, s);
+    spec.inputs.push_back({l.coordinate, s, l.joint_where});
+  }
+  spec.degenerate_inertia_is_warning = true;
+  return spec;
+}
+
+}  // namespace eom

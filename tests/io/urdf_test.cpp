@@ -1,0 +1,180 @@
+// Tests io/urdf.hpp on the real robots in ../shared/robots (read from there,
+// never copied; skipped visibly where the folder is absent) and on small
+// hand-written URDFs: structure, masses, inertial frames, the identities of
+// the dynamics, and located errors.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include <Eigen/Eigenvalues>
+
+#include "eom/eom.hpp"
+#include "eom/io/urdf.hpp"
+#include "support/matrix_near.hpp"
+#include "support/random_model.hpp"
+#include "support/run_command.hpp"
+
+namespace eom {
+namespace {
+
+std::string robots_dir() {
+  const char* env = std::getenv("EOM_ROBOTS_DIR");
+  return env ? env : EOM_ROBOTS_DIR;
+}
+
+struct Robot {
+  const char* file;
+  int movable;
+  double mass;  // kg, from ../shared/robots/README.md
+};
+void PrintTo(const Robot& r, std::ostream* os) { *os << r.file; }
+
+class SharedRobot : public ::testing::TestWithParam<Robot> {
+ protected:
+  void SetUp() override {
+    path_ = robots_dir() + "/" + GetParam().file;
+    if (!std::filesystem::exists(path_)) GTEST_SKIP() << "robot file not found: " << path_ << " (set EOM_ROBOTS_DIR)";
+  }
+  std::string path_;
+};
+
+TEST_P(SharedRobot, LoadsWithTheReadmesCountsAndMass) {
+  std::vector<std::string> warnings;
+  ModelSpec spec = read_model_spec(path_, &warnings);
+  const Model model = build_model(spec, {}, &warnings);
+  EXPECT_EQ(model.nq, GetParam().movable);
+  EXPECT_EQ(model.nu, GetParam().movable);
+  EXPECT_NEAR(model.total_mass(), GetParam().mass, 0.006);
+  for (const std::string& w : warnings) EXPECT_NE(w.find(": warning: "), std::string::npos) << w;
+}
+
+TEST_P(SharedRobot, DynamicsIdentities) {
+  const Model model = load_model(path_);
+  Data data(model);
+  std::mt19937 rng(31);
+  for (int s = 0; s < 3; ++s) {
+    const Eigen::VectorXd q = test::random_vector(rng, model.nq, 1.5), qd = test::random_vector(rng, model.nv, 1.0),
+                          qdd = test::random_vector(rng, model.nv, 1.0);
+    const Eigen::MatrixXd D = compute_mass_matrix(model, data, q);
+    EXPECT_MATRIX_NEAR(D, Eigen::MatrixXd(D.transpose()), 0.0);
+    EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(D).eigenvalues()[0], 0.0);
+    const Eigen::MatrixXd C = compute_coriolis_matrix(model, data, q, qd);
+    const Eigen::VectorXd G = compute_gravity(model, data, q);
+    const Eigen::VectorXd tau = compute_inverse_dynamics(model, data, q, qd, qdd);
+    EXPECT_MATRIX_NEAR(Eigen::VectorXd(D * qdd + C * qd + G), tau, 1e-10 * (1 + tau.cwiseAbs().maxCoeff()));
+    // Ddot - 2C skew, Ddot by central differences
+    const double h = 1e-6;
+    const Eigen::MatrixXd Dp = compute_mass_matrix(model, data, q + h * qd);  // copies: both calls return data.D
+    const Eigen::MatrixXd Dm = compute_mass_matrix(model, data, q - h * qd);
+    const Eigen::MatrixXd Ddot = (Dp - Dm) / (2 * h);
+    const Eigen::MatrixXd N = Ddot - 2 * C;
+    EXPECT_MATRIX_NEAR(N, Eigen::MatrixXd(-N.transpose()), 1e-6 * (1 + Ddot.cwiseAbs().maxCoeff()));
+    const Eigen::VectorXd back = compute_forward_dynamics_tau(model, data, q, qd, tau);
+    EXPECT_MATRIX_NEAR(back, qdd, 1e-6);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Robots, SharedRobot,
+                         ::testing::Values(Robot{"double_pendulum.urdf", 2, 0.701}, Robot{"ur5.urdf", 6, 20.99},
+                                           Robot{"z1.urdf", 7, 5.22}, Robot{"panda.urdf", 9, 17.45},
+                                           Robot{"solo12.urdf", 12, 2.50}, Robot{"anymal_b.urdf", 12, 30.48},
+                                           Robot{"hyq.urdf", 12, 86.77}, Robot{"icub.urdf", 29, 28.35}),
+                         [](const auto& info) {
+                           std::string n = info.param.file;
+                           return n.substr(0, n.find('.'));
+                         });
+
+std::string write(const std::string& name, const std::string& text) { return test::write_temp_file(name, text); }
+
+TEST(Urdf, InertialOriginRotatesTheTensorAndContinuousIsRevolute) {
+  const std::string path = write("rotated.urdf", R"(<robot name="r">
+  <link name="world"/>
+  <link name="a">
+    <inertial>
+      <origin xyz="0.1 0.2 0.3" rpy="0 0 1.5707963267948966"/>
+      <mass value="2"/>
+      <inertia ixx="1" iyy="2" izz="3" ixy="0" ixz="0" iyz="0"/>
+    </inertial>
+  </link>
+  <joint name="spin" type="continuous">
+    <parent link="world"/>
+    <child link="a"/>
+    <origin xyz="1 0 0" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+  </joint>
+</robot>)");
+  const Model model = load_model(path);
+  ASSERT_EQ(model.nlink, 1);  // the "world" root stands for the world
+  EXPECT_EQ(model.joint_type[0], JointType::kRevolute);
+  EXPECT_EQ(model.coordinate_name, (std::vector<std::string>{"spin"}));
+  EXPECT_MATRIX_NEAR(model.link_com[0], Vec3<double>(0.1, 0.2, 0.3), 1e-15);
+  // a quarter turn about z swaps ixx and iyy
+  EXPECT_MATRIX_NEAR(model.link_inertia[0], Mat3<double>(Vec3<double>(2, 1, 3).asDiagonal()), 1e-12);
+  EXPECT_MATRIX_NEAR(model.joint_placement[0].p, Vec3<double>(1, 0, 0), 0.0);
+}
+
+TEST(Urdf, DegenerateInertiaWarnsUnlessStrict) {
+  const std::string path = write("placeholder.urdf", R"(<robot name="r">
+  <link name="base">
+    <inertial><mass value="1e-6"/><inertia ixx="1e-6" iyy="1e-6" izz="1e-6" ixy="1e-6" ixz="1e-6" iyz="1e-6"/></inertial>
+  </link>
+  <link name="arm">
+    <inertial><mass value="1"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial>
+  </link>
+  <joint name="j" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+</robot>)");
+  std::vector<std::string> warnings;
+  ModelSpec spec = read_model_spec(path, &warnings);
+  build_model(spec, {}, &warnings);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("placeholder.urdf:2: warning: link 'base'"), std::string::npos) << warnings[0];
+  spec.degenerate_inertia_is_warning = false;
+  EXPECT_THROW(build_model(spec), InputError);
+  // a negative eigenvalue is never accepted
+  const std::string negative = write("negative.urdf", R"(<robot name="r">
+  <link name="a"><inertial><mass value="1"/><inertia ixx="1" iyy="-1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+</robot>)");
+  EXPECT_THROW(load_model(negative), InputError);
+}
+
+struct BadUrdf {
+  const char* name;
+  std::string text;
+  const char* message;
+};
+void PrintTo(const BadUrdf& b, std::ostream* os) { *os << b.name; }
+class UrdfBadFile : public ::testing::TestWithParam<BadUrdf> {};
+
+TEST_P(UrdfBadFile, ExitTwoOneLine) {
+  const std::string path = write(std::string(GetParam().name) + ".urdf", GetParam().text);
+  const test::CommandResult r = test::run_eom("info " + path);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+  EXPECT_NE(r.err.find(GetParam().message), std::string::npos) << r.err;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, UrdfBadFile,
+    ::testing::Values(
+        BadUrdf{"missing_parent",
+                "<robot name=\"r\">\n<link name=\"a\"/>\n<link name=\"b\"/>\n<joint name=\"j\" type=\"fixed\">\n<parent link=\"nothere\"/><child link=\"b\"/></joint>\n</robot>\n",
+                "missing_parent.urdf:4: error: malformed URDF: Failed to build tree: parent link [nothere] of joint [j] not found."},
+        BadUrdf{"bad_number",
+                "<robot name=\"r\">\n<link name=\"a\">\n<inertial><mass value=\"1.x\"/><inertia ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>\n</link>\n</robot>\n",
+                "bad_number.urdf:3: error: '1.x' in value=\"1.x\" is not a finite number"},
+        BadUrdf{"cycle",
+                "<robot name=\"r\">\n<link name=\"a\"/>\n<link name=\"b\"/>\n<link name=\"c\"/>\n<joint name=\"j1\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>\n"
+                "<joint name=\"j2\" type=\"fixed\"><parent link=\"b\"/><child link=\"c\"/></joint>\n<joint name=\"j3\" type=\"fixed\"><parent link=\"c\"/><child link=\"b\"/></joint>\n</robot>\n",
+                "closed loop"},
+        BadUrdf{"malformed_xml", "<robot name=\"r\"><link name=\"a\"></robot>\n", "malformed URDF"},
+        BadUrdf{"floating_joint",
+                "<robot name=\"r\">\n<link name=\"a\"/>\n<link name=\"b\"/>\n<joint name=\"free\" type=\"floating\"><parent link=\"a\"/><child link=\"b\"/></joint>\n</robot>\n",
+                "urdf:4: error: joint 'free' is floating"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace eom
