@@ -3,7 +3,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 
-.PHONY: demo test bench build deps clean
+.PHONY: demo test test-sanitize fuzz bench build deps clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -21,6 +21,14 @@ demo: build
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+test-sanitize: deps
+	@cmake -S . -B $(BUILD)-sanitize -DCMAKE_BUILD_TYPE=Debug -DEOM_SANITIZE=ON -DEOM_BUILD_BENCH=OFF >/dev/null
+	@cmake --build $(BUILD)-sanitize -j $(JOBS)
+	@cd $(BUILD)-sanitize && LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp ctest --output-on-failure -j $(JOBS)
+
+fuzz:
+	@bash scripts/fuzz.sh
 
 bench: build
 	@for b in $(BUILD)/bench/eom_bench_*; do $$b --benchmark_counters_tabular=true; done

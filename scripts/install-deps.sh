@@ -17,6 +17,9 @@ packages=(
   python3-numpy python3-sympy  # tests run the generated Python and parse the JSON with SymPy
 )
 
+# extra packages for `make fuzz`: clang with libFuzzer
+if [[ "${1:-}" == "--fuzz" ]]; then packages+=(clang libclang-rt-14-dev); fi
+
 missing=()
 for p in "${packages[@]}"; do
   status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)

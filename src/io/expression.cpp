@@ -8,10 +8,26 @@
 #include <set>
 #include <vector>
 
+#include <cln/malloc.h>
+
 #include "eom/io/error.hpp"
 
 namespace eom {
 namespace {
+
+// GiNaC computes exact powers eagerly (2681^-(0*8407*...)); CLN then asks for
+// gigabytes. Refuse any single CLN block over 4 MB (a 30-million-digit number): the parse fails with an
+// error instead of exhausting memory (a fuzzer found such inputs).
+void* bounded_cln_malloc(std::size_t size) {
+  if (size > (std::size_t{1} << 22)) throw std::bad_alloc();
+  void* p = std::malloc(size);
+  if (p == nullptr) throw std::bad_alloc();
+  return p;
+}
+const bool kBoundedCln = [] {
+  cln::malloc_hook = bounded_cln_malloc;
+  return true;
+}();
 
 const std::set<std::string>& function_names() {
   static const std::set<std::string> names = {"sin",  "cos",  "tan",  "asin", "acos",
@@ -38,7 +54,22 @@ std::string exact_number(std::string_view literal) {
       if (after_point) --exponent;
     }
   }
-  if (i < literal.size()) exponent += std::stol(std::string(literal.substr(i + 1)));
+  if (i < literal.size()) {
+    // the exponent, capped: 1e400 overflows a double anyway, and 1e88888 would
+    // spell out 88888 zeros (a fuzzer found it)
+    long e = 0;
+    bool negative = false;
+    std::size_t j = i + 1;
+    if (j < literal.size() && (literal[j] == '+' || literal[j] == '-')) negative = literal[j++] == '-';
+    for (; j < literal.size(); ++j) {
+      e = e * 10 + (literal[j] - '0');
+      if (e > 400) throw ExpressionError(0, "number '" + std::string(literal) + "' is out of range");
+    }
+    exponent += negative ? -e : e;
+  }
+  if (std::abs(exponent) > 400 + static_cast<long>(mantissa.size())) {
+    throw ExpressionError(0, "number '" + std::string(literal) + "' is out of range");
+  }
   while (mantissa.size() > 1 && mantissa[0] == '0') mantissa.erase(0, 1);
   if (exponent >= 0) return "(" + mantissa + std::string(exponent, '0') + ")";
   return "(" + mantissa + "/1" + std::string(-exponent, '0') + ")";
@@ -82,7 +113,11 @@ GiNaC::ex parse_expression(std::string_view text, const SymbolTable& symbols,
       if (literal.find('.') != literal.rfind('.')) {
         throw ExpressionError(column(start), "malformed number '" + std::string(literal) + "'");
       }
-      out += exact_number(literal);
+      try {
+        out += exact_number(literal);
+      } catch (const ExpressionError& e) {
+        throw ExpressionError(column(start), e.what());
+      }
       if (i < text.size() && is_ident_start(text[i])) {
         const std::size_t unit_start = i;
         while (i < text.size() && is_ident_char(text[i])) ++i;
@@ -143,6 +178,19 @@ GiNaC::ex parse_expression(std::string_view text, const SymbolTable& symbols,
       ++i;
     } else if (c == '*' || c == '/' || c == '^') {
       if (expect_operand) throw ExpressionError(column(start), std::string("expected a value before '") + c + "'");
+      if (c == '^') {
+        // GiNaC raises exact numbers to integer powers eagerly: x^94734369833440 would
+        // exhaust memory (a fuzzer found it); no model needs a literal power above 1000
+        std::size_t j = i + 1;
+        while (j < text.size() && (std::isspace(static_cast<unsigned char>(text[j])) || text[j] == '+' || text[j] == '-')) ++j;
+        std::size_t digits = 0;
+        double magnitude = 0;
+        while (j + digits < text.size() && is_digit(text[j + digits])) {
+          magnitude = magnitude * 10 + (text[j + digits] - '0');
+          ++digits;
+        }
+        if (magnitude > 1000) throw ExpressionError(column(j), "exponent too large (at most 1000)");
+      }
       out += c;
       expect_operand = true;
       ++i;
@@ -160,6 +208,8 @@ GiNaC::ex parse_expression(std::string_view text, const SymbolTable& symbols,
   reader.strict = true;
   try {
     return reader(out);
+  } catch (const std::bad_alloc&) {
+    throw ExpressionError(1, "a number in this expression is too large to compute exactly");
   } catch (const std::exception& e) {
     // the checks above should leave nothing for GiNaC to reject (e.g. atan2(1))
     std::string what = e.what();

@@ -68,7 +68,10 @@ ModelSpec read_model_urdf(const std::string& path, std::vector<std::string>* war
   if (!in) throw InputError({path, 0}, "cannot open the URDF file");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  return read_model_urdf_string(buffer.str(), path, warnings);
+}
+
+ModelSpec read_model_urdf_string(const std::string& text, const std::string& path, std::vector<std::string>* warnings) {
   const auto warn = [&](int line, const std::string& message) {
     if (warnings) warnings->push_back(SourceLocation{path, line}.str() + ": warning: " + message);
   };

@@ -43,7 +43,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadRun{"wrong_count", "eval " + kModel + " --q \"1 2 3 4\"", "--q: error: expected 5 values (x y q1 q2 q3), got 4"},
         BadRun{"nan", "eval " + kModel + " --q \"1 2 nan 4 5\"", "not a finite number"},
-        BadRun{"infinite", "eval " + kModel + " --q \"1 2 1e999 4 5\"", "not finite"},
+        BadRun{"infinite", "eval " + kModel + " --q \"1 2 1e999 4 5\"", "out of range"},
         BadRun{"unknown_unit", "eval " + kModel + " --q \"1 2 150dg 4 5\"", "unknown unit 'dg'"},
         BadRun{"bad_expression", "eval " + kModel + " --q \"1 2 sqrt(3 4 5\"", "--q"},
         BadRun{"qd_count", "eval " + kModel + " " + kQ + " --qd \"1 2\"", "--qd: error: expected 5 values"},

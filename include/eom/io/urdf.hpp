@@ -21,4 +21,8 @@ namespace eom {
 /// ("file:line: ...") for malformed XML, missing links, cycles, bad numbers.
 ModelSpec read_model_urdf(const std::string& path, std::vector<std::string>* warnings = nullptr);
 
+/// The same, from text in memory; `file` names it in messages.
+ModelSpec read_model_urdf_string(const std::string& text, const std::string& file,
+                                 std::vector<std::string>* warnings = nullptr);
+
 }  // namespace eom

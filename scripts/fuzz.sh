@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets with clang and runs each for FUZZ_SECONDS
+# (default 60). A crash leaves its input in build-fuzz/; copy it into
+# fuzz/regressions/ once fixed, where the test suite replays it.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh --fuzz
+seconds=${FUZZ_SECONDS:-60}
+export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp"
+export UBSAN_OPTIONS="print_stacktrace=1"
+status=0
+cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+  -DEOM_BUILD_FUZZ=ON -DEOM_BUILD_TESTS=OFF -DEOM_BUILD_BENCH=OFF -DEOM_BUILD_CLI=OFF \
+  -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined" >/dev/null
+cmake --build build-fuzz -j "$(nproc)"
+for target in yaml urdf expression; do
+  echo "== fuzz_${target} for ${seconds} s =="
+  mkdir -p "build-fuzz/corpus/${target}"
+  if ! (cd build-fuzz && ./fuzz/fuzz_${target} -max_total_time="${seconds}" -print_final_stats=1 \
+          "corpus/${target}" "../fuzz/corpus/${target}" > "fuzz_${target}.log" 2>&1); then
+    echo "fuzz_${target} found a problem; see build-fuzz/fuzz_${target}.log and build-fuzz/crash-*"
+    status=1
+  fi
+  grep -E "^stat::(number_of_executed_units|new_units_added)" "build-fuzz/fuzz_${target}.log" || true
+done
+exit $status

@@ -1,0 +1,66 @@
+// Replays every input a fuzzer once crashed on (fuzz/regressions/<target>/):
+// each must now end in a documented input error or succeed.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "eom/eom.hpp"
+#include "eom/io/expression.hpp"
+#include "eom/io/urdf.hpp"
+#include "eom/io/yaml.hpp"
+
+namespace eom {
+namespace {
+
+void run_target(const std::string& target, const std::string& text) {
+  try {
+    if (target == "expression") {
+      const GiNaC::symbol x("x");
+      expression_value(parse_expression(text, {{"x", x}}).subs(x == 2));
+    } else if (target == "yaml") {
+      build_model(read_model_yaml_string(text, "fuzz.yaml"));
+    } else if (target == "urdf") {
+      std::vector<std::string> warnings;
+      build_model(read_model_urdf_string(text, "fuzz.urdf", &warnings), {}, &warnings);
+    }
+  } catch (const InputError&) {
+  } catch (const ExpressionError&) {
+  }
+}
+
+TEST(FuzzRegressions, EveryKeptInputIsHandled) {
+  const std::filesystem::path root = std::filesystem::path(EOM_SOURCE_DIR) / "fuzz" / "regressions";
+  int count = 0;
+  for (const char* target : {"expression", "yaml", "urdf"}) {
+    if (!std::filesystem::exists(root / target)) continue;
+    for (const auto& entry : std::filesystem::directory_iterator(root / target)) {
+      std::ifstream in(entry.path(), std::ios::binary);
+      std::stringstream s;
+      s << in.rdbuf();
+      SCOPED_TRACE(entry.path().string());
+      EXPECT_NO_THROW(run_target(target, s.str()));
+      ++count;
+    }
+  }
+  EXPECT_GE(count, 1);
+}
+
+TEST(FuzzRegressions, HugeExponentIsAnErrorAtItsColumn) {
+  try {
+    parse_expression("2 + 1e88888888", {});
+    FAIL();
+  } catch (const ExpressionError& e) {
+    EXPECT_EQ(e.column(), 5);
+    EXPECT_NE(std::string(e.what()).find("out of range"), std::string::npos);
+  }
+}
+
+TEST(FuzzRegressions, HugePowerIsAnError) {
+  EXPECT_THROW(parse_expression("2^94734369833440", {}), ExpressionError);
+  EXPECT_DOUBLE_EQ(expression_value(parse_expression("2^10", {})), 1024);
+}
+
+}  // namespace
+}  // namespace eom
