@@ -43,9 +43,12 @@ target_link_libraries(eom_cli_tests PRIVATE eom_test_support GTest::gtest_main)
 add_dependencies(eom_cli_tests eom_cli)
 gtest_discover_tests(eom_cli_tests DISCOVERY_TIMEOUT 60)
 
-# packaging: install, then build a find_package(eom) consumer (fmt's habit)
+# packaging: install, then build a find_package(eom) consumer (fmt's habit);
+# not in sanitizer builds, whose library needs the sanitizer runtime to link
+if(NOT EOM_SANITIZE)
 add_test(NAME packaging.find_package
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packaging/find_package_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+endif()
 
 # generated code: `eom derive --format cpp` at build time, compiled into a test
 set(generated_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)

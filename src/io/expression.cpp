@@ -29,6 +29,18 @@ const bool kBoundedCln = [] {
   return true;
 }();
 
+}  // namespace
+}  // namespace eom
+
+#if defined(__SANITIZE_ADDRESS__)
+// Under LeakSanitizer (make test-sanitize): GiNaC and CLN keep caches that
+// they never free; those are not eom's leaks.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libginac.so\nleak:libcln.so\n"; }
+#endif
+
+namespace eom {
+namespace {
+
 const std::set<std::string>& function_names() {
   static const std::set<std::string> names = {"sin",  "cos",  "tan",  "asin", "acos",
                                               "atan", "atan2", "sinh", "cosh", "tanh",

@@ -9,6 +9,7 @@ namespace eom {
 namespace {
 
 TEST(NoAllocation, EveryAlgorithmAfterWorkspaceIsBuilt) {
+  if (!test::allocation_counting_available()) GTEST_SKIP() << "malloc belongs to the sanitizer in this build";
   std::mt19937 rng(11);
   const Model model = test::random_model(rng, 12);
   Data data(model);
@@ -38,6 +39,7 @@ TEST(NoAllocation, EveryAlgorithmAfterWorkspaceIsBuilt) {
 }
 
 TEST(NoAllocation, CounterSeesAllocations) {
+  if (!test::allocation_counting_available()) GTEST_SKIP() << "malloc belongs to the sanitizer in this build";
   // the counter must be able to fail: an Eigen heap vector is one allocation
   std::size_t count = 0;
   {

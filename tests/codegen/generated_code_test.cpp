@@ -74,6 +74,7 @@ TEST(GeneratedCode, RegressorAgreesWithLibrary) {
 }
 
 TEST(GeneratedCode, AllocatesNothing) {
+  if (!test::allocation_counting_available()) GTEST_SKIP() << "malloc belongs to the sanitizer in this build";
   namespace gen = eom_generated::three_link_biped;
   const gen::Vector q = gen::Vector::Constant(0.3), qd = gen::Vector::Constant(-0.2);
   Eigen::Matrix<double, 5, 5> D, C;

@@ -4,6 +4,15 @@
 
 #include <atomic>
 
+#if defined(__SANITIZE_ADDRESS__)
+// AddressSanitizer owns malloc: no counting (the allocation tests skip themselves)
+namespace eom::test {
+CountAllocations::CountAllocations() {}
+CountAllocations::~CountAllocations() {}
+std::size_t CountAllocations::count() const { return 0; }
+bool allocation_counting_available() { return false; }
+}  // namespace eom::test
+#else
 extern "C" {
 void* __libc_malloc(std::size_t size);
 void* __libc_calloc(std::size_t n, std::size_t size);
@@ -41,5 +50,7 @@ CountAllocations::CountAllocations() {
 }
 CountAllocations::~CountAllocations() { counting = false; }
 std::size_t CountAllocations::count() const { return allocations.load(); }
+bool allocation_counting_available() { return true; }
 
 }  // namespace eom::test
+#endif

@@ -6,6 +6,9 @@
 
 namespace eom::test {
 
+/// False under AddressSanitizer, which replaces malloc itself.
+bool allocation_counting_available();
+
 class CountAllocations {
  public:
   CountAllocations();
