@@ -36,6 +36,7 @@ const bool kBoundedCln = [] {
 // Under LeakSanitizer (make test-sanitize): GiNaC and CLN keep caches that
 // they never free; those are not eom's leaks.
 extern "C" const char* __lsan_default_suppressions() { return "leak:libginac.so\nleak:libcln.so\n"; }
+extern "C" const char* __lsan_default_options() { return "print_suppressions=0"; }
 #endif
 
 namespace eom {
