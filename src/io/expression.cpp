@@ -35,7 +35,10 @@ const bool kBoundedCln = [] {
 #if defined(__SANITIZE_ADDRESS__)
 // Under LeakSanitizer (make test-sanitize): GiNaC and CLN keep caches that
 // they never free; those are not eom's leaks.
-extern "C" const char* __lsan_default_suppressions() { return "leak:libginac.so\nleak:libcln.so\n"; }
+extern "C" const char* __lsan_default_suppressions() {
+  // urdfdom: a URDF with a closed loop leaves its model in a shared_ptr cycle
+  return "leak:libginac.so\nleak:libcln.so\nleak:liburdfdom_model.so\n";
+}
 extern "C" const char* __lsan_default_options() { return "print_suppressions=0"; }
 #endif
 
