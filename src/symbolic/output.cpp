@@ -1,6 +1,7 @@
 #include "eom/symbolic/output.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -129,6 +130,22 @@ std::string latex_text(const std::string& text) {
     }
   }
   return out;
+}
+
+// A printer for generated code: q, qd, qdd become indexed arrays and the
+// kept parameters fields, e.g. q[0] and p.m_leg (C++), q(1) and p.m_leg (MATLAB).
+ExpressionPrinter code_printer(const Equations& eq, Syntax syntax, bool one_based, bool brackets,
+                               const std::function<std::string(const std::string&)>& parameter) {
+  ExpressionPrinter printer(syntax, symbol_order(eq), state_count(eq));
+  const auto index = [&](const std::string& array, std::size_t k) {
+    const std::size_t i = one_based ? k + 1 : k;
+    return brackets ? fmt::format("{}[{}]", array, i) : fmt::format("{}({})", array, i);
+  };
+  for (std::size_t k = 0; k < eq.q.size(); ++k) printer.rename(eq.q[k], index("q", k));
+  for (std::size_t k = 0; k < eq.qd.size(); ++k) printer.rename(eq.qd[k], index("qd", k));
+  for (std::size_t k = 0; k < eq.qdd.size(); ++k) printer.rename(eq.qdd[k], index("qdd", k));
+  for (const SymbolicParameter& sp : eq.parameters) printer.rename(sp.symbol, parameter(sp.name));
+  return printer;
 }
 
 }  // namespace
@@ -303,11 +320,8 @@ std::string write_json(const Equations& eq, const std::string& source) {
 }
 
 std::string write_matlab(const Equations& eq, const std::string& source) {
-  ExpressionPrinter printer(Syntax::kMatlab, symbol_order(eq), state_count(eq));
-  for (std::size_t k = 0; k < eq.q.size(); ++k) printer.rename(eq.q[k], fmt::format("q({})", k + 1));
-  for (std::size_t k = 0; k < eq.qd.size(); ++k) printer.rename(eq.qd[k], fmt::format("qd({})", k + 1));
-  for (std::size_t k = 0; k < eq.qdd.size(); ++k) printer.rename(eq.qdd[k], fmt::format("qdd({})", k + 1));
-  for (const SymbolicParameter& p : eq.parameters) printer.rename(p.symbol, "p." + identifier(p.name));
+  ExpressionPrinter printer =
+      code_printer(eq, Syntax::kMatlab, true, false, [](const std::string& n) { return "p." + identifier(n); });
   // outputs D, C, G, B first, so that [D, C, G, B] = f(q, qd) works
   std::vector<std::string> order;
   for (const char* t : {"D", "C", "G", "B"}) {
@@ -355,11 +369,8 @@ std::string write_matlab(const Equations& eq, const std::string& source) {
 }
 
 std::string write_python(const Equations& eq, const std::string& source) {
-  ExpressionPrinter printer(Syntax::kPython, symbol_order(eq), state_count(eq));
-  for (std::size_t k = 0; k < eq.q.size(); ++k) printer.rename(eq.q[k], fmt::format("q[{}]", k));
-  for (std::size_t k = 0; k < eq.qd.size(); ++k) printer.rename(eq.qd[k], fmt::format("qd[{}]", k));
-  for (std::size_t k = 0; k < eq.qdd.size(); ++k) printer.rename(eq.qdd[k], fmt::format("qdd[{}]", k));
-  for (const SymbolicParameter& p : eq.parameters) printer.rename(p.symbol, "p[\"" + p.name + "\"]");
+  const ExpressionPrinter printer =
+      code_printer(eq, Syntax::kPython, false, true, [](const std::string& n) { return "p[\"" + n + "\"]"; });
   std::string out = "\"\"\"\n" + header_comment(eq, source, "") + "\"\"\"\nimport numpy as np\n\n";
   out += "COORDINATES = [" + joined([&] {
     std::vector<std::string> v;
@@ -392,11 +403,8 @@ std::string write_python(const Equations& eq, const std::string& source) {
 }
 
 std::string write_cpp(const Equations& eq, const std::string& source) {
-  ExpressionPrinter printer(Syntax::kCpp, symbol_order(eq), state_count(eq));
-  for (std::size_t k = 0; k < eq.q.size(); ++k) printer.rename(eq.q[k], fmt::format("q[{}]", k));
-  for (std::size_t k = 0; k < eq.qd.size(); ++k) printer.rename(eq.qd[k], fmt::format("qd[{}]", k));
-  for (std::size_t k = 0; k < eq.qdd.size(); ++k) printer.rename(eq.qdd[k], fmt::format("qdd[{}]", k));
-  for (const SymbolicParameter& p : eq.parameters) printer.rename(p.symbol, "p." + identifier(p.name));
+  const ExpressionPrinter printer =
+      code_printer(eq, Syntax::kCpp, false, true, [](const std::string& n) { return "p." + identifier(n); });
   const std::string ns = identifier(eq.name.empty() ? "model" : eq.name) + (eq.terms.count("Y") ? "_regressor" : "");
   const int n = static_cast<int>(eq.q.size());
   std::string out = header_comment(eq, source, "// ");

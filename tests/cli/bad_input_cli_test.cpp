@@ -2,6 +2,7 @@
 // saying what and where, and nothing on stdout.
 #include <gtest/gtest.h>
 
+#include "support/bad_run.hpp"
 #include "support/run_command.hpp"
 
 namespace eom {
@@ -10,24 +11,11 @@ namespace {
 const std::string kModel = std::string(EOM_SOURCE_DIR) + "/examples/three_link.yaml";
 const std::string kQ = "--q \"0.5 sqrt(3)/2 150deg 120deg 30deg\"";
 
-struct BadRun {
-  const char* name;
-  std::string args;
-  const char* message;
-};
-void PrintTo(const BadRun& c, std::ostream* os) { *os << c.name; }
-
+using test::BadRun;
 
 class EvalBadInput : public ::testing::TestWithParam<BadRun> {};
 
-TEST_P(EvalBadInput, ExitTwoOneLineNoOutput) {
-  const test::CommandResult r = test::run_eom(GetParam().args);
-  EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_EQ(r.out, "");
-  ASSERT_FALSE(r.err.empty());
-  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
-  EXPECT_NE(r.err.find(GetParam().message), std::string::npos) << r.err;
-}
+TEST_P(EvalBadInput, ExitTwoOneLineNoOutput) { test::expect_clean_failure(GetParam()); }
 
 const std::string kBadMass = test::write_temp_file("bad_mass.yaml", R"(name: bad
 links:

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "support/bad_run.hpp"
 #include "support/run_command.hpp"
 
 namespace eom {
@@ -133,22 +134,11 @@ TEST(DeriveCli, OutputFileIsWholeOrAbsent) {
   EXPECT_EQ(std::system(("grep -q 'G\\[2\\] = 981/5' " + path).c_str()), 0);
 }
 
-struct BadRun {
-  const char* name;
-  std::string args;
-  const char* message;
-};
-void PrintTo(const BadRun& b, std::ostream* os) { *os << b.name; }
+using test::BadRun;
 
 class SymbolicBadInput : public ::testing::TestWithParam<BadRun> {};
 
-TEST_P(SymbolicBadInput, ExitTwoOneLineNoOutput) {
-  const test::CommandResult r = test::run_eom(GetParam().args);
-  EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_EQ(r.out, "");
-  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
-  EXPECT_NE(r.err.find(GetParam().message), std::string::npos) << r.err;
-}
+TEST_P(SymbolicBadInput, ExitTwoOneLineNoOutput) { test::expect_clean_failure(GetParam()); }
 
 const std::string kBadEnergy = test::write_temp_file("bad_energy.yaml", "coordinates: [a, a]\nkinetic_energy: adot^2\npotential_energy: 0\n");
 const std::string kVelocityU = test::write_temp_file("velocity_u.yaml", "coordinates: [a]\nkinetic_energy: adot^2\npotential_energy: adot\n");

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/bad_run.hpp"
 #include "support/run_command.hpp"
 
 namespace eom {
@@ -93,21 +94,10 @@ TEST(JacobianCli, SeedRpJacobians) {
   EXPECT_NEAR(k["Jv"][1][0].get<double>(), 0.25, 1e-14);
 }
 
-struct BadRun {
-  const char* name;
-  std::string args;
-  const char* message;
-};
-void PrintTo(const BadRun& b, std::ostream* os) { *os << b.name; }
+using test::BadRun;
 class MechanicsBadInput : public ::testing::TestWithParam<BadRun> {};
 
-TEST_P(MechanicsBadInput, ExitTwoOneLineNoOutput) {
-  const test::CommandResult r = test::run_eom(GetParam().args);
-  EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_EQ(r.out, "");
-  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
-  EXPECT_NE(r.err.find(GetParam().message), std::string::npos) << r.err;
-}
+TEST_P(MechanicsBadInput, ExitTwoOneLineNoOutput) { test::expect_clean_failure(GetParam()); }
 
 const std::string kBadDh = test::write_temp_file("bad_dh.yaml", "dh:\n  convention: modified\n  rows:\n    - {name: a, joint: [revolute, 0, 0]}\n");
 
