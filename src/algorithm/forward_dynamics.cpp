@@ -6,6 +6,40 @@
 
 namespace eom {
 
+void factor_mass_matrix(const Model& model, Data& data) {
+  (void)model;
+  MatX<double>& H = data.D_factor;
+  H = data.D;
+  const std::vector<int>& parent = data.velocity_parent;
+  // leaves first; every update touches only (descendant, ancestor) entries
+  for (auto t = data.velocity_tree_order.rbegin(); t != data.velocity_tree_order.rend(); ++t) {
+    const int k = *t;
+    if (!(H(k, k) > 0)) {
+      throw ArgumentError("compute_forward_dynamics: the mass matrix is not positive definite");
+    }
+    for (int i = parent[k]; i >= 0; i = parent[i]) {
+      const double a = H(k, i) / H(k, k);
+      for (int j = i; j >= 0; j = parent[j]) H(i, j) -= a * H(k, j);
+      H(k, i) = a;
+    }
+  }
+}
+
+void solve_mass_matrix(const Model& model, const Data& data, VecX<double>& b) {
+  (void)model;
+  const MatX<double>& H = data.D_factor;
+  const std::vector<int>& parent = data.velocity_parent;
+  const std::vector<int>& order = data.velocity_tree_order;
+  // L^T y = b, leaves first; then diag; then L x = y, root first
+  for (auto t = order.rbegin(); t != order.rend(); ++t) {
+    for (int i = parent[*t]; i >= 0; i = parent[i]) b[i] -= H(*t, i) * b[*t];
+  }
+  for (int k = 0; k < b.size(); ++k) b[k] /= H(k, k);
+  for (const int k : order) {
+    for (int i = parent[k]; i >= 0; i = parent[i]) b[k] -= H(k, i) * b[i];
+  }
+}
+
 const VecX<double>& compute_forward_dynamics_tau(const Model& model, Data& data,
                                                  const VecRef<double>& q,
                                                  const VecRef<double>& qd,
@@ -13,14 +47,10 @@ const VecX<double>& compute_forward_dynamics_tau(const Model& model, Data& data,
   detail::check_size("compute_forward_dynamics", "tau", tau.size(), "nv", model.nv);
   // rhs = tau - (C qd + G): one Newton-Euler sweep at zero acceleration
   detail::rnea_pass<double>(model, data, q, qd, nullptr, true, data.rhs);
-  data.rhs = tau - data.rhs;
+  data.qdd = tau - data.rhs;
   compute_mass_matrix(model, data, q);
-  data.D_cholesky.compute(data.D);
-  if (data.D_cholesky.info() != Eigen::Success) {
-    throw ArgumentError("compute_forward_dynamics: the mass matrix is not positive definite");
-  }
-  data.qdd = data.rhs;
-  data.D_cholesky.solveInPlace(data.qdd);
+  factor_mass_matrix(model, data);
+  solve_mass_matrix(model, data, data.qdd);
   return data.qdd;
 }
 

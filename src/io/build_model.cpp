@@ -140,7 +140,7 @@ Model build_model(const ModelSpec& spec, const ParameterValues& overrides, std::
     const int parent = tree.parent[file_index];
     model.link_parent.push_back(parent < 0 ? -1 : position[parent]);
     model.joint_type.push_back(link.joint_type);
-    if (!link.coordinate.empty()) tree_coordinates.push_back(link.coordinate);
+    if (!link.coordinate.empty() && link.joint_type != JointType::kFree) tree_coordinates.push_back(link.coordinate);
 
     // joint placement and axis
     const Vec3<double> xyz = eval.vector(link.origin_xyz, link.joint_where, what + " origin xyz");
@@ -151,7 +151,7 @@ Model build_model(const ModelSpec& spec, const ParameterValues& overrides, std::
     }
     model.joint_placement.push_back({R, xyz});
     Vec3<double> axis = eval.vector(link.axis, link.joint_where, what + " joint axis");
-    if (link.joint_type != JointType::kFixed) {
+    if (link.joint_type == JointType::kRevolute || link.joint_type == JointType::kPrismatic) {
       if (axis.norm() < 1e-12) throw InputError(link.joint_where, what + ": the joint axis is zero");
       axis.normalize();
     }
@@ -206,12 +206,41 @@ Model build_model(const ModelSpec& spec, const ParameterValues& overrides, std::
       }
     }
   }
-  model.coordinate_name = coordinates;
-  model.nq = model.nv = static_cast<int>(coordinates.size());
+  // free joints first (7 coordinates, 6 velocities each, in tree order), then
+  // the one-dof joints in the chosen order
+  std::vector<int> free_links;
   for (int t = 0; t < model.nlink; ++t) {
-    const std::string& c = spec.links[order[t]].coordinate;
-    model.joint_q_index.push_back(
-        c.empty() ? -1 : static_cast<int>(std::find(coordinates.begin(), coordinates.end(), c) - coordinates.begin()));
+    if (model.joint_type[t] == JointType::kFree) free_links.push_back(t);
+  }
+  const int nfree = static_cast<int>(free_links.size());
+  for (int t : free_links) {
+    const std::string& prefix = spec.links[order[t]].coordinate;
+    for (const char* s : {"_x", "_y", "_z", "_qx", "_qy", "_qz", "_qw"}) model.coordinate_name.push_back(prefix + s);
+    for (const char* s : {"_vx", "_vy", "_vz", "_wx", "_wy", "_wz"}) model.velocity_name.push_back(prefix + s);
+  }
+  for (const std::string& c : coordinates) {
+    if (std::find(model.coordinate_name.begin(), model.coordinate_name.end(), c) != model.coordinate_name.end()) {
+      throw InputError(spec.coordinates_where, "coordinate '" + c + "' is also a coordinate of a free joint");
+    }
+    model.coordinate_name.push_back(c);
+    model.velocity_name.push_back(c);
+  }
+  model.nq = static_cast<int>(model.coordinate_name.size());
+  model.nv = static_cast<int>(model.velocity_name.size());
+  for (int t = 0; t < model.nlink; ++t) {
+    const LinkSpec& link = spec.links[order[t]];
+    if (link.joint_type == JointType::kFree) {
+      const int f = static_cast<int>(std::find(free_links.begin(), free_links.end(), t) - free_links.begin());
+      model.joint_q_index.push_back(7 * f);
+      model.joint_v_index.push_back(6 * f);
+    } else if (link.coordinate.empty()) {
+      model.joint_q_index.push_back(-1);
+      model.joint_v_index.push_back(-1);
+    } else {
+      const int k = static_cast<int>(std::find(coordinates.begin(), coordinates.end(), link.coordinate) - coordinates.begin());
+      model.joint_q_index.push_back(7 * nfree + k);
+      model.joint_v_index.push_back(6 * nfree + k);
+    }
   }
 
   // B = (d q_act / d q)^T, constant because each input is affine in q
@@ -220,8 +249,9 @@ Model build_model(const ModelSpec& spec, const ParameterValues& overrides, std::
   for (int j = 0; j < model.nu; ++j) {
     const InputSpec& input = spec.inputs[j];
     model.input_name.push_back(input.name);
-    for (int k = 0; k < model.nq; ++k) {
-      const GiNaC::symbol& qk = spec.coordinate_symbols.at(coordinates[k]);
+    for (std::size_t c = 0; c < coordinates.size(); ++c) {
+      const int k = 6 * nfree + static_cast<int>(c);
+      const GiNaC::symbol& qk = spec.coordinate_symbols.at(coordinates[c]);
       const GiNaC::ex derivative = input.value.diff(qk);
       for (const auto& [name, symbol] : spec.coordinate_symbols) {
         if (derivative.has(symbol)) {
@@ -234,6 +264,33 @@ Model build_model(const ModelSpec& spec, const ParameterValues& overrides, std::
     }
   }
   return model;
+}
+
+void add_floating_base(ModelSpec& spec, const std::string& prefix) {
+  std::vector<LinkSpec*> roots;
+  for (LinkSpec& link : spec.links) {
+    if (link.parent == "world") roots.push_back(&link);
+  }
+  if (roots.size() != 1) {
+    std::string names;
+    for (const LinkSpec* r : roots) names += (names.empty() ? "" : ", ") + r->name;
+    throw InputError({spec.file, 0}, "a floating base needs exactly one link attached to the world; this model has " +
+                                         std::to_string(roots.size()) + (names.empty() ? "" : " (" + names + ")"));
+  }
+  LinkSpec& root = *roots.front();
+  if (root.joint_type != JointType::kFixed) {
+    throw InputError(root.joint_where, "link '" + root.name + "' hangs from the world by a " +
+                                           std::string(joint_type_name(root.joint_type)) +
+                                           " joint; a floating base replaces a fixed one");
+  }
+  for (const LinkSpec& link : spec.links) {
+    if (!link.coordinate.empty() && link.coordinate.rfind(prefix + "_", 0) == 0) {
+      throw InputError(link.joint_where, "coordinate '" + link.coordinate + "' clashes with the floating base's '" +
+                                             prefix + "_...' coordinates");
+    }
+  }
+  root.joint_type = JointType::kFree;
+  root.coordinate = prefix;
 }
 
 std::vector<double> parameter_values(const ModelSpec& spec, const ParameterValues& overrides) {

@@ -47,14 +47,15 @@ LinkSpec read_link(const Reader& r, const YAML::Node& node, const SymbolTable& p
   const auto parsed = joint_type_from_name(type);
   if (!parsed) {
     r.fail(joint["type"], "unknown joint type '" + type + "'" +
-                              did_you_mean(type, {"revolute", "prismatic", "fixed"}) +
-                              "; the types are revolute, prismatic and fixed");
+                              did_you_mean(type, {"revolute", "prismatic", "fixed", "free"}) +
+                              "; the types are revolute, prismatic, fixed and free");
   }
   link.joint_type = *parsed;
+  const bool has_axis = link.joint_type == JointType::kRevolute || link.joint_type == JointType::kPrismatic;
   if (joint["axis"]) {
-    if (link.joint_type == JointType::kFixed) r.fail(joint["axis"], "a fixed joint has no axis");
+    if (!has_axis) r.fail(joint["axis"], "a " + type + " joint has no axis");
     link.axis = r.vector3(joint["axis"], what + " joint axis", params);
-  } else if (link.joint_type != JointType::kFixed) {
+  } else if (has_axis) {
     r.fail(joint, "the " + type + " joint of " + what + " has no 'axis'");
   }
   if (joint["coordinate"]) {
@@ -225,7 +226,8 @@ ModelSpec read(const YAML::Node& root, const std::string& file) {
   // coordinates: every joint's coordinate becomes a symbol for `actuated`
   SymbolTable coordinates;
   for (const LinkSpec& link : spec.links) {
-    if (link.coordinate.empty()) continue;
+    // a free joint's coordinate is the prefix of its seven (base_x ... base_qw)
+    if (link.coordinate.empty() || link.joint_type == JointType::kFree) continue;
     if (params.count(link.coordinate) != 0) {
       throw InputError(link.joint_where, "coordinate '" + link.coordinate +
                                              "' has the name of a parameter");

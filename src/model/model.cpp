@@ -21,6 +21,21 @@ int ModelTpl<Scalar>::coordinate_index(const std::string& n) const {
 }
 
 template <typename Scalar>
+int ModelTpl<Scalar>::velocity_index(const std::string& n) const {
+  for (int k = 0; k < nv; ++k) {
+    if (velocity_name[k] == n) return k;
+  }
+  return -1;
+}
+
+template <typename Scalar>
+int ModelTpl<Scalar>::free_joint_count() const {
+  int count = 0;
+  for (JointType t : joint_type) count += t == JointType::kFree ? 1 : 0;
+  return count;
+}
+
+template <typename Scalar>
 Scalar ModelTpl<Scalar>::total_mass() const {
   Scalar m = Scalar(0);
   for (const Scalar& mi : link_mass) m += mi;

@@ -81,6 +81,15 @@ void add_term(Equations& eq, const std::string& name, const std::string& descrip
 SymbolicModel build_symbolic_model(const ModelSpec& spec, const KeepSymbolic& keep,
                                    const ParameterValues& overrides) {
   const Model numeric = build_model(spec, overrides);  // every check, with lines
+  for (const LinkSpec& link : spec.links) {
+    if (link.joint_type == JointType::kFree) {
+      // quaternion coordinates (nq != nv) have no trigonometric closed form here
+      throw InputError(link.joint_where, "link '" + link.name +
+                                             "' has a free (floating-base) joint: closed-form equations "
+                                             "need one coordinate per velocity; evaluate it numerically "
+                                             "(eom eval), or model the base with prismatic and revolute joints");
+    }
+  }
 
   // parameters: kept ones stay symbols, the others become exact numbers
   SymbolicModel out;
@@ -130,6 +139,8 @@ SymbolicModel build_symbolic_model(const ModelSpec& spec, const KeepSymbolic& ke
   m.link_parent = numeric.link_parent;
   m.joint_type = numeric.joint_type;
   m.joint_q_index = numeric.joint_q_index;
+  m.joint_v_index = numeric.joint_v_index;
+  m.velocity_name = numeric.velocity_name;
   m.body_link = numeric.body_link;
   m.coordinate_name = numeric.coordinate_name;
   m.input_name = numeric.input_name;

@@ -21,6 +21,12 @@ namespace eom {
 Model build_model(const ModelSpec& spec, const ParameterValues& overrides = {},
                   std::vector<std::string>* warnings = nullptr);
 
+/// Turns the joint that welds the model's root link to the world into a
+/// free-flyer joint whose coordinates are `prefix`_x, _y, _z, _qx, _qy, _qz,
+/// _qw (velocities _vx ... _wz). Throws InputError when the model has several
+/// roots or its root moves already (a prismatic or revolute joint to world).
+void add_floating_base(ModelSpec& spec, const std::string& prefix = "base");
+
 /// The value of each of the file's parameters (spec.parameters order), with
 /// `overrides` applied.
 std::vector<double> parameter_values(const ModelSpec& spec, const ParameterValues& overrides = {});

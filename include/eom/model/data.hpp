@@ -2,12 +2,10 @@
 // no algorithm allocates.
 #pragma once
 
-#include <type_traits>
 #include <vector>
 
-#include <Eigen/Cholesky>
-
 #include "eom/model/model.hpp"
+#include "eom/spatial/body_inertia.hpp"
 #include "eom/spatial/types.hpp"
 
 namespace eom {
@@ -22,18 +20,18 @@ struct DataTpl {
   std::vector<Mat3<Scalar>> link_R_WL;  // orientation of link frame L in W    (nlink)
   std::vector<Vec3<Scalar>> link_p_WL;  // origin of link frame L in W, m      (nlink)
   std::vector<Vec3<Scalar>> link_com_W; // centre of mass in W, m              (nlink)
-  std::vector<Vec6<Scalar>> joint_S_W;  // joint motion axis (unit twist) in W (nlink)
-  std::vector<Mat6<Scalar>> link_I_W;   // spatial inertia of the link         (nlink)
+  Mat6X<Scalar> joint_S_W;              // motion axis (unit twist) of each velocity, columns (6 x nv)
+  std::vector<BodyInertia<Scalar>> link_I_W;  // spatial inertia of the link   (nlink)
   Mat3X<Scalar> P;                      // CoM of each body (model.body_link), columns (3 x nbody)
 
   // velocities (compute_velocities)
   std::vector<Vec6<Scalar>> link_v_W;       // spatial velocity of link      (nlink)
   std::vector<Vec3<Scalar>> link_com_vel_W; // velocity of the CoM, m/s      (nlink)
-  std::vector<Vec6<Scalar>> joint_dS_W;     // time derivative of joint_S_W  (nlink)
+  Mat6X<Scalar> joint_dS_W;                 // time derivative of joint_S_W  (6 x nv)
   Mat3X<Scalar> Pdot;                       // CoM velocity of each body, columns (3 x nbody)
 
   // inertias and recursions
-  std::vector<Mat6<Scalar>> composite_I_W; // inertia of the subtree rooted at link (nlink)
+  std::vector<BodyInertia<Scalar>> composite_I_W; // inertia of the subtree rooted at link (nlink)
   std::vector<Mat6<Scalar>> composite_B_W; // Coriolis factor of the subtree        (nlink)
   std::vector<Vec6<Scalar>> link_a_W;      // spatial acceleration (RNEA)           (nlink)
   std::vector<Vec6<Scalar>> link_f_W;      // force transmitted by the joint (RNEA) (nlink)
@@ -53,10 +51,15 @@ struct DataTpl {
   VecX<Scalar> qdd;  // forward dynamics                          (nv)
   Mat6X<Scalar> J;   // last Jacobian computed, [linear; angular] (6 x nv)
 
+  // the tree among velocities, from the model: velocity_parent[k] is the
+  // velocity next above k on the way to the world (-1 at the top);
+  // velocity_tree_order lists the velocities parents first
+  std::vector<int> velocity_parent;      // (nv)
+  std::vector<int> velocity_tree_order;  // (nv)
+
   // scratch
-  VecX<Scalar> rhs;  // B u - C qd - G (nv)
-  // Cholesky factor of D, for forward dynamics; numeric scalars only
-  std::conditional_t<std::is_floating_point_v<Scalar>, Eigen::LLT<MatX<Scalar>>, int> D_cholesky;
+  VecX<Scalar> rhs;       // B u - C qd - G (nv)
+  MatX<Scalar> D_factor;  // D = L^T diag L, factored in place along the tree (forward dynamics)
 };
 
 using Data = DataTpl<double>;

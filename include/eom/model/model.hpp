@@ -22,7 +22,7 @@ struct ModelTpl {
   std::string name;
 
   int nq = 0;     // number of generalized coordinates
-  int nv = 0;     // number of generalized velocities (== nq: no quaternions yet)
+  int nv = 0;     // number of generalized velocities (nq - nv = number of free joints)
   int nu = 0;     // number of inputs (columns of B)
   int nlink = 0;  // number of links, world excluded
 
@@ -30,7 +30,8 @@ struct ModelTpl {
   std::vector<std::string> link_name;  // unique names                      (nlink)
   std::vector<int> link_parent;        // parent link, -1 for the world      (nlink)
   std::vector<JointType> joint_type;   // joint between link and its parent  (nlink)
-  std::vector<int> joint_q_index;      // index of the joint's q, -1 if fixed (nlink)
+  std::vector<int> joint_q_index;      // index of the joint's first q, -1 if fixed (nlink)
+  std::vector<int> joint_v_index;      // index of the joint's first velocity, -1 if fixed (nlink)
   std::vector<int> body_link;          // links with mass, in file order     (nbody)
 
   // joints
@@ -45,6 +46,7 @@ struct ModelTpl {
   Vec3<Scalar> gravity = Vec3<Scalar>(Scalar(0), Scalar(0), Scalar(-9.81));  // m/s^2, world
 
   std::vector<std::string> coordinate_name;  // names of q, in order       (nq)
+  std::vector<std::string> velocity_name;    // names of v, in order       (nv)
   std::vector<std::string> input_name;       // names of u, in order       (nu)
   MatX<Scalar> input_matrix;                 // B = (d q_act / d q)^T      (nv x nu)
 
@@ -52,6 +54,10 @@ struct ModelTpl {
   int link_index(const std::string& name) const;
   /// Index of the coordinate called `name`, or -1.
   int coordinate_index(const std::string& name) const;
+  /// Index of the velocity called `name`, or -1.
+  int velocity_index(const std::string& name) const;
+  /// The number of free-flyer joints (each adds one coordinate more than velocities).
+  int free_joint_count() const;
   /// Total mass, kg.
   Scalar total_mass() const;
 };

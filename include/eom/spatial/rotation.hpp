@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <type_traits>
 
 #include "eom/spatial/types.hpp"
 
@@ -39,6 +40,23 @@ Mat3<S> rpy_rotation(const S& roll, const S& pitch, const S& yaw) {
   r << cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
        sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
        -sp, cp * sr, cp * cr;
+  return r;
+}
+
+/// The rotation of the quaternion (x, y, z, w), w the scalar part. Numeric
+/// scalars divide by |q|^2, so any non-zero quaternion gives a rotation;
+/// symbolic ones assume |q| = 1.
+template <typename S>
+Mat3<S> quaternion_rotation(const S& x, const S& y, const S& z, const S& w) {
+  S s = S(2);
+  if constexpr (std::is_floating_point_v<S>) s = S(2) / (x * x + y * y + z * z + w * w);
+  const S xx = s * x * x, yy = s * y * y, zz = s * z * z;
+  const S xy = s * x * y, xz = s * x * z, yz = s * y * z;
+  const S wx = s * w * x, wy = s * w * y, wz = s * w * z;
+  Mat3<S> r;
+  r << S(1) - yy - zz, xy - wz, xz + wy,
+       xy + wz, S(1) - xx - zz, yz - wx,
+       xz - wy, yz + wx, S(1) - xx - yy;
   return r;
 }
 

@@ -13,12 +13,13 @@ const MatX<Scalar>& compute_coriolis_matrix(const ModelTpl<Scalar>& model, DataT
   compute_velocities(model, data, q, qd);
   // per link: B(I, v); then backward pass: subtree sums of I and B
   for (int i = 0; i < model.nlink; ++i) {
-    const Mat6<Scalar>& I = data.link_I_W[i];
+    const BodyInertia<Scalar>& I = data.link_I_W[i];
+    const Mat6<Scalar> Im = I.matrix();
     const Vec6<Scalar>& v = data.link_v_W[i];
     data.composite_I_W[i] = I;
     data.composite_B_W[i] =
-        (force_cross_matrix<Scalar>(v) * I - I * motion_cross_matrix<Scalar>(v) +
-         force_cross_bar_matrix<Scalar>(I * v)) /
+        (force_cross_matrix<Scalar>(v) * Im - Im * motion_cross_matrix<Scalar>(v) +
+         force_cross_bar_matrix<Scalar>(I.apply(v))) /
         Scalar(2);
   }
   for (int i = model.nlink - 1; i > 0; --i) {
@@ -27,24 +28,23 @@ const MatX<Scalar>& compute_coriolis_matrix(const ModelTpl<Scalar>& model, DataT
     data.composite_I_W[parent] += data.composite_I_W[i];
     data.composite_B_W[parent] += data.composite_B_W[i];
   }
-  // for joint k on link i and each joint j above it (only subtree(i) moves both):
+  // for velocity k of link i and each velocity j above it (only subtree(i) moves both):
   //   C_jk = S_j . (Ic_i dS_k + Bc_i S_k),  C_kj = (Ic_i S_k) . dS_j + (Bc_i^T S_k) . S_j
-  data.C.setZero();
   for (int i = 0; i < model.nlink; ++i) {
-    const int k = model.joint_q_index[i];
-    if (k < 0) continue;
-    const Mat6<Scalar>& Ic = data.composite_I_W[i];
+    const BodyInertia<Scalar>& Ic = data.composite_I_W[i];
     const Mat6<Scalar>& Bc = data.composite_B_W[i];
-    const Vec6<Scalar>& S = data.joint_S_W[i];
-    const Vec6<Scalar> down = Ic * data.joint_dS_W[i] + Bc * S;
-    const Vec6<Scalar> IcS = Ic * S;
-    const Vec6<Scalar> BcS = Bc.transpose() * S;
-    data.C(k, k) = S.dot(down);
-    for (int j = model.link_parent[i]; j >= 0; j = model.link_parent[j]) {
-      const int kj = model.joint_q_index[j];
-      if (kj < 0) continue;
-      data.C(kj, k) = data.joint_S_W[j].dot(down);
-      data.C(k, kj) = IcS.dot(data.joint_dS_W[j]) + BcS.dot(data.joint_S_W[j]);
+    const int v0 = model.joint_v_index[i];
+    const int n = joint_nv(model.joint_type[i]);
+    for (int k = v0; k < v0 + n; ++k) {
+      const Vec6<Scalar> S = data.joint_S_W.col(k);
+      const Vec6<Scalar> down = Ic.apply(data.joint_dS_W.col(k)) + Bc * S;
+      const Vec6<Scalar> IcS = Ic.apply(S);
+      const Vec6<Scalar> BcS = Bc.transpose() * S;
+      data.C(k, k) = S.dot(down);
+      for (int j = data.velocity_parent[k]; j >= 0; j = data.velocity_parent[j]) {
+        data.C(j, k) = data.joint_S_W.col(j).dot(down);
+        data.C(k, j) = IcS.dot(data.joint_dS_W.col(j)) + BcS.dot(data.joint_S_W.col(j));
+      }
     }
   }
   return data.C;

@@ -12,7 +12,7 @@ const Scalar& compute_kinetic_energy(const ModelTpl<Scalar>& model, DataTpl<Scal
   Scalar T = Scalar(0);
   for (int i = 0; i < model.nlink; ++i) {
     const Vec6<Scalar>& v = data.link_v_W[i];
-    T += v.dot(data.link_I_W[i] * v);
+    T += v.dot(data.link_I_W[i].apply(v));
   }
   data.T = T / Scalar(2);
   return data.T;

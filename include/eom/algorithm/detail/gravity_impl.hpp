@@ -22,12 +22,15 @@ const VecX<Scalar>& compute_gravity(const ModelTpl<Scalar>& model, DataTpl<Scala
   }
   // G_k = -S_k . (gravity wrench on the subtree about the world origin)
   for (int i = 0; i < model.nlink; ++i) {
-    const int k = model.joint_q_index[i];
-    if (k < 0) continue;
-    const Vec6<Scalar>& S = data.joint_S_W[i];
+    const int v0 = model.joint_v_index[i];
+    const int n = joint_nv(model.joint_type[i]);
+    if (n == 0) continue;
     const Vec3<Scalar> force = data.subtree_mass[i] * model.gravity;
     const Vec3<Scalar> moment = data.subtree_mass_com[i].cross(model.gravity);
-    data.G[k] = -(S.template head<3>().dot(force) + S.template tail<3>().dot(moment));
+    for (int k = v0; k < v0 + n; ++k) {
+      data.G[k] = -(data.joint_S_W.col(k).template head<3>().dot(force) +
+                    data.joint_S_W.col(k).template tail<3>().dot(moment));
+    }
   }
   return data.G;
 }

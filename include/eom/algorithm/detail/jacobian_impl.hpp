@@ -16,11 +16,12 @@ const Mat6X<Scalar>& compute_point_jacobian(const ModelTpl<Scalar>& model, DataT
   data.J.setZero();
   // column k is joint k's twist, moved from the world origin to the point
   for (int i = link; i >= 0; i = model.link_parent[i]) {
-    const int k = model.joint_q_index[i];
-    if (k < 0) continue;
-    const Vec6<Scalar>& S = data.joint_S_W[i];
-    data.J.col(k).template head<3>() = S.template head<3>() + S.template tail<3>().cross(p_W);
-    data.J.col(k).template tail<3>() = S.template tail<3>();
+    const int v0 = model.joint_v_index[i];
+    for (int k = v0; k < v0 + joint_nv(model.joint_type[i]); ++k) {
+      const Vec6<Scalar> S = data.joint_S_W.col(k);
+      data.J.col(k).template head<3>() = S.template head<3>() + S.template tail<3>().cross(p_W);
+      data.J.col(k).template tail<3>() = S.template tail<3>();
+    }
   }
   return data.J;
 }

@@ -18,41 +18,56 @@ void compute_forward_kinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& 
     Mat3<Scalar> R_WJ = X_PJ.R;
     Vec3<Scalar> p_WJ = X_PJ.p;
     if (parent >= 0) {
-      R_WJ = data.link_R_WL[parent] * X_PJ.R;
-      p_WJ = data.link_R_WL[parent] * X_PJ.p + data.link_p_WL[parent];
+      R_WJ.noalias() = data.link_R_WL[parent] * X_PJ.R;
+      p_WJ.noalias() = data.link_R_WL[parent] * X_PJ.p;
+      p_WJ += data.link_p_WL[parent];
     }
 
-    // joint motion, and its unit twist about the world origin
-    const Vec3<Scalar> axis_W = R_WJ * model.joint_axis[i];
-    Vec6<Scalar>& S = data.joint_S_W[i];
+    // joint motion, and its unit twists about the world origin
+    Mat3<Scalar>& R_WL = data.link_R_WL[i];
+    Vec3<Scalar>& p_WL = data.link_p_WL[i];
+    const int qi = model.joint_q_index[i];
+    const int vi = model.joint_v_index[i];
     switch (model.joint_type[i]) {
       case JointType::kRevolute: {
-        const Scalar& qi = q[model.joint_q_index[i]];
-        data.link_R_WL[i] = R_WJ * axis_angle_rotation<Scalar>(model.joint_axis[i], qi);
-        data.link_p_WL[i] = p_WJ;
-        S.template head<3>() = p_WJ.cross(axis_W);
-        S.template tail<3>() = axis_W;
+        const Vec3<Scalar> axis_W = R_WJ * model.joint_axis[i];
+        R_WL.noalias() = R_WJ * axis_angle_rotation<Scalar>(model.joint_axis[i], q[qi]);
+        p_WL = p_WJ;
+        data.joint_S_W.col(vi).template head<3>() = p_WJ.cross(axis_W);
+        data.joint_S_W.col(vi).template tail<3>() = axis_W;
         break;
       }
       case JointType::kPrismatic: {
-        const Scalar& qi = q[model.joint_q_index[i]];
-        data.link_R_WL[i] = R_WJ;
-        data.link_p_WL[i] = p_WJ + axis_W * qi;
-        S.template head<3>() = axis_W;
-        S.template tail<3>().setZero();
+        const Vec3<Scalar> axis_W = R_WJ * model.joint_axis[i];
+        R_WL = R_WJ;
+        p_WL = p_WJ + axis_W * q[qi];
+        data.joint_S_W.col(vi).template head<3>() = axis_W;
+        data.joint_S_W.col(vi).template tail<3>().setZero();
+        break;
+      }
+      case JointType::kFree: {
+        // q = (position of L in J, quaternion x y z w); v = (linear, angular) in L
+        R_WL.noalias() = R_WJ * quaternion_rotation<Scalar>(q[qi + 3], q[qi + 4], q[qi + 5], q[qi + 6]);
+        p_WL.noalias() = R_WJ * q.template segment<3>(qi);
+        p_WL += p_WJ;
+        for (int k = 0; k < 3; ++k) {
+          const Vec3<Scalar> a = R_WL.col(k);
+          data.joint_S_W.col(vi + k).template head<3>() = a;
+          data.joint_S_W.col(vi + k).template tail<3>().setZero();
+          data.joint_S_W.col(vi + 3 + k).template head<3>() = p_WL.cross(a);
+          data.joint_S_W.col(vi + 3 + k).template tail<3>() = a;
+        }
         break;
       }
       case JointType::kFixed:
-        data.link_R_WL[i] = R_WJ;
-        data.link_p_WL[i] = p_WJ;
-        S.setZero();
+        R_WL = R_WJ;
+        p_WL = p_WJ;
         break;
     }
 
     // centre of mass and spatial inertia in the world
-    const Mat3<Scalar>& R_WL = data.link_R_WL[i];
-    data.link_com_W[i] = data.link_p_WL[i] + R_WL * model.link_com[i];
-    data.link_I_W[i] = spatial_inertia<Scalar>(
+    data.link_com_W[i] = p_WL + R_WL * model.link_com[i];
+    data.link_I_W[i] = BodyInertia<Scalar>::from_com(
         model.link_mass[i], data.link_com_W[i], R_WL * model.link_inertia[i] * R_WL.transpose());
   }
   for (std::size_t b = 0; b < model.body_link.size(); ++b) {
@@ -66,7 +81,7 @@ void compute_velocities(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
   detail::check_size("compute_velocities", "qd", qd.size(), "nv", model.nv);
   compute_forward_kinematics(model, data, q);
   for (int i = 0; i < model.nlink; ++i) {
-    // v_i = v_parent + S_i qd_i; the axis turns with the link: dS_i = v_i x S_i
+    // v_i = v_parent + S_i qd_i; the axes turn with the link: dS_i = v_i x S_i
     const int parent = model.link_parent[i];
     Vec6<Scalar>& v = data.link_v_W[i];
     if (parent >= 0) {
@@ -74,9 +89,12 @@ void compute_velocities(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
     } else {
       v.setZero();
     }
-    const int k = model.joint_q_index[i];
-    if (k >= 0) v += data.joint_S_W[i] * qd[k];
-    data.joint_dS_W[i] = motion_cross<Scalar>(v, data.joint_S_W[i]);
+    const int v0 = model.joint_v_index[i];
+    const int n = joint_nv(model.joint_type[i]);
+    for (int k = v0; k < v0 + n; ++k) v += data.joint_S_W.col(k) * qd[k];
+    for (int k = v0; k < v0 + n; ++k) {
+      data.joint_dS_W.col(k) = motion_cross<Scalar>(v, data.joint_S_W.col(k));
+    }
     data.link_com_vel_W[i] =
         v.template head<3>() + v.template tail<3>().cross(data.link_com_W[i]);
   }

@@ -17,18 +17,19 @@ const MatX<Scalar>& compute_mass_matrix(const ModelTpl<Scalar>& model, DataTpl<S
     const int parent = model.link_parent[i];
     if (parent >= 0) data.composite_I_W[parent] += data.composite_I_W[i];
   }
-  // D_kj = S_k^T Ic_i S_j for joint k on link i and every joint j at or above it
-  data.D.setZero();
+  // D_jk = S_j^T Ic_i S_k for velocity k of link i and every velocity j at or
+  // above it (velocity_parent walks up the tree); only those entries are
+  // non-zero, and every one of them is written
   for (int i = 0; i < model.nlink; ++i) {
-    const int k = model.joint_q_index[i];
-    if (k < 0) continue;
-    const Vec6<Scalar> F = data.composite_I_W[i] * data.joint_S_W[i];
-    data.D(k, k) = data.joint_S_W[i].dot(F);
-    for (int j = model.link_parent[i]; j >= 0; j = model.link_parent[j]) {
-      const int kj = model.joint_q_index[j];
-      if (kj < 0) continue;
-      data.D(kj, k) = data.joint_S_W[j].dot(F);
-      data.D(k, kj) = data.D(kj, k);
+    const int v0 = model.joint_v_index[i];
+    const int n = joint_nv(model.joint_type[i]);
+    for (int k = v0; k < v0 + n; ++k) {
+      const Vec6<Scalar> F = data.composite_I_W[i].apply(data.joint_S_W.col(k));
+      data.D(k, k) = data.joint_S_W.col(k).dot(F);
+      for (int j = data.velocity_parent[k]; j >= 0; j = data.velocity_parent[j]) {
+        data.D(j, k) = data.joint_S_W.col(j).dot(F);
+        data.D(k, j) = data.D(j, k);
+      }
     }
   }
   return data.D;

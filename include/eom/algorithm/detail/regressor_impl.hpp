@@ -41,8 +41,10 @@ void compute_regressor(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
     const int parent = model.link_parent[i];
     Vec6<Scalar>& a = data.link_a_W[i];
     a = parent >= 0 ? data.link_a_W[parent] : a_world;
-    const int k = model.joint_q_index[i];
-    if (k >= 0) a += data.joint_dS_W[i] * qd[k] + data.joint_S_W[i] * qdd[k];
+    const int v0 = model.joint_v_index[i];
+    for (int k = v0; k < v0 + joint_nv(model.joint_type[i]); ++k) {
+      a += data.joint_dS_W.col(k) * qd[k] + data.joint_S_W.col(k) * qdd[k];
+    }
   }
   Y.resize(model.nv, regressor_columns(model));
   Y.setZero();
@@ -91,8 +93,8 @@ void compute_regressor(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
       // every joint between the body and the world carries it
       const Eigen::Index col = static_cast<Eigen::Index>(10 * b + j);
       for (int l = i; l >= 0; l = model.link_parent[l]) {
-        const int k = model.joint_q_index[l];
-        if (k >= 0) Y(k, col) = data.joint_S_W[l].dot(f_W);
+        const int v0 = model.joint_v_index[l];
+        for (int k = v0; k < v0 + joint_nv(model.joint_type[l]); ++k) Y(k, col) = data.joint_S_W.col(k).dot(f_W);
       }
     }
   }

@@ -24,19 +24,21 @@ void rnea_pass(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const VecRe
     const int parent = model.link_parent[i];
     Vec6<Scalar>& a = data.link_a_W[i];
     a = parent >= 0 ? data.link_a_W[parent] : a_world;
-    const int k = model.joint_q_index[i];
-    if (k >= 0) {
-      a += data.joint_dS_W[i] * qd[k];
-      if (qdd != nullptr) a += data.joint_S_W[i] * (*qdd)[k];
+    const int v0 = model.joint_v_index[i];
+    const int n = joint_nv(model.joint_type[i]);
+    for (int k = v0; k < v0 + n; ++k) {
+      a += data.joint_dS_W.col(k) * qd[k];
+      if (qdd != nullptr) a += data.joint_S_W.col(k) * (*qdd)[k];
     }
-    const Mat6<Scalar>& I = data.link_I_W[i];
+    const BodyInertia<Scalar>& I = data.link_I_W[i];
     const Vec6<Scalar>& v = data.link_v_W[i];
-    data.link_f_W[i] = I * a + force_cross<Scalar>(v, I * v);
+    data.link_f_W[i] = I.apply(a) + force_cross<Scalar>(v, I.apply(v));
   }
-  // backward pass: project onto the joint axis, pass the force to the parent
+  // backward pass: project onto the joint axes, pass the force to the parent
   for (int i = model.nlink - 1; i >= 0; --i) {
-    const int k = model.joint_q_index[i];
-    if (k >= 0) out[k] = data.joint_S_W[i].dot(data.link_f_W[i]);
+    const int v0 = model.joint_v_index[i];
+    const int n = joint_nv(model.joint_type[i]);
+    for (int k = v0; k < v0 + n; ++k) out[k] = data.joint_S_W.col(k).dot(data.link_f_W[i]);
     const int parent = model.link_parent[i];
     if (parent >= 0) data.link_f_W[parent] += data.link_f_W[i];
   }
