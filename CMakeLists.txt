@@ -42,6 +42,7 @@ add_library(eom
   src/algorithm/rnea.cpp
   src/algorithm/forward_dynamics.cpp
   src/algorithm/regressor.cpp
+  src/algorithm/configuration.cpp
   src/io/error.cpp
   src/io/expression.cpp
   src/io/yaml.cpp

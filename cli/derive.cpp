@@ -22,7 +22,7 @@ struct DeriveOptions {
   bool partials = false;
   std::vector<std::string> set;
   std::string output;
-  bool strict = false;
+  ModelOptions model_options;
 };
 
 std::vector<std::string> split_list(const std::string& text) {
@@ -57,7 +57,7 @@ void run_derive(const DeriveOptions& o) {
     write_output(o.output, write_equations(eq, o.format, o.model));
     return;
   }
-  const ModelSpec spec = read_spec_for_cli(o.model, o.strict, overrides);
+  const ModelSpec spec = read_spec_for_cli(o.model, o.model_options, overrides);
   const SymbolicModel model = build_symbolic_model(spec, parse_keep(o.keep, &spec), overrides);
   if (o.partials && o.form != "craig") throw InputError({"--partials", 0}, "goes with --form craig");
   const Equations eq = o.regressor        ? derive_regressor(model)
@@ -96,7 +96,7 @@ Run add_derive(CLI::App& app) {
   sub->add_flag("--partials", o->partials, "With --form craig: also the partial derivatives m_ijk = dM_ij/dq_k");
   sub->add_flag("--regressor", o->regressor, "Instead: the regressor Y(q, qd, qdd) and parameters pi with tau = Y pi");
   sub->add_option("--set", o->set, "Override parameter values: m_leg=6,l_leg=0.9");
-  sub->add_flag("--strict", o->strict, "Refuse degenerate inertias (URDF placeholders) instead of warning");
+  add_model_options(sub, o->model_options);
   sub->footer("Velocities are named after their coordinates with 'dot' (q1dot, xdot).\nExit status 2 on bad input.");
   return [o, sub] {
     if (sub->parsed()) run_derive(*o);

@@ -22,7 +22,7 @@ struct EvalOptions {
   std::string format = "text";
   int precision = -1;  // -1: 4 decimals in text, full precision in JSON
   std::vector<std::string> set;
-  bool strict = false;
+  ModelOptions model_options;
 };
 
 // JSON numbers, rounded to `precision` decimals when one is asked for.
@@ -152,18 +152,28 @@ EvalResult eval_energy(const EvalOptions& o, const ParameterValues& overrides) {
 
 // A model file: the numeric algorithms.
 EvalResult eval_model(const EvalOptions& o, const ParameterValues& overrides) {
-  const Model model = load_model_for_cli(o.model, o.strict, overrides);
+  const Model model = load_model_for_cli(o.model, o.model_options, overrides);
   EvalResult r;
   r.model = model.name;
   r.coordinates = model.coordinate_name;
-  r.velocities = suffixed(r.coordinates, "dot");
+  r.velocities = model.velocity_name;
   r.inputs = model.input_name;
   r.has_bodies = true;
   for (int i : model.body_link) r.bodies.push_back(model.link_name[i]);
   r.header = fmt::format("model {}: coordinates q = ({}), bodies {}, inputs u = ({})", model.name.empty() ? o.model : model.name,
                          joined(r.coordinates), joined(r.bodies), joined(r.inputs));
   r.q = parse_vector("--q", o.q, r.coordinates);
+  // free joints: the quaternion must be a rotation; a non-unit one is scaled, and said so
+  const double off = normalize_configuration(model, r.q);
+  if (off > 1e-9) {
+    std::cerr << fmt::format("--q: warning: a base quaternion's norm differed from 1 by {:.3g}; normalised\n", off);
+  }
   r.qd = o.qd.empty() ? Eigen::VectorXd::Zero(model.nv) : parse_vector("--qd", o.qd, r.velocities);
+  std::vector<std::string> accelerations;
+  for (const std::string& v : r.velocities) {
+    const bool dot = v.size() > 3 && v.compare(v.size() - 3, 3, "dot") == 0;
+    accelerations.push_back(dot ? v.substr(0, v.size() - 3) + "ddot" : v + "dot");
+  }
   // compute everything before printing anything
   Data data(model);
   compute_velocities(model, data, r.q, r.qd);
@@ -177,7 +187,7 @@ EvalResult eval_model(const EvalOptions& o, const ParameterValues& overrides) {
   r.G = compute_gravity(model, data, r.q);
   r.B = model.input_matrix;
   if (!o.qdd.empty()) {
-    r.tau = compute_inverse_dynamics(model, data, r.q, r.qd, parse_vector("--qdd", o.qdd, suffixed(r.coordinates, "ddot")));
+    r.tau = compute_inverse_dynamics(model, data, r.q, r.qd, parse_vector("--qdd", o.qdd, accelerations));
   }
   if (!o.u.empty()) r.qdd = compute_forward_dynamics(model, data, r.q, r.qd, parse_vector("--u", o.u, r.inputs));
   return r;
@@ -210,7 +220,7 @@ Run add_eval(CLI::App& app) {
                   "Decimals (text default 4; JSON default full precision)")
       ->check(CLI::Range(0, 17));
   sub->add_option("--set", options->set, "Override parameters for this run: m_leg=6,l_leg=0.9");
-  sub->add_flag("--strict", options->strict, "Refuse degenerate inertias (URDF placeholders) instead of warning");
+  add_model_options(sub, options->model_options);
   sub->footer(
       "Values are separated by spaces or commas and may be expressions: numbers, pi, "
       "sqrt(3)/2, 150deg.\nExit status 2 on bad input, with one line on stderr saying what and "

@@ -7,27 +7,26 @@
 #include "commands.hpp"
 #include "eom/eom.hpp"
 #include "output_file.hpp"
+#include "values.hpp"
 
 namespace eom::cli {
 
 Run add_info(CLI::App& app) {
   struct Options {
     std::string model, format = "text";
-    bool strict = false;
+    ModelOptions model_options;
   };
   auto o = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("info", "Summarise a model: coordinates, velocities, bodies, total mass, warnings");
   sub->add_option("MODEL", o->model, "Model file (.yaml or .urdf)")->required();
   sub->add_option("--format", o->format, "text or json")->check(CLI::IsMember({"text", "json"}));
-  sub->add_flag("--strict", o->strict, "Refuse degenerate inertias instead of warning");
+  add_model_options(sub, o->model_options);
   return [o, sub] {
     if (!sub->parsed()) return;
     std::vector<std::string> warnings;
-    ModelSpec spec = read_model_spec(o->model, &warnings);
-    if (o->strict) spec.degenerate_inertia_is_warning = false;
-    const Model model = build_model(spec, {}, &warnings);
-    std::vector<std::string> velocities, bodies, links;
-    for (const auto& c : model.coordinate_name) velocities.push_back(c + "dot");
+    const Model model = load_model_for_cli(o->model, o->model_options, {}, &warnings);
+    const std::vector<std::string>& velocities = model.velocity_name;
+    std::vector<std::string> bodies;
     for (int i : model.body_link) bodies.push_back(model.link_name[static_cast<std::size_t>(i)]);
     if (o->format == "json") {
       nlohmann::ordered_json j;
@@ -48,7 +47,8 @@ Run add_info(CLI::App& app) {
     }
     for (const std::string& w : warnings) std::cerr << w << "\n";
     std::string text = fmt::format("model {} ({})\n", model.name, o->model);
-    text += fmt::format("  {} coordinates (nq = nv = {}): {}\n", model.nq, model.nv, fmt::join(model.coordinate_name, " "));
+    text += fmt::format("  {} coordinates (nq): {}\n", model.nq, fmt::join(model.coordinate_name, " "));
+    text += fmt::format("  {} velocities (nv): {}\n", model.nv, fmt::join(velocities, " "));
     text += fmt::format("  {} links, {} with mass: {}\n", model.nlink, bodies.size(), fmt::join(bodies, " "));
     text += fmt::format("  {} inputs: {}\n", model.nu, fmt::join(model.input_name, " "));
     text += fmt::format("  total mass {:.6g} kg, gravity ({:g}, {:g}, {:g}) m/s^2\n", model.total_mass(), model.gravity[0], model.gravity[1], model.gravity[2]);

@@ -33,7 +33,7 @@ void run_jacobian(const JacobianOptions& o) {
   for (const std::string& s : o.set) {
     for (const auto& [name, value] : parse_assignments(s)) overrides[name] = value;
   }
-  const ModelSpec spec = read_spec_for_cli(o.model, false, overrides);
+  const ModelSpec spec = read_spec_for_cli(o.model, ModelOptions{}, overrides);
   const Model model = build_model(spec, overrides);
   const int link = link_of(model.link_name, o.body, "--body", o.model);
   const int frame = o.frame == "world" ? -1 : link_of(model.link_name, o.frame, "--frame", o.model);

@@ -61,7 +61,7 @@ void run_transform(const TransformOptions& o) {
   for (const std::string& s : o.set) {
     for (const auto& [name, value] : parse_assignments(s)) overrides[name] = value;
   }
-  const ModelSpec spec = read_spec_for_cli(o.model, false, overrides);
+  const ModelSpec spec = read_spec_for_cli(o.model, ModelOptions{}, overrides);
   const KeepSymbolic keep = parse_keep(o.keep, &spec);
   const Model model = build_model(spec, overrides);
   std::vector<GiNaC::symbol> old_q;

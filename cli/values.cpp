@@ -88,26 +88,41 @@ Eigen::VectorXd parse_vector(const std::string& option, const std::string& text,
 
 namespace {
 
-Model read_and_build(const std::string& path, bool strict, const ParameterValues& overrides, ModelSpec& spec) {
+Model read_and_build(const std::string& path, const ModelOptions& options, const ParameterValues& overrides,
+                     ModelSpec& spec, std::vector<std::string>* warnings_out) {
   std::vector<std::string> warnings;
   spec = read_model_spec(path, &warnings);
-  if (strict) spec.degenerate_inertia_is_warning = false;
+  if (options.strict) spec.degenerate_inertia_is_warning = false;
+  if (options.floating_base) add_floating_base(spec);
   const Model model = build_model(spec, overrides, &warnings);  // errors first, then warnings
-  for (const std::string& w : warnings) std::cerr << w << "\n";
+  if (warnings_out != nullptr) {
+    *warnings_out = warnings;
+  } else {
+    for (const std::string& w : warnings) std::cerr << w << "\n";
+  }
   return model;
 }
 
 }  // namespace
 
-ModelSpec read_spec_for_cli(const std::string& path, bool strict, const ParameterValues& overrides) {
+void add_model_options(CLI::App* sub, ModelOptions& options) {
+  sub->add_flag("--strict", options.strict, "Refuse degenerate inertias (URDF placeholders) instead of warning");
+  sub->add_flag("--floating-base", options.floating_base,
+                "Let the root link float: a free-flyer joint (q: x y z qx qy qz qw; v: linear and angular "
+                "velocity in the base frame) replaces its weld to the world");
+}
+
+ModelSpec read_spec_for_cli(const std::string& path, const ModelOptions& options, const ParameterValues& overrides,
+                            std::vector<std::string>* warnings) {
   ModelSpec spec;
-  read_and_build(path, strict, overrides, spec);
+  read_and_build(path, options, overrides, spec, warnings);
   return spec;
 }
 
-Model load_model_for_cli(const std::string& path, bool strict, const ParameterValues& overrides) {
+Model load_model_for_cli(const std::string& path, const ModelOptions& options, const ParameterValues& overrides,
+                         std::vector<std::string>* warnings) {
   ModelSpec spec;
-  return read_and_build(path, strict, overrides, spec);
+  return read_and_build(path, options, overrides, spec, warnings);
 }
 
 KeepSymbolic parse_keep(const std::string& text, const ModelSpec* spec) {

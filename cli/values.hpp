@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
 #include <Eigen/Core>
 
 #include "eom/io/model_spec.hpp"
@@ -27,11 +28,21 @@ Eigen::VectorXd parse_vector(const std::string& option, const std::string& text,
 /// own `symbolic:` default (spec may be null).
 KeepSymbolic parse_keep(const std::string& text, const ModelSpec* spec);
 
+/// How a command reads its model file (--strict, --floating-base).
+struct ModelOptions {
+  bool strict = false;         // degenerate inertias are errors, not warnings
+  bool floating_base = false;  // a free-flyer joint replaces the root's weld to the world
+};
+/// Adds --strict and --floating-base to a subcommand.
+void add_model_options(CLI::App* sub, ModelOptions& options);
+
 /// Reads a model file (YAML or URDF) for a command: reader and builder
-/// warnings go to stderr, one line each; `strict` makes degenerate inertias
-/// errors. The numeric model is built too, so every check runs.
-ModelSpec read_spec_for_cli(const std::string& path, bool strict, const ParameterValues& overrides = {});
-Model load_model_for_cli(const std::string& path, bool strict, const ParameterValues& overrides = {});
+/// warnings go to stderr, one line each (or into `warnings` when given).
+/// The numeric model is built too, so every check runs.
+ModelSpec read_spec_for_cli(const std::string& path, const ModelOptions& options,
+                            const ParameterValues& overrides = {}, std::vector<std::string>* warnings = nullptr);
+Model load_model_for_cli(const std::string& path, const ModelOptions& options,
+                         const ParameterValues& overrides = {}, std::vector<std::string>* warnings = nullptr);
 
 /// Parses "m_leg=6,l_leg=0.9" (values may be expressions).
 ParameterValues parse_assignments(const std::string& text);

@@ -26,6 +26,7 @@ add_executable(eom_tests
   model/inertia_check_test.cpp
   algorithm/seed_three_link_test.cpp
   algorithm/identities_test.cpp
+  algorithm/floating_base_test.cpp
   algorithm/jacobian_test.cpp
   algorithm/no_allocation_test.cpp
   io/fuzz_regressions_test.cpp

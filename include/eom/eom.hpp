@@ -2,6 +2,7 @@
 #pragma once
 
 #include "eom/algorithm/check.hpp"
+#include "eom/algorithm/configuration.hpp"
 #include "eom/algorithm/coriolis.hpp"
 #include "eom/algorithm/energy.hpp"
 #include "eom/algorithm/forward_dynamics.hpp"

@@ -223,7 +223,7 @@ Model build_model(const ModelSpec& spec, const ParameterValues& overrides, std::
       throw InputError(spec.coordinates_where, "coordinate '" + c + "' is also a coordinate of a free joint");
     }
     model.coordinate_name.push_back(c);
-    model.velocity_name.push_back(c);
+    model.velocity_name.push_back(c + "dot");
   }
   model.nq = static_cast<int>(model.coordinate_name.size());
   model.nv = static_cast<int>(model.velocity_name.size());

@@ -134,13 +134,14 @@ ModelSpec read_model_urdf_string(const std::string& text, const std::string& pat
         case urdf::Joint::CONTINUOUS: l.joint_type = JointType::kRevolute; break;
         case urdf::Joint::PRISMATIC: l.joint_type = JointType::kPrismatic; break;
         case urdf::Joint::FIXED: l.joint_type = JointType::kFixed; break;
+        case urdf::Joint::FLOATING: l.joint_type = JointType::kFree; break;
         default:
           throw InputError(l.joint_where, "joint '" + joint->name + "' is " +
-                                              (joint->type == urdf::Joint::FLOATING ? "floating" : joint->type == urdf::Joint::PLANAR ? "planar" : "of unknown type") +
-                                              "; eom supports revolute, continuous, prismatic and fixed joints");
+                                              (joint->type == urdf::Joint::PLANAR ? "planar" : "of unknown type") +
+                                              "; eom supports revolute, continuous, prismatic, fixed and floating joints");
       }
-      if (l.joint_type != JointType::kFixed) {
-        l.coordinate = joint->name;
+      if (l.joint_type != JointType::kFixed) l.coordinate = joint->name;
+      if (l.joint_type == JointType::kRevolute || l.joint_type == JointType::kPrismatic) {
         l.axis = {num(joint->axis.x), num(joint->axis.y), num(joint->axis.z)};
       }
       const urdf::Pose& X = joint->parent_to_joint_origin_transform;
@@ -169,7 +170,7 @@ ModelSpec read_model_urdf_string(const std::string& text, const std::string& pat
   }
   // every movable joint is actuated, in tree order
   for (const LinkSpec& l : spec.links) {
-    if (l.coordinate.empty()) continue;
+    if (l.coordinate.empty() || l.joint_type == JointType::kFree) continue;
     const GiNaC::symbol s(l.coordinate);
     spec.coordinate_symbols.emplace(l.coordinate, s);
     spec.inputs.push_back({l.coordinate, s, l.joint_where});

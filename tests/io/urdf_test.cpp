@@ -171,9 +171,9 @@ INSTANTIATE_TEST_SUITE_P(
                 "<joint name=\"j2\" type=\"fixed\"><parent link=\"b\"/><child link=\"c\"/></joint>\n<joint name=\"j3\" type=\"fixed\"><parent link=\"c\"/><child link=\"b\"/></joint>\n</robot>\n",
                 "closed loop"},
         BadUrdf{"malformed_xml", "<robot name=\"r\"><link name=\"a\"></robot>\n", "malformed URDF"},
-        BadUrdf{"floating_joint",
-                "<robot name=\"r\">\n<link name=\"a\"/>\n<link name=\"b\"/>\n<joint name=\"free\" type=\"floating\"><parent link=\"a\"/><child link=\"b\"/></joint>\n</robot>\n",
-                "urdf:4: error: joint 'free' is floating"}),
+        BadUrdf{"planar_joint",
+                "<robot name=\"r\">\n<link name=\"a\"/>\n<link name=\"b\"/>\n<joint name=\"slide\" type=\"planar\"><parent link=\"a\"/><child link=\"b\"/></joint>\n</robot>\n",
+                "urdf:4: error: joint 'slide' is planar"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "eom/algorithm/configuration.hpp"
 #include "eom/io/build_model.hpp"
 #include "eom/spatial/rotation.hpp"
 
@@ -87,5 +88,32 @@ ModelSpec random_model_spec(std::mt19937& rng, int nlink) {
 }
 
 Model random_model(std::mt19937& rng, int nlink) { return build_model(random_model_spec(rng, nlink)); }
+
+Model random_floating_model(std::mt19937& rng, int nlink) {
+  ModelSpec spec = random_model_spec(rng, nlink);
+  // one root, welded to the world, with mass; everything else hangs below it
+  LinkSpec& root = spec.links.front();
+  root.coordinate.clear();
+  root.joint_type = JointType::kFixed;
+  root.has_mass = true;
+  root.mass = num(uniform(rng, 1, 5));
+  root.com = random3(rng, -0.2, 0.2);
+  root.inertia = {num(0.3), num(0.2), num(0.25), num(0.01), num(-0.02), num(0.03)};
+  for (std::size_t i = 1; i < spec.links.size(); ++i) {
+    if (spec.links[i].parent == "world") spec.links[i].parent = root.name;
+  }
+  const auto end = std::remove(spec.coordinates.begin(), spec.coordinates.end(), "q0");
+  spec.coordinates.erase(end, spec.coordinates.end());
+  spec.inputs.erase(std::remove_if(spec.inputs.begin(), spec.inputs.end(), [](const InputSpec& in) { return in.name == "q0"; }),
+                    spec.inputs.end());
+  add_floating_base(spec);
+  return build_model(spec);
+}
+
+Eigen::VectorXd random_configuration(std::mt19937& rng, const Model& model, double scale) {
+  Eigen::VectorXd q = random_vector(rng, model.nq, scale);
+  normalize_configuration(model, q);
+  return q;
+}
 
 }  // namespace eom::test

@@ -15,6 +15,12 @@ namespace eom::test {
 ModelSpec random_model_spec(std::mt19937& rng, int nlink);
 Model random_model(std::mt19937& rng, int nlink);
 
+/// A random tree whose root link floats: a free-flyer joint (nq = nv + 1).
+Model random_floating_model(std::mt19937& rng, int nlink);
+
+/// A random q (one-dof coordinates in [-scale, scale], unit quaternions).
+Eigen::VectorXd random_configuration(std::mt19937& rng, const Model& model, double scale = 3.0);
+
 /// Uniform random vector in [-1, 1]^n (scaled).
 Eigen::VectorXd random_vector(std::mt19937& rng, int n, double scale = 1.0);
 
