@@ -68,3 +68,16 @@ add_executable(eom_codegen_tests codegen/generated_code_test.cpp
 target_include_directories(eom_codegen_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(eom_codegen_tests PRIVATE eom_test_support GTest::gtest_main)
 gtest_discover_tests(eom_codegen_tests DISCOVERY_TIMEOUT 60)
+
+# agreement with DART 6.12 on the shared robots (built where DART is installed;
+# elsewhere one visible skip stands in for it)
+find_package(DART 6.12 QUIET CONFIG COMPONENTS utils-urdf)
+if(DART_FOUND)
+  add_executable(eom_peer_tests peers/dart_agreement_test.cpp)
+  target_link_libraries(eom_peer_tests PRIVATE eom_test_support GTest::gtest_main dart dart-utils-urdf fmt::fmt nlohmann_json::nlohmann_json)
+  add_dependencies(eom_peer_tests eom_cli)
+  gtest_discover_tests(eom_peer_tests DISCOVERY_TIMEOUT 60)
+else()
+  add_test(NAME DartAgreement.skipped COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: DART 6.12 (libdart-dev, libdart-utils-urdf-dev) not found")
+  set_tests_properties(DartAgreement.skipped PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED")
+endif()

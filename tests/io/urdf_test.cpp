@@ -14,22 +14,14 @@
 #include "eom/io/urdf.hpp"
 #include "support/matrix_near.hpp"
 #include "support/random_model.hpp"
+#include "support/robots.hpp"
 #include "support/run_command.hpp"
 
 namespace eom {
 namespace {
 
-std::string robots_dir() {
-  const char* env = std::getenv("EOM_ROBOTS_DIR");
-  return env ? env : EOM_ROBOTS_DIR;
-}
-
-struct Robot {
-  const char* file;
-  int movable;
-  double mass;  // kg, from ../shared/robots/README.md
-};
-void PrintTo(const Robot& r, std::ostream* os) { *os << r.file; }
+using test::Robot;
+using test::robots_dir;
 
 class SharedRobot : public ::testing::TestWithParam<Robot> {
  protected:
@@ -77,14 +69,8 @@ TEST_P(SharedRobot, DynamicsIdentities) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, SharedRobot,
-                         ::testing::Values(Robot{"double_pendulum.urdf", 2, 0.701}, Robot{"ur5.urdf", 6, 20.99},
-                                           Robot{"z1.urdf", 7, 5.22}, Robot{"panda.urdf", 9, 17.45},
-                                           Robot{"solo12.urdf", 12, 2.50}, Robot{"anymal_b.urdf", 12, 30.48},
-                                           Robot{"hyq.urdf", 12, 86.77}, Robot{"icub.urdf", 29, 28.35}),
-                         [](const auto& info) {
-                           std::string n = info.param.file;
-                           return n.substr(0, n.find('.'));
-                         });
+                         ::testing::ValuesIn(test::shared_robots()),
+                         [](const auto& info) { return test::robot_name(info.param); });
 
 std::string write(const std::string& name, const std::string& text) { return test::write_temp_file(name, text); }
 
