@@ -1,24 +1,33 @@
-// Times eom's numeric algorithms on the seed's biped and on planar chains of
-// 1..64 links (scaling: RNEA linear in n, D quadratic). Peers (DART, KDL,
-// MuJoCo) join this binary with the URDF issue.
+// eom beside DART, MuJoCo and KDL, in one binary and one run: D, G, C qd, C,
+// inverse and forward dynamics on the seed's biped, every robot of
+// ../shared/robots (with the base each is built for: arms fixed, legged robots
+// floating) and planar chains of 1..64 links (scaling). Before timing, every
+// peer's numbers are checked against eom's. The table at the end gives eom's
+// time and its ratio to the fastest peer (below 1: eom is faster).
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+#include <filesystem>
+#include <map>
 #include <random>
 
 #include "eom/eom.hpp"
 #include "eom/io/model_spec.hpp"
+#include "peers/peer.hpp"
 
+namespace eom::bench {
 namespace {
 
 // A chain of n revolute links about z, each 0.3 m long, 1 kg.
-eom::Model chain(int n) {
-  eom::ModelSpec spec;
+Model chain(int n) {
+  ModelSpec spec;
   spec.file = "chain";
+  spec.name = "chain" + std::to_string(n);
   for (int i = 0; i < n; ++i) {
-    eom::LinkSpec link;
+    LinkSpec link;
     link.name = "l" + std::to_string(i);
     link.parent = i == 0 ? "world" : "l" + std::to_string(i - 1);
-    link.joint_type = eom::JointType::kRevolute;
+    link.joint_type = JointType::kRevolute;
     link.coordinate = "q" + std::to_string(i);
     link.axis = {0, 0, 1};
     if (i > 0) link.origin_xyz = {GiNaC::numeric(3, 10), 0, 0};
@@ -27,68 +36,149 @@ eom::Model chain(int n) {
     link.com = {GiNaC::numeric(3, 20), 0, 0};
     link.inertia = {GiNaC::numeric(1, 100), GiNaC::numeric(1, 100), GiNaC::numeric(1, 100), 0, 0, 0};
     spec.links.push_back(link);
-    spec.inputs.push_back({link.coordinate, GiNaC::symbol(link.coordinate), {}});
   }
-  for (auto& input : spec.inputs) {
-    spec.coordinate_symbols.emplace(input.name, GiNaC::ex_to<GiNaC::symbol>(input.value));
-  }
-  return eom::build_model(spec);
+  return build_model(spec);
 }
 
-struct State {
-  explicit State(eom::Model m) : model(std::move(m)), data(model) {
-    std::mt19937 rng(42);
-    std::uniform_real_distribution<double> u(-1, 1);
-    q = Eigen::VectorXd::NullaryExpr(model.nq, [&] { return u(rng); });
-    qd = Eigen::VectorXd::NullaryExpr(model.nv, [&] { return u(rng); });
-    qdd = Eigen::VectorXd::NullaryExpr(model.nv, [&] { return u(rng); });
-    tau = Eigen::VectorXd::NullaryExpr(model.nv, [&] { return u(rng); });
-  }
-  eom::Model model;
-  eom::Data data;
-  Eigen::VectorXd q, qd, qdd, tau;
+struct Case {
+  std::string name;
+  Model model;
+  State state;
+  std::vector<std::unique_ptr<Peer>> peers;  // eom first
 };
 
-State& biped() {
-  static State s(eom::load_model(EOM_SOURCE_DIR "/examples/three_link.yaml"));
+State random_state(const Model& model) {
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> u(-1, 1);
+  State s;
+  s.q = Eigen::VectorXd::NullaryExpr(model.nq, [&] { return u(rng); });
+  normalize_configuration(model, s.q);
+  s.v = Eigen::VectorXd::NullaryExpr(model.nv, [&] { return u(rng); });
+  s.a = Eigen::VectorXd::NullaryExpr(model.nv, [&] { return u(rng); });
+  s.tau = Eigen::VectorXd::NullaryExpr(model.nv, [&] { return u(rng); });
   return s;
 }
 
-State& chain_state(int n) {
-  static std::map<int, std::unique_ptr<State>> cache;
-  auto& s = cache[n];
-  if (!s) s = std::make_unique<State>(chain(n));
-  return *s;
-}
-
-template <typename F>
-void run(benchmark::State& bs, State& s, F f) {
-  for (auto _ : bs) {
-    f(s);
-    benchmark::ClobberMemory();
+std::unique_ptr<Case> make_case(const std::string& name, Model model) {
+  auto c = std::make_unique<Case>();
+  c->name = name;
+  c->model = std::move(model);
+  c->state = random_state(c->model);
+  c->peers.push_back(make_eom_peer(c->model, c->state));
+  using Factory = std::unique_ptr<Peer> (*)(const Model&, const State&);
+  for (Factory make : {Factory(make_dart_peer), Factory(make_mujoco_peer), Factory(make_kdl_peer)}) {
+    try {
+      if (auto p = make(c->model, c->state)) c->peers.push_back(std::move(p));
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s: a peer could not load the model: %s\n", name.c_str(), e.what());
+    }
   }
-  bs.counters["nv"] = s.model.nv;
+  // the same numbers first, then the race
+  Peer& reference = *c->peers.front();
+  for (Quantity k : kQuantities) {
+    reference.run(k);
+    const Eigen::MatrixXd expected = reference.result(k);
+    for (std::size_t p = 1; p < c->peers.size(); ++p) {
+      Peer& peer = *c->peers[p];
+      if (!peer.has(k)) continue;
+      peer.run(k);
+      const double error = (peer.result(k) - expected).cwiseAbs().maxCoeff() / (1 + expected.cwiseAbs().maxCoeff());
+      // forward dynamics carries D's condition number (tiny finger masses)
+      if (error > (k == Quantity::kForwardDynamics ? 1e-6 : 1e-8)) {
+        std::fprintf(stderr, "%s %s: %s differs from eom by %.2g (relative)%s%s\n", name.c_str(), quantity_name(k),
+                     peer.name().c_str(), error, peer.inexact_reason().empty() ? " -- CHECK THIS" : ": ",
+                     peer.inexact_reason().c_str());
+      }
+    }
+  }
+  return c;
 }
 
-#define EOM_BENCH(NAME, CALL)                                                           \
-  void NAME##_biped(benchmark::State& bs) { run(bs, biped(), [](State& s) { CALL; }); } \
-  BENCHMARK(NAME##_biped);                                                              \
-  void NAME##_chain(benchmark::State& bs) {                                             \
-    run(bs, chain_state(static_cast<int>(bs.range(0))), [](State& s) { CALL; });        \
-  }                                                                                     \
-  BENCHMARK(NAME##_chain)->RangeMultiplier(2)->Range(1, 64)
+std::string robots_dir() {
+  const char* env = std::getenv("EOM_ROBOTS_DIR");
+  return env ? env : EOM_ROBOTS_DIR;
+}
 
-EOM_BENCH(mass_matrix, benchmark::DoNotOptimize(eom::compute_mass_matrix(s.model, s.data, s.q)));
-EOM_BENCH(gravity, benchmark::DoNotOptimize(eom::compute_gravity(s.model, s.data, s.q)));
-EOM_BENCH(coriolis_vector,
-          benchmark::DoNotOptimize(eom::compute_coriolis_vector(s.model, s.data, s.q, s.qd)));
-EOM_BENCH(coriolis_matrix,
-          benchmark::DoNotOptimize(eom::compute_coriolis_matrix(s.model, s.data, s.q, s.qd)));
-EOM_BENCH(inverse_dynamics, benchmark::DoNotOptimize(
-                                eom::compute_inverse_dynamics(s.model, s.data, s.q, s.qd, s.qdd)));
-EOM_BENCH(forward_dynamics, benchmark::DoNotOptimize(eom::compute_forward_dynamics_tau(
-                                s.model, s.data, s.q, s.qd, s.tau)));
+// collects mean times per benchmark name while printing as usual
+class TableReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& run : runs) {
+      if (run.iterations > 0) ns[run.run_name.function_name] = run.GetAdjustedRealTime();
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+  std::map<std::string, double> ns;
+};
 
 }  // namespace
+}  // namespace eom::bench
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  using namespace eom::bench;
+  std::vector<std::unique_ptr<Case>> cases;
+  cases.push_back(make_case("biped", eom::load_model(EOM_SOURCE_DIR "/examples/three_link.yaml")));
+  const std::vector<std::pair<std::string, bool>> robots = {
+      {"double_pendulum", false}, {"ur5", false},     {"z1", false},  {"panda", false},
+      {"solo12", true},           {"anymal_b", true}, {"hyq", true},  {"icub", true}};
+  for (const auto& [robot, floating] : robots) {
+    const std::string path = robots_dir() + "/" + robot + ".urdf";
+    if (!std::filesystem::exists(path)) {
+      std::fprintf(stderr, "SKIPPED %s: %s not found (set EOM_ROBOTS_DIR)\n", robot.c_str(), path.c_str());
+      continue;
+    }
+    eom::ModelSpec spec = eom::read_model_spec(path);
+    if (floating) eom::add_floating_base(spec);
+    cases.push_back(make_case(robot + (floating ? "_floating" : ""), eom::build_model(spec)));
+  }
+  for (int n : {1, 2, 4, 8, 16, 32, 64}) cases.push_back(make_case("chain" + std::to_string(n), chain(n)));
+
+  for (const auto& c : cases) {
+    for (Quantity k : kQuantities) {
+      for (const auto& p : c->peers) {
+        if (!p->has(k)) continue;
+        Peer* peer = p.get();
+        benchmark::RegisterBenchmark((c->name + "/" + quantity_name(k) + "/" + peer->name()).c_str(),
+                                     [peer, k](benchmark::State& st) {
+                                       for (auto _ : st) {
+                                         peer->run(k);
+                                         benchmark::ClobberMemory();
+                                       }
+                                     })
+            ->MinTime(0.05);
+      }
+    }
+  }
+  benchmark::Initialize(&argc, argv);
+  TableReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+
+  // eom's time, each peer's, and the ratio to the fastest peer
+  std::printf("\n%-18s %3s %-4s %10s %10s %10s %10s %7s\n", "model", "nv", "", "eom us", "DART us", "MuJoCo us",
+              "KDL us", "ratio");
+  for (const auto& c : cases) {
+    for (Quantity k : kQuantities) {
+      const std::string base = c->name + "/" + quantity_name(k) + "/";
+      const auto time = [&](const char* peer) {
+        const auto it = reporter.ns.find(base + peer);
+        return it == reporter.ns.end() ? -1.0 : it->second / 1000;
+      };
+      const double eom_us = time("eom");
+      if (eom_us < 0) continue;
+      double best = -1;
+      std::string cells;
+      for (const char* peer : {"DART", "MuJoCo", "KDL"}) {
+        const double t = time(peer);
+        char cell[32];
+        std::snprintf(cell, sizeof cell, t < 0 ? " %10s" : " %10.3f", t < 0 ? "-" : nullptr, t);
+        if (t >= 0) std::snprintf(cell, sizeof cell, " %10.3f", t);
+        cells += cell;
+        if (t >= 0 && (best < 0 || t < best)) best = t;
+      }
+      char ratio[16] = "-";
+      if (best > 0) std::snprintf(ratio, sizeof ratio, "%.2f", eom_us / best);
+      std::printf("%-18s %3d %-4s %10.3f%s %7s\n", c->name.c_str(), c->model.nv, quantity_name(k), eom_us, cells.c_str(), ratio);
+    }
+  }
+  return 0;
+}

@@ -166,6 +166,21 @@ TEST(Identities, ForwardThenInverseDynamicsIsIdentity) {
   });
 }
 
+TEST(Identities, TreeFactorizationSolvesLikeADenseOne) {
+  // L^T diag L along the tree, with coordinates in shuffled (non-tree) order
+  for_random_trees([](const Model& model, const auto& q, const auto&, const auto& b) {
+    Data data(model);
+    const Eigen::MatrixXd D = compute_mass_matrix(model, data, q);
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(D);
+    if (eigen.eigenvalues()[0] < 1e-6) return;
+    factor_mass_matrix(model, data);
+    Eigen::VectorXd x = b;
+    solve_mass_matrix(model, data, x);
+    const double cond = eigen.eigenvalues().maxCoeff() / eigen.eigenvalues()[0];
+    EXPECT_MATRIX_NEAR(Eigen::VectorXd(D * x), Eigen::VectorXd(b), 1e-12 * cond * (1 + b.cwiseAbs().maxCoeff()));
+  });
+}
+
 TEST(Identities, ForwardDynamicsThroughInputMatrix) {
   for_random_trees([](const Model& model, const auto& q, const auto& qd, const auto&) {
     if (model.nu == 0) return;

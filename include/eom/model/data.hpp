@@ -35,6 +35,13 @@ struct DataTpl {
   std::vector<Mat6<Scalar>> composite_B_W; // Coriolis factor of the subtree        (nlink)
   std::vector<Vec6<Scalar>> link_a_W;      // spatial acceleration (RNEA)           (nlink)
   std::vector<Vec6<Scalar>> link_f_W;      // force transmitted by the joint (RNEA) (nlink)
+  // articulated-body algorithm (forward dynamics), numeric scalars
+  std::vector<Mat6<Scalar>> articulated_I_W; // articulated inertia of the subtree     (nlink)
+  std::vector<Vec6<Scalar>> articulated_p_W; // its bias force                         (nlink)
+  std::vector<Vec6<Scalar>> link_c_W;        // velocity-product acceleration dS qd    (nlink)
+  std::vector<Mat6<Scalar>> joint_Dinv;      // (S^T IA S)^-1, top-left nv_j x nv_j    (nlink)
+  Mat6X<Scalar> joint_U_W;                   // IA S, one column per velocity          (6 x nv)
+  VecX<Scalar> joint_u;                      // tau - S^T p, per velocity              (nv)
   std::vector<Scalar> subtree_mass;        // kg                                    (nlink)
   std::vector<Vec3<Scalar>> subtree_mass_com; // sum of m c over the subtree, kg m  (nlink)
 
