@@ -33,6 +33,7 @@ add_library(eom
   src/model/model.cpp
   src/model/data.cpp
   src/model/inertia_check.cpp
+  src/model/lump_fixed_links.cpp
   src/algorithm/kinematics.cpp
   src/algorithm/jacobian.cpp
   src/algorithm/energy.cpp

@@ -24,6 +24,7 @@ add_executable(eom_tests
   io/expression_test.cpp
   io/yaml_test.cpp
   model/inertia_check_test.cpp
+  model/lump_fixed_links_test.cpp
   algorithm/seed_three_link_test.cpp
   algorithm/identities_test.cpp
   algorithm/floating_base_test.cpp

@@ -5,7 +5,8 @@ namespace {
 
 class EomPeer : public Peer {
  public:
-  EomPeer(const Model& model, const State& state) : model_(model), data_(model), s_(state) {}
+  // fixed-joint links merged first, as a controller would load the robot
+  EomPeer(const Model& model, const State& state) : model_(lump_fixed_links(model)), data_(model_), s_(state) {}
   std::string name() const override { return "eom"; }
   bool has(Quantity) const override { return true; }
   void run(Quantity k) override {
@@ -31,7 +32,7 @@ class EomPeer : public Peer {
   }
 
  private:
-  const Model& model_;
+  Model model_;
   Data data_;
   State s_;
 };

@@ -15,4 +15,5 @@
 #include "eom/io/build_model.hpp"
 #include "eom/io/error.hpp"
 #include "eom/model/data.hpp"
+#include "eom/model/lump_fixed_links.hpp"
 #include "eom/model/model.hpp"

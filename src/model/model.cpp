@@ -21,6 +21,14 @@ int ModelTpl<Scalar>::coordinate_index(const std::string& n) const {
 }
 
 template <typename Scalar>
+int ModelTpl<Scalar>::frame_index(const std::string& n) const {
+  for (std::size_t k = 0; k < frame_name.size(); ++k) {
+    if (frame_name[k] == n) return static_cast<int>(k);
+  }
+  return -1;
+}
+
+template <typename Scalar>
 int ModelTpl<Scalar>::velocity_index(const std::string& n) const {
   for (int k = 0; k < nv; ++k) {
     if (velocity_name[k] == n) return k;

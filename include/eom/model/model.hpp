@@ -45,6 +45,12 @@ struct ModelTpl {
 
   Vec3<Scalar> gravity = Vec3<Scalar>(Scalar(0), Scalar(0), Scalar(-9.81));  // m/s^2, world
 
+  // named frames fixed to links: after lump_fixed_links, one per original
+  // link, so kinematics queries still find links that were merged away
+  std::vector<std::string> frame_name;              // (nframe)
+  std::vector<int> frame_link;                      // link carrying it, -1 for the world (nframe)
+  std::vector<Transform<Scalar>> frame_placement;   // X_LF: frame in that link      (nframe)
+
   std::vector<std::string> coordinate_name;  // names of q, in order       (nq)
   std::vector<std::string> velocity_name;    // names of v, in order       (nv)
   std::vector<std::string> input_name;       // names of u, in order       (nu)
@@ -52,6 +58,8 @@ struct ModelTpl {
 
   /// Index of the link called `name`, or -1.
   int link_index(const std::string& name) const;
+  /// Index of the frame called `name`, or -1.
+  int frame_index(const std::string& name) const;
   /// Index of the coordinate called `name`, or -1.
   int coordinate_index(const std::string& name) const;
   /// Index of the velocity called `name`, or -1.

@@ -1,0 +1,74 @@
+#include "eom/model/lump_fixed_links.hpp"
+
+#include "eom/model/data.hpp"
+#include "eom/spatial/body_inertia.hpp"
+
+namespace eom {
+
+Model lump_fixed_links(const Model& model) {
+  Model out;
+  out.name = model.name;
+  out.nq = model.nq;
+  out.nv = model.nv;
+  out.nu = model.nu;
+  out.gravity = model.gravity;
+  out.coordinate_name = model.coordinate_name;
+  out.velocity_name = model.velocity_name;
+  out.input_name = model.input_name;
+  out.input_matrix = model.input_matrix;
+
+  // owner[i]: the kept link that original link i rides on (-1: the world),
+  // X_owner[i]: link i's frame in the owner's frame
+  std::vector<int> owner(model.nlink, -1);
+  std::vector<Transform<double>> X_owner(model.nlink);
+  std::vector<BodyInertia<double>> inertia;  // of each kept link, about its origin, in its frame
+  for (int i = 0; i < model.nlink; ++i) {
+    const int parent = model.link_parent[i];
+    const int parent_owner = parent >= 0 ? owner[parent] : -1;
+    const Transform<double> X_parent = parent >= 0 ? X_owner[parent] : Transform<double>{};
+    const Transform<double> placement = X_parent * model.joint_placement[i];
+    if (model.joint_type[i] == JointType::kFixed) {
+      owner[i] = parent_owner;
+      X_owner[i] = placement;
+    } else {
+      owner[i] = out.nlink++;
+      X_owner[i] = Transform<double>{};
+      out.link_name.push_back(model.link_name[i]);
+      out.link_parent.push_back(parent_owner);
+      out.joint_type.push_back(model.joint_type[i]);
+      out.joint_q_index.push_back(model.joint_q_index[i]);
+      out.joint_v_index.push_back(model.joint_v_index[i]);
+      out.joint_placement.push_back(placement);
+      out.joint_axis.push_back(model.joint_axis[i]);
+      inertia.emplace_back();
+    }
+    // the link's mass joins its owner's, moved into the owner's frame
+    if (owner[i] >= 0 && model.link_mass[i] > 0) {
+      const Transform<double>& X = X_owner[i];
+      inertia[owner[i]] += BodyInertia<double>::from_com(model.link_mass[i], X.act(model.link_com[i]),
+                                                         X.R * model.link_inertia[i] * X.R.transpose());
+    }
+    out.frame_name.push_back(model.link_name[i]);
+    out.frame_link.push_back(owner[i]);
+    out.frame_placement.push_back(X_owner[i]);
+  }
+  // back to mass, centre of mass and inertia about it
+  for (int j = 0; j < out.nlink; ++j) {
+    const BodyInertia<double>& I = inertia[j];
+    const Vec3<double> c = I.mass > 0 ? Vec3<double>(I.first_moment / I.mass) : Vec3<double>::Zero();
+    out.link_mass.push_back(I.mass);
+    out.link_com.push_back(c);
+    out.link_inertia.push_back(I.rotational - I.mass * (c.squaredNorm() * Mat3<double>::Identity() - c * c.transpose()));
+    if (I.mass > 0) out.body_link.push_back(j);
+  }
+  return out;
+}
+
+Transform<double> frame_pose(const Model& model, const Data& data, int frame) {
+  const int link = model.frame_link.at(static_cast<std::size_t>(frame));
+  const Transform<double>& X = model.frame_placement[static_cast<std::size_t>(frame)];
+  if (link < 0) return X;
+  return Transform<double>{data.link_R_WL[link], data.link_p_WL[link]} * X;
+}
+
+}  // namespace eom
