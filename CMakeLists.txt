@@ -57,6 +57,8 @@ add_library(eom
   src/symbolic/change_of_coordinates.cpp
   src/trajectory/polynomial.cpp
   src/plot/svg_plot.cpp
+  src/codegen/traced.cpp
+  src/codegen/codegen.cpp
 )
 add_library(eom::eom ALIAS eom)
 target_compile_features(eom PUBLIC cxx_std_20)

@@ -11,6 +11,7 @@ add_executable(eom_cli
   transform.cpp
   trajectory.cpp
   info.cpp
+  codegen.cpp
   symbolic_values.cpp
   output_file.cpp
   values.cpp

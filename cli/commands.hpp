@@ -28,6 +28,8 @@ Run add_transform(CLI::App& app);
 Run add_trajectory(CLI::App& app);
 /// `eom info`: a model's summary.
 Run add_info(CLI::App& app);
+/// `eom codegen`: a robot's dynamics as generated C++.
+Run add_codegen(CLI::App& app);
 
 /// Closed forms in one of the output formats (shared by derive and lagrange).
 std::string write_equations(const Equations& eq, const std::string& format, const std::string& source);

@@ -1,0 +1,67 @@
+// eom codegen: a self-contained C++ header with the robot's D, C qd, G and
+// inverse dynamics as straight-line code.
+#include <cctype>
+#include <filesystem>
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "eom/codegen/codegen.hpp"
+#include "eom/io/error.hpp"
+#include "output_file.hpp"
+#include "values.hpp"
+
+namespace eom::cli {
+namespace {
+
+// "2dof planar-arm" -> "_2dof_planar_arm": a C++ identifier
+std::string identifier(const std::string& text) {
+  std::string out;
+  for (char c : text) out += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  if (out.empty() || std::isdigit(static_cast<unsigned char>(out[0]))) out = "_" + out;
+  return out;
+}
+
+}  // namespace
+
+Run add_codegen(CLI::App& app) {
+  struct Options {
+    std::string model, output, name;
+    std::vector<std::string> set;
+    ModelOptions model_options;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand(
+      "codegen", "Write a C++ header (needs only Eigen) evaluating D, C qd, G and inverse dynamics for one robot");
+  sub->add_option("MODEL", o->model, "Model file (.yaml or .urdf)")->required();
+  sub->add_option("-o,--output", o->output, "Folder to write NAME.hpp into (created if missing)")->required();
+  sub->add_option("--name", o->name, "Namespace and file name (default: the model's name)");
+  sub->add_option("--set", o->set, "Override parameters: m_leg=6,l_leg=0.9");
+  add_model_options(sub, o->model_options);
+  sub->footer(
+      "The header defines eom_generated::NAME::{nq, nv, mass_matrix, coriolis_vector, gravity, "
+      "inverse_dynamics}\non raw arrays and on Eigen vectors. Fixed-joint links are lumped first; "
+      "constants within 1e-14 of 0 or +-1 are taken as exact.");
+  return [o, sub] {
+    if (!sub->parsed()) return;
+    ParameterValues overrides;
+    for (const std::string& s : o->set) {
+      for (const auto& [name, value] : parse_assignments(s)) overrides[name] = value;
+    }
+    const Model model = load_model_for_cli(o->model, o->model_options, overrides);
+    const std::string name = identifier(o->name.empty() ? (model.name.empty() ? "robot" : model.name) : o->name);
+    std::error_code error;
+    std::filesystem::create_directories(o->output, error);
+    if (error) throw InputError({o->output, 0}, "cannot create the output folder: " + error.message());
+    GeneratedCodeStats stats;
+    const std::string header = generate_dynamics_header(model, name, &stats);
+    const std::string path = (std::filesystem::path(o->output) / (name + ".hpp")).string();
+    write_output(path, header);
+    std::cerr << fmt::format("wrote {} (nq {}, nv {}; operations: D {}, C qd {}, G {}, inverse dynamics {})\n", path,
+                             model.nq, model.nv, stats.mass_matrix, stats.coriolis_vector, stats.gravity,
+                             stats.inverse_dynamics);
+  };
+}
+
+}  // namespace eom::cli

@@ -1,0 +1,98 @@
+// Tests `eom codegen`: headers generated at build time (biped; panda and a
+// floating solo12 where ../shared/robots is present) compile, need only
+// Eigen, and agree with the library on random states. Also: the local-frame
+// algorithms they are traced from equal the library's world-frame ones.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+
+#include "eom/codegen/local_frame_algorithms.hpp"
+#include "eom/eom.hpp"
+#include "generated/biped_unrolled.hpp"
+#include "support/matrix_near.hpp"
+#include "support/random_model.hpp"
+#include "support/robots.hpp"
+#if EOM_HAVE_ROBOT_HEADERS
+#include "generated/panda_unrolled.hpp"
+#include "generated/solo12_floating_unrolled.hpp"
+#endif
+
+namespace eom {
+namespace {
+
+// one generated namespace's functions, through their raw-array overloads
+struct Generated {
+  int nq, nv;
+  void (*D)(const double*, double*);
+  void (*Cqd)(const double*, const double*, double*);
+  void (*G)(const double*, double*);
+  void (*tau)(const double*, const double*, const double*, double*);
+};
+#define EOM_GENERATED(ns)                                                                                      \
+  Generated {                                                                                                  \
+    ns::nq, ns::nv, static_cast<void (*)(const double*, double*)>(&ns::mass_matrix),                           \
+        static_cast<void (*)(const double*, const double*, double*)>(&ns::coriolis_vector),                    \
+        static_cast<void (*)(const double*, double*)>(&ns::gravity),                                           \
+        static_cast<void (*)(const double*, const double*, const double*, double*)>(&ns::inverse_dynamics) \
+  }
+
+void expect_agreement(const Generated& gen, const Model& model) {
+  ASSERT_EQ(gen.nq, model.nq);
+  ASSERT_EQ(gen.nv, model.nv);
+  Data data(model);
+  std::mt19937 rng(8);
+  for (int s = 0; s < 50; ++s) {
+    const Eigen::VectorXd q = test::random_configuration(rng, model, 3.0);
+    const Eigen::VectorXd v = test::random_vector(rng, model.nv, 2.0), a = test::random_vector(rng, model.nv, 2.0);
+    Eigen::MatrixXd D(model.nv, model.nv);
+    Eigen::VectorXd Cqd(model.nv), G(model.nv), tau(model.nv);
+    gen.D(q.data(), D.data());
+    gen.Cqd(q.data(), v.data(), Cqd.data());
+    gen.G(q.data(), G.data());
+    gen.tau(q.data(), v.data(), a.data(), tau.data());
+    const double scale = 1 + compute_mass_matrix(model, data, q).cwiseAbs().maxCoeff();
+    EXPECT_MATRIX_NEAR(D, compute_mass_matrix(model, data, q), 1e-12 * scale);
+    EXPECT_MATRIX_NEAR(Cqd, compute_coriolis_vector(model, data, q, v), 1e-11 * scale);
+    EXPECT_MATRIX_NEAR(G, compute_gravity(model, data, q), 1e-11 * scale);
+    EXPECT_MATRIX_NEAR(tau, compute_inverse_dynamics(model, data, q, v, a), 1e-11 * scale);
+  }
+}
+
+TEST(Codegen, BipedAgreesWithLibrary) {
+  expect_agreement(EOM_GENERATED(eom_generated::biped_unrolled), load_model(EOM_SOURCE_DIR "/examples/three_link.yaml"));
+  // and the Eigen overloads give the same
+  namespace gen = eom_generated::biped_unrolled;
+  gen::Configuration q = gen::Configuration::Constant(0.3);
+  gen::Vector v = gen::Vector::Constant(-0.2), a = gen::Vector::Constant(0.1);
+  EXPECT_MATRIX_NEAR(gen::inverse_dynamics(q, v, a), Eigen::VectorXd(gen::mass_matrix(q) * a + gen::coriolis_vector(q, v) + gen::gravity(q)), 1e-12);
+}
+
+TEST(Codegen, SharedRobotsAgreeWithLibrary) {
+#if EOM_HAVE_ROBOT_HEADERS
+  expect_agreement(EOM_GENERATED(eom_generated::panda_unrolled), load_model(test::robots_dir() + "/panda.urdf"));
+  ModelSpec spec = read_model_spec(test::robots_dir() + "/solo12.urdf");
+  add_floating_base(spec);
+  expect_agreement(EOM_GENERATED(eom_generated::solo12_floating_unrolled), build_model(spec));
+#else
+  GTEST_SKIP() << "no ../shared/robots at configure time: robot headers were not generated";
+#endif
+}
+
+TEST(LocalFrameAlgorithms, EqualTheWorldFrameOnes) {
+  for (int nlink = 1; nlink <= 10; ++nlink) {
+    std::mt19937 rng(90 + nlink);
+    for (const Model& model : {test::random_model(rng, nlink), test::random_floating_model(rng, nlink)}) {
+      if (model.nv == 0) continue;
+      Data data(model);
+      const Eigen::VectorXd q = test::random_configuration(rng, model);
+      const Eigen::VectorXd v = test::random_vector(rng, model.nv), a = test::random_vector(rng, model.nv);
+      EXPECT_MATRIX_NEAR(local::mass_matrix(model, q), compute_mass_matrix(model, data, q), 1e-11);
+      EXPECT_MATRIX_NEAR(local::inverse_dynamics(model, q, v, &a, true), compute_inverse_dynamics(model, data, q, v, a), 1e-10);
+      EXPECT_MATRIX_NEAR(local::inverse_dynamics<double>(model, q, v, nullptr, false), compute_coriolis_vector(model, data, q, v), 1e-10);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace eom
