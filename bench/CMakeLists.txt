@@ -31,8 +31,35 @@ foreach(peer IN ITEMS dart mujoco kdl)
   endif()
 endforeach()
 
-add_executable(eom_bench_dynamics dynamics_bench.cpp ${peer_sources})
-target_include_directories(eom_bench_dynamics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# generated code for the robots up to 9 dof (and one floating quadruped)
+set(generated_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set(generated_headers)
+set(generated_includes "")
+set(generated_list "")
+function(eom_bench_codegen case model)
+  add_custom_command(OUTPUT ${generated_dir}/${case}.hpp
+    COMMAND eom_cli codegen ${model} -o ${generated_dir} --name ${case} ${ARGN}
+    DEPENDS eom_cli ${model}
+    COMMENT "eom codegen ${model}")
+  set(generated_headers ${generated_headers} ${generated_dir}/${case}.hpp PARENT_SCOPE)
+  set(generated_includes "${generated_includes}#include \"${case}.hpp\"\n" PARENT_SCOPE)
+  set(generated_list "${generated_list}{\"${case}\", EOM_GENERATED(eom_generated::${case})}, " PARENT_SCOPE)
+endfunction()
+eom_bench_codegen(biped ${PROJECT_SOURCE_DIR}/examples/three_link.yaml)
+foreach(robot IN ITEMS double_pendulum ur5 z1 panda)
+  if(EXISTS ${EOM_ROBOTS_DIR}/${robot}.urdf)
+    eom_bench_codegen(${robot} ${EOM_ROBOTS_DIR}/${robot}.urdf)
+  endif()
+endforeach()
+if(EXISTS ${EOM_ROBOTS_DIR}/solo12.urdf)
+  eom_bench_codegen(solo12_floating ${EOM_ROBOTS_DIR}/solo12.urdf --floating-base)
+endif()
+file(MAKE_DIRECTORY ${generated_dir})
+file(GENERATE OUTPUT ${generated_dir}/generated_headers.hpp
+  CONTENT "// written by bench/CMakeLists.txt\n${generated_includes}#define EOM_GENERATED_LIST ${generated_list}\n")
+
+add_executable(eom_bench_dynamics dynamics_bench.cpp ${peer_sources} peers/codegen_peer.cpp ${generated_headers})
+target_include_directories(eom_bench_dynamics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${generated_dir})
 target_link_libraries(eom_bench_dynamics PRIVATE eom::eom benchmark::benchmark ${peer_libraries})
 target_compile_definitions(eom_bench_dynamics PRIVATE EOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EOM_ROBOTS_DIR="${EOM_ROBOTS_DIR}")
 

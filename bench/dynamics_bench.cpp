@@ -66,6 +66,7 @@ std::unique_ptr<Case> make_case(const std::string& name, Model model) {
   c->state = random_state(c->model);
   c->peers.push_back(make_eom_peer(c->model, c->state));
   using Factory = std::unique_ptr<Peer> (*)(const Model&, const State&);
+  if (auto p = make_codegen_peer(name, c->model, c->state)) c->peers.push_back(std::move(p));
   for (Factory make : {Factory(make_dart_peer), Factory(make_mujoco_peer), Factory(make_kdl_peer)}) {
     try {
       if (auto p = make(c->model, c->state)) c->peers.push_back(std::move(p));
@@ -154,8 +155,10 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&reporter);
 
   // eom's time, each peer's, and the ratio to the fastest peer
-  std::printf("\n%-18s %3s %-4s %10s %10s %10s %10s %7s\n", "model", "nv", "", "eom us", "DART us", "MuJoCo us",
-              "KDL us", "ratio");
+  std::printf("\nratio: eom's time over the fastest peer's (DART, MuJoCo, KDL); codegen x: how many times faster\n"
+              "the header from `eom codegen` is than eom's recursive algorithms\n\n");
+  std::printf("%-18s %3s %-4s %10s %10s %10s %10s %7s %10s %9s\n", "model", "nv", "", "eom us", "DART us",
+              "MuJoCo us", "KDL us", "ratio", "codegen us", "codegen x");
   for (const auto& c : cases) {
     for (Quantity k : kQuantities) {
       const std::string base = c->name + "/" + quantity_name(k) + "/";
@@ -175,9 +178,15 @@ int main(int argc, char** argv) {
         cells += cell;
         if (t >= 0 && (best < 0 || t < best)) best = t;
       }
-      char ratio[16] = "-";
+      char ratio[16] = "-", generated[16] = "-", speedup[16] = "-";
       if (best > 0) std::snprintf(ratio, sizeof ratio, "%.2f", eom_us / best);
-      std::printf("%-18s %3d %-4s %10.3f%s %7s\n", c->name.c_str(), c->model.nv, quantity_name(k), eom_us, cells.c_str(), ratio);
+      const double gen_us = time("codegen");
+      if (gen_us > 0) {
+        std::snprintf(generated, sizeof generated, "%.3f", gen_us);
+        std::snprintf(speedup, sizeof speedup, "%.1f", eom_us / gen_us);
+      }
+      std::printf("%-18s %3d %-4s %10.3f%s %7s %10s %9s\n", c->name.c_str(), c->model.nv, quantity_name(k), eom_us,
+                  cells.c_str(), ratio, generated, speedup);
     }
   }
   return 0;

@@ -71,5 +71,7 @@ std::unique_ptr<Peer> make_eom_peer(const Model& model, const State& state);
 std::unique_ptr<Peer> make_dart_peer(const Model& model, const State& state);
 std::unique_ptr<Peer> make_mujoco_peer(const Model& model, const State& state);
 std::unique_ptr<Peer> make_kdl_peer(const Model& model, const State& state);
+// the header `eom codegen` wrote for this case at build time, if any
+std::unique_ptr<Peer> make_codegen_peer(const std::string& case_name, const Model& model, const State& state);
 
 }  // namespace eom::bench
