@@ -1,4 +1,5 @@
 // eom info: what a model file describes: coordinates, bodies, mass, warnings.
+#include <cmath>
 #include <iostream>
 
 #include <fmt/format.h>
@@ -41,6 +42,16 @@ Run add_info(CLI::App& app) {
       j["links"] = model.link_name;
       j["inputs"] = model.input_name;
       j["total_mass"] = model.total_mass();
+      // joint limits by coordinate (null: none), as the file gives them
+      const auto finite = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
+      nlohmann::ordered_json limits;
+      for (int i = 0; i < model.nlink; ++i) {
+        if (model.joint_type[i] != JointType::kRevolute && model.joint_type[i] != JointType::kPrismatic) continue;
+        const int k = model.joint_q_index[i], v = model.joint_v_index[i];
+        limits[model.coordinate_name[k]] = {{"lower", finite(model.position_lower[k])}, {"upper", finite(model.position_upper[k])},
+                                            {"velocity", finite(model.velocity_limit[v])}, {"effort", finite(model.effort_limit[v])}};
+      }
+      j["limits"] = limits;
       j["warnings"] = warnings;
       write_output("", j.dump(2) + "\n");
       return;
@@ -52,6 +63,9 @@ Run add_info(CLI::App& app) {
     text += fmt::format("  {} links, {} with mass: {}\n", model.nlink, bodies.size(), fmt::join(bodies, " "));
     text += fmt::format("  {} inputs: {}\n", model.nu, fmt::join(model.input_name, " "));
     text += fmt::format("  total mass {:.6g} kg, gravity ({:g}, {:g}, {:g}) m/s^2\n", model.total_mass(), model.gravity[0], model.gravity[1], model.gravity[2]);
+    int limited = 0;
+    for (int k = 0; k < model.nq; ++k) limited += std::isfinite(model.position_lower[k]) || std::isfinite(model.position_upper[k]);
+    text += fmt::format("  {} coordinates with position limits (--format json lists them)\n", limited);
     if (!warnings.empty()) text += fmt::format("  {} warnings (on stderr)\n", warnings.size());
     write_output("", text);
   };

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <set>
 
 #include <Eigen/Eigenvalues>
@@ -241,6 +242,21 @@ Model build_model(const ModelSpec& spec, const ParameterValues& overrides, std::
       model.joint_q_index.push_back(7 * nfree + k);
       model.joint_v_index.push_back(6 * nfree + k);
     }
+  }
+
+  // limits, per coordinate and velocity
+  const double inf = std::numeric_limits<double>::infinity();
+  model.position_lower = VecX<double>::Constant(model.nq, -inf);
+  model.position_upper = VecX<double>::Constant(model.nq, inf);
+  model.velocity_limit = VecX<double>::Constant(model.nv, inf);
+  model.effort_limit = VecX<double>::Constant(model.nv, inf);
+  for (int t = 0; t < model.nlink; ++t) {
+    const LinkSpec& link = spec.links[order[t]];
+    if (link.joint_type != JointType::kRevolute && link.joint_type != JointType::kPrismatic) continue;
+    model.position_lower[model.joint_q_index[t]] = link.lower;
+    model.position_upper[model.joint_q_index[t]] = link.upper;
+    model.velocity_limit[model.joint_v_index[t]] = link.velocity_limit;
+    model.effort_limit[model.joint_v_index[t]] = link.effort_limit;
   }
 
   // B = (d q_act / d q)^T, constant because each input is affine in q

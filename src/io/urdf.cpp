@@ -150,6 +150,15 @@ ModelSpec read_model_urdf_string(const std::string& text, const std::string& pat
       std::array<GiNaC::ex, 9> r;
       for (int k = 0; k < 9; ++k) r[k] = num(R(k / 3, k % 3));
       l.origin_rotation = r;
+      if (joint->limits) {
+        // continuous joints carry <limit> for effort and velocity only
+        if (joint->type != urdf::Joint::CONTINUOUS && joint->limits->lower < joint->limits->upper) {
+          l.lower = joint->limits->lower;
+          l.upper = joint->limits->upper;
+        }
+        if (joint->limits->velocity > 0) l.velocity_limit = joint->limits->velocity;
+        if (joint->limits->effort > 0) l.effort_limit = joint->limits->effort;
+      }
       if (joint->mimic) warn(l.joint_where.line, "joint '" + joint->name + "' mimics '" + joint->mimic->joint_name + "'; eom ignores <mimic> and keeps it an independent coordinate");
     }
     if (link->inertial && link->inertial->mass != 0) {

@@ -16,6 +16,10 @@ Model lump_fixed_links(const Model& model) {
   out.velocity_name = model.velocity_name;
   out.input_name = model.input_name;
   out.input_matrix = model.input_matrix;
+  out.position_lower = model.position_lower;
+  out.position_upper = model.position_upper;
+  out.velocity_limit = model.velocity_limit;
+  out.effort_limit = model.effort_limit;
 
   // owner[i]: the kept link that original link i rides on (-1: the world),
   // X_owner[i]: link i's frame in the owner's frame

@@ -26,6 +26,15 @@ links:
     inertia: {ixx: 1, iyy: 1, izz: 1}
 )");
 
+// a two-link URDF written here, so these cases do not need ../shared/robots
+const std::string kArmUrdf = test::write_temp_file("arm.urdf", R"(<robot name="arm">
+  <link name="base_link"><inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <link name="l1"><inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <link name="l2"><inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <joint name="j1" type="revolute"><parent link="base_link"/><child link="l1"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/><origin xyz="1 0 0"/><axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+</robot>)");
+
 INSTANTIATE_TEST_SUITE_P(
     Cases, EvalBadInput,
     ::testing::Values(
@@ -41,7 +50,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadRun{"bad_mass", "eval " + kBadMass + " --q 0", "bad_mass.yaml:6: error: link 'a': mass must be positive"},
         BadRun{"unknown_format", "eval " + kModel + " " + kQ + " --format xml", "--format"},
         BadRun{"no_subcommand", "", "eom: error"},
-        BadRun{"unknown_option", "eval " + kModel + " " + kQ + " --qq 1", "--qq"}),
+        BadRun{"unknown_option", "eval " + kModel + " " + kQ + " --qq 1", "--qq"},
+        BadRun{"floating_zero_quaternion",
+               "eval " + kArmUrdf + " --floating-base --q \"0 0 0 0 0 0 0 0.1 0.2\"",
+               "free joint 'base_link' is zero"},
+        BadRun{"floating_moving_root", "eval " + kModel + " --floating-base " + kQ, "a floating base replaces a fixed one"},
+        BadRun{"derive_floating", "derive " + kArmUrdf + " --floating-base",
+               "closed-form equations need one coordinate per velocity"},
+        BadRun{"codegen_unwritable", "codegen " + kModel + " -o /proc/eom_cannot", "cannot create the output folder"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

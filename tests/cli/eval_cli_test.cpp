@@ -2,6 +2,9 @@
 // --set, --qdd and --u.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+
 #include <nlohmann/json.hpp>
 
 #include "support/run_command.hpp"
@@ -96,6 +99,40 @@ TEST(EvalCli, HelpListsOptions) {
     EXPECT_NE(r.out.find(option), std::string::npos) << option;
   }
   EXPECT_EQ(test::run_eom("--help").status, 0);
+}
+
+TEST(InfoCli, FloatingBaseComesFirst) {
+  const std::string urdf = test::write_temp_file("float_arm.urdf", R"(<robot name="arm">
+  <link name="base_link"><inertial><mass value="2"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <link name="l1"><inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <joint name="j1" type="revolute"><parent link="base_link"/><child link="l1"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="3" velocity="2"/></joint>
+</robot>)");
+  const test::CommandResult fixed = test::run_eom("info " + urdf + " --format json");
+  ASSERT_EQ(fixed.status, 0) << fixed.err;
+  EXPECT_NE(fixed.out.find("\"coordinates\": [\n    \"j1\"\n  ]"), std::string::npos) << fixed.out;
+  const test::CommandResult r = test::run_eom("info " + urdf + " --floating-base --format json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* name : {"base_x", "base_qw", "base_vx", "base_wz", "j1dot"}) EXPECT_NE(r.out.find(name), std::string::npos) << name;
+  EXPECT_NE(r.out.find("\"nq\": 8"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"nv\": 7"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"effort\": 3.0"), std::string::npos) << r.out;
+  // eval takes the same state layout: identity quaternion last of the seven
+  const test::CommandResult e = test::run_eom("eval " + urdf + " --floating-base --q \"0 0 1 0 0 0 1 0.3\" --format json");
+  ASSERT_EQ(e.status, 0) << e.err;
+  EXPECT_NE(e.out.find("\"D\""), std::string::npos);
+}
+
+TEST(CodegenCli, WritesOneHeaderWhole) {
+  const std::string dir = test::write_temp_file("codegen_dir_marker", "");
+  const std::string out = dir + "_out";
+  const test::CommandResult r = test::run_eom("codegen " + kModel + " -o " + out + " --name my_biped");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("wrote " + out + "/my_biped.hpp (nq 5, nv 5"), std::string::npos) << r.err;
+  std::ifstream in(out + "/my_biped.hpp");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("namespace eom_generated::my_biped"), std::string::npos);
+  EXPECT_NE(text.find("inline void inverse_dynamics(const double* q, const double* v, const double* a, double* tau)"), std::string::npos);
+  EXPECT_EQ(text.find("#include <eom"), std::string::npos);  // only Eigen
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // the dynamics, and located errors.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -99,6 +100,53 @@ TEST(Urdf, InertialOriginRotatesTheTensorAndContinuousIsRevolute) {
   // a quarter turn about z swaps ixx and iyy
   EXPECT_MATRIX_NEAR(model.link_inertia[0], Mat3<double>(Vec3<double>(2, 1, 3).asDiagonal()), 1e-12);
   EXPECT_MATRIX_NEAR(model.joint_placement[0].p, Vec3<double>(1, 0, 0), 0.0);
+}
+
+TEST(Urdf, LimitsAreKeptAndFloatingJointsFloat) {
+  const std::string path = write("limits.urdf", R"(<robot name="r">
+  <link name="base"><inertial><mass value="3"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <link name="arm"><inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <link name="wheel"><inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <link name="drone"><inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <joint name="shoulder" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 1 0"/>
+    <limit lower="-1.5" upper="2" velocity="3" effort="40"/></joint>
+  <joint name="spin" type="continuous"><parent link="arm"/><child link="wheel"/><limit velocity="9" effort="5"/></joint>
+  <joint name="fly" type="floating"><parent link="base"/><child link="drone"/></joint>
+</robot>)");
+  const Model model = load_model(path);
+  // the floating joint between links is a free joint: its 7 coordinates come first
+  ASSERT_EQ(model.nq, 9);
+  ASSERT_EQ(model.nv, 8);
+  EXPECT_EQ(model.coordinate_name[0], "fly_x");
+  EXPECT_EQ(model.coordinate_name[6], "fly_qw");
+  EXPECT_EQ(model.velocity_name[5], "fly_wz");
+  EXPECT_EQ(model.nu, 2);  // the free joint is not actuated
+  const int k = model.coordinate_index("shoulder"), c = model.coordinate_index("spin");
+  EXPECT_EQ(model.position_lower[k], -1.5);
+  EXPECT_EQ(model.position_upper[k], 2.0);
+  EXPECT_EQ(model.velocity_limit[model.velocity_index("shoulderdot")], 3.0);
+  EXPECT_EQ(model.effort_limit[model.velocity_index("shoulderdot")], 40.0);
+  EXPECT_TRUE(std::isinf(model.position_lower[c]) && std::isinf(model.position_upper[c]));  // continuous
+  EXPECT_EQ(model.velocity_limit[model.velocity_index("spindot")], 9.0);
+  EXPECT_TRUE(std::isinf(model.position_upper[0]));  // free joints have none
+}
+
+TEST(Urdf, FloatingBaseNeedsOneWeldedRoot) {
+  const std::string path = write("two_roots.urdf", R"(<robot name="r">
+  <link name="world"/>
+  <link name="a"><inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <link name="b"><inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <joint name="ja" type="fixed"><parent link="world"/><child link="a"/></joint>
+  <joint name="jb" type="continuous"><parent link="world"/><child link="b"/><axis xyz="0 0 1"/></joint>
+</robot>)");
+  ModelSpec spec = read_model_spec(path);
+  try {
+    add_floating_base(spec);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("exactly one link attached to the world; this model has 2 (a, b)"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Urdf, DegenerateInertiaWarnsUnlessStrict) {

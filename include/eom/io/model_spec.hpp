@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -40,6 +41,9 @@ struct LinkSpec {
   Expr3 origin_xyz = {GiNaC::ex(0), GiNaC::ex(0), GiNaC::ex(0)};  // joint frame in parent
   Expr3 origin_rpy = {GiNaC::ex(0), GiNaC::ex(0), GiNaC::ex(0)};  // URDF roll-pitch-yaw
   std::optional<std::array<GiNaC::ex, 9>> origin_rotation;  // row-major; replaces rpy when set
+  // joint limits (URDF <limit>); infinite where none is given
+  double lower = -std::numeric_limits<double>::infinity(), upper = std::numeric_limits<double>::infinity();
+  double velocity_limit = std::numeric_limits<double>::infinity(), effort_limit = std::numeric_limits<double>::infinity();
 
   bool has_mass = false;  // a link without `mass` is a massless frame
   GiNaC::ex mass = 0;

@@ -51,6 +51,10 @@ struct ModelTpl {
   std::vector<int> frame_link;                      // link carrying it, -1 for the world (nframe)
   std::vector<Transform<Scalar>> frame_placement;   // X_LF: frame in that link      (nframe)
 
+  // joint limits (from URDF), +-infinity where there are none; not part of the dynamics
+  VecX<double> position_lower, position_upper;  // rad or m                  (nq)
+  VecX<double> velocity_limit, effort_limit;    // rad/s or m/s; N m or N    (nv)
+
   std::vector<std::string> coordinate_name;  // names of q, in order       (nq)
   std::vector<std::string> velocity_name;    // names of v, in order       (nv)
   std::vector<std::string> input_name;       // names of u, in order       (nu)
