@@ -44,6 +44,7 @@ add_library(eom
   src/algorithm/forward_dynamics.cpp
   src/algorithm/regressor.cpp
   src/algorithm/configuration.cpp
+  src/algorithm/frames.cpp
   src/io/error.cpp
   src/io/expression.cpp
   src/io/yaml.cpp

@@ -45,10 +45,7 @@ Run add_codegen(CLI::App& app) {
       "constants within 1e-14 of 0 or +-1 are taken as exact.");
   return [o, sub] {
     if (!sub->parsed()) return;
-    ParameterValues overrides;
-    for (const std::string& s : o->set) {
-      for (const auto& [name, value] : parse_assignments(s)) overrides[name] = value;
-    }
+    const ParameterValues overrides = parse_overrides(o->set);
     const Model model = load_model_for_cli(o->model, o->model_options, overrides);
     const std::string name = identifier(o->name.empty() ? (model.name.empty() ? "robot" : model.name) : o->name);
     std::error_code error;

@@ -38,10 +38,7 @@ std::vector<std::string> split_list(const std::string& text) {
 }
 
 void run_derive(const DeriveOptions& o) {
-  ParameterValues overrides;
-  for (const std::string& s : o.set) {
-    for (const auto& [name, value] : parse_assignments(s)) overrides[name] = value;
-  }
+  const ParameterValues overrides = parse_overrides(o.set);
   std::set<std::string> only;
   for (const std::string& t : split_list(o.only)) {
     const auto& known = standard_term_order();

@@ -194,10 +194,7 @@ EvalResult eval_model(const EvalOptions& o, const ParameterValues& overrides) {
 }
 
 void run_eval(const EvalOptions& o) {
-  ParameterValues overrides;
-  for (const std::string& s : o.set) {
-    for (const auto& [name, value] : parse_assignments(s)) overrides[name] = value;
-  }
+  const ParameterValues overrides = parse_overrides(o.set);
   print_result(o, is_energy_file(o.model) ? eval_energy(o, overrides) : eval_model(o, overrides));
 }
 

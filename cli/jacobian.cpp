@@ -29,10 +29,7 @@ int link_of(const std::vector<std::string>& names, const std::string& name, cons
 }
 
 void run_jacobian(const JacobianOptions& o) {
-  ParameterValues overrides;
-  for (const std::string& s : o.set) {
-    for (const auto& [name, value] : parse_assignments(s)) overrides[name] = value;
-  }
+  const ParameterValues overrides = parse_overrides(o.set);
   const ModelSpec spec = read_spec_for_cli(o.model, ModelOptions{}, overrides);
   const Model model = build_model(spec, overrides);
   const int link = link_of(model.link_name, o.body, "--body", o.model);

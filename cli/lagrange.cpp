@@ -25,10 +25,7 @@ Run add_lagrange(CLI::App& app) {
   sub->footer("D = d2T/dqd2, C by Christoffel symbols, G = dU/dq, B = (dq_act/dq)^T.\nExit status 2 on bad input.");
   return [o, sub] {
     if (!sub->parsed()) return;
-    ParameterValues overrides;
-    for (const std::string& s : o->set) {
-      for (const auto& [name, value] : parse_assignments(s)) overrides[name] = value;
-    }
+    const ParameterValues overrides = parse_overrides(o->set);
     const KeepSymbolic keep = parse_keep(o->keep, nullptr);
     const EnergySpec spec = read_energy_yaml(o->file);
     const Equations eq = lagrange_equations(spec, keep, overrides);

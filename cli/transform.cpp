@@ -57,10 +57,7 @@ nlohmann::json json_matrix(const Eigen::MatrixXd& m) {
 }
 
 void run_transform(const TransformOptions& o) {
-  ParameterValues overrides;
-  for (const std::string& s : o.set) {
-    for (const auto& [name, value] : parse_assignments(s)) overrides[name] = value;
-  }
+  const ParameterValues overrides = parse_overrides(o.set);
   const ModelSpec spec = read_spec_for_cli(o.model, ModelOptions{}, overrides);
   const KeepSymbolic keep = parse_keep(o.keep, &spec);
   const Model model = build_model(spec, overrides);

@@ -139,6 +139,14 @@ KeepSymbolic parse_keep(const std::string& text, const ModelSpec* spec) {
   return keep;
 }
 
+ParameterValues parse_overrides(const std::vector<std::string>& options) {
+  ParameterValues overrides;
+  for (const std::string& s : options) {
+    for (const auto& [name, value] : parse_assignments(s)) overrides[name] = value;
+  }
+  return overrides;
+}
+
 ParameterValues parse_assignments(const std::string& text) {
   ParameterValues out;
   std::size_t start = 0;

@@ -44,6 +44,9 @@ ModelSpec read_spec_for_cli(const std::string& path, const ModelOptions& options
 Model load_model_for_cli(const std::string& path, const ModelOptions& options,
                          const ParameterValues& overrides = {}, std::vector<std::string>* warnings = nullptr);
 
+/// Every repeated --set option merged: later assignments win.
+ParameterValues parse_overrides(const std::vector<std::string>& options);
+
 /// Parses "m_leg=6,l_leg=0.9" (values may be expressions).
 ParameterValues parse_assignments(const std::string& text);
 

@@ -6,6 +6,7 @@
 #include "eom/algorithm/coriolis.hpp"
 #include "eom/algorithm/energy.hpp"
 #include "eom/algorithm/forward_dynamics.hpp"
+#include "eom/algorithm/frames.hpp"
 #include "eom/algorithm/gravity.hpp"
 #include "eom/algorithm/jacobian.hpp"
 #include "eom/algorithm/kinematics.hpp"

@@ -1,6 +1,5 @@
 #include "eom/model/lump_fixed_links.hpp"
 
-#include "eom/model/data.hpp"
 #include "eom/spatial/body_inertia.hpp"
 
 namespace eom {
@@ -66,13 +65,6 @@ Model lump_fixed_links(const Model& model) {
     if (I.mass > 0) out.body_link.push_back(j);
   }
   return out;
-}
-
-Transform<double> frame_pose(const Model& model, const Data& data, int frame) {
-  const int link = model.frame_link.at(static_cast<std::size_t>(frame));
-  const Transform<double>& X = model.frame_placement[static_cast<std::size_t>(frame)];
-  if (link < 0) return X;
-  return Transform<double>{data.link_R_WL[link], data.link_p_WL[link]} * X;
 }
 
 }  // namespace eom

@@ -39,6 +39,8 @@ void expect_same_dynamics(const Model& full, std::mt19937& rng) {
       const Transform<double> X = frame_pose(lumped, b, f);
       EXPECT_MATRIX_NEAR(X.R, a.link_R_WL[i], 1e-12);
       EXPECT_MATRIX_NEAR(X.p, a.link_p_WL[i], 1e-12);
+      const Mat6X<double> J = compute_link_jacobian(full, a, q, i);
+      EXPECT_MATRIX_NEAR(compute_frame_jacobian(lumped, b, q, f), J, 1e-12);
     }
   }
 }

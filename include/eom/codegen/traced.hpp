@@ -9,7 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include <Eigen/Core>
+#include "eom/spatial/exact_scalar_traits.hpp"
 
 namespace eom {
 
@@ -87,24 +87,5 @@ class Traced {
 
 }  // namespace eom
 
-namespace Eigen {
 template <>
-struct NumTraits<eom::Traced> : GenericNumTraits<eom::Traced> {
-  using Real = eom::Traced;
-  using NonInteger = eom::Traced;
-  using Nested = eom::Traced;
-  using Literal = eom::Traced;
-  enum {
-    IsComplex = 0,
-    IsInteger = 0,
-    IsSigned = 1,
-    RequireInitialization = 1,
-    ReadCost = 1,
-    AddCost = 1,
-    MulCost = 1
-  };
-  static inline Real epsilon() { return Real(0.0); }
-  static inline Real dummy_precision() { return Real(0.0); }
-  static inline int digits10() { return 0; }
-};
-}  // namespace Eigen
+struct Eigen::NumTraits<eom::Traced> : eom::ExactScalarTraits<eom::Traced, 1, 1> {};

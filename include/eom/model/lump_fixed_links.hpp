@@ -2,7 +2,6 @@
 // is merged into it (lumped inertia), as Pinocchio's and MuJoCo's importers do.
 #pragma once
 
-#include "eom/model/data.hpp"
 #include "eom/model/model.hpp"
 
 namespace eom {
@@ -12,10 +11,7 @@ namespace eom {
 /// Coordinates, velocities, inputs and gravity are unchanged, so D, C, G,
 /// inverse and forward dynamics are equal; the algorithms just visit fewer
 /// links (icub: 55 links -> 30). Every original link stays reachable as a
-/// frame (frame_name, frame_link, frame_placement).
+/// frame (frame_name, frame_link, frame_placement; algorithm/frames.hpp).
 Model lump_fixed_links(const Model& model);
-
-/// The pose of a frame in the world, X_WF, after compute_forward_kinematics.
-Transform<double> frame_pose(const Model& model, const Data& data, int frame);
 
 }  // namespace eom

@@ -129,26 +129,8 @@ inline TrigPoly abs2(const TrigPoly& x) { return x * x; }
 
 }  // namespace eom
 
-#include <Eigen/Core>
+#include "eom/spatial/exact_scalar_traits.hpp"
 
-namespace Eigen {
+// a product of two TrigPolys costs far more than a double's: Eigen plans with that
 template <>
-struct NumTraits<eom::TrigPoly> : GenericNumTraits<eom::TrigPoly> {
-  using Real = eom::TrigPoly;
-  using NonInteger = eom::TrigPoly;
-  using Nested = eom::TrigPoly;
-  using Literal = eom::TrigPoly;
-  enum {
-    IsComplex = 0,
-    IsInteger = 0,
-    IsSigned = 1,
-    RequireInitialization = 1,
-    ReadCost = 1,
-    AddCost = 50,
-    MulCost = 200
-  };
-  static inline Real epsilon() { return Real(0); }
-  static inline Real dummy_precision() { return Real(0); }
-  static inline int digits10() { return 0; }
-};
-}  // namespace Eigen
+struct Eigen::NumTraits<eom::TrigPoly> : eom::ExactScalarTraits<eom::TrigPoly, 50, 200> {};
