@@ -18,6 +18,7 @@ namespace {
 struct JacobianOptions {
   std::string model, body, frame = "world", q, format = "text", keep, point = "com";
   std::vector<std::string> set;
+  ModelOptions model_options;
 };
 
 int link_of(const std::vector<std::string>& names, const std::string& name, const std::string& option,
@@ -30,7 +31,7 @@ int link_of(const std::vector<std::string>& names, const std::string& name, cons
 
 void run_jacobian(const JacobianOptions& o) {
   const ParameterValues overrides = parse_overrides(o.set);
-  const ModelSpec spec = read_spec_for_cli(o.model, ModelOptions{}, overrides);
+  const ModelSpec spec = read_spec_for_cli(o.model, o.model_options, overrides);
   const Model model = build_model(spec, overrides);
   const int link = link_of(model.link_name, o.body, "--body", o.model);
   const int frame = o.frame == "world" ? -1 : link_of(model.link_name, o.frame, "--frame", o.model);
@@ -40,7 +41,8 @@ void run_jacobian(const JacobianOptions& o) {
 
   if (!o.q.empty()) {
     // numbers at a state
-    const Eigen::VectorXd q = parse_vector("--q", o.q, model.coordinate_name);
+    Eigen::VectorXd q = parse_vector("--q", o.q, model.coordinate_name);
+    normalize_configuration(model, q);
     Data data(model);
     Eigen::MatrixXd J = origin ? compute_link_jacobian(model, data, q, link) : compute_com_jacobian(model, data, q, link);
     if (frame >= 0) {
@@ -52,6 +54,7 @@ void run_jacobian(const JacobianOptions& o) {
     if (o.format == "json") {
       nlohmann::json j;
       j["coordinates"] = model.coordinate_name;
+      j["velocities"] = model.velocity_name;  // the columns
       j["Jv"] = nlohmann::json::array();
       j["Jw"] = nlohmann::json::array();
       for (int r = 0; r < 3; ++r) {
@@ -122,6 +125,7 @@ Run add_jacobian(CLI::App& app) {
   sub->add_option("--keep-symbolic", o->keep, "Parameters left as symbols (closed form): m1,L1 or all");
   sub->add_option("--set", o->set, "Override parameter values");
   sub->add_option("--format", o->format, "text or json")->check(CLI::IsMember({"text", "json"}));
+  add_model_options(sub, o->model_options);
   return [o, sub] {
     if (sub->parsed()) run_jacobian(*o);
   };

@@ -38,10 +38,13 @@ add_executable(eom_tests
   symbolic/change_of_coordinates_test.cpp
 )
 target_link_libraries(eom_tests PRIVATE eom_test_support GTest::gtest_main)
+# test files repeat gtest's and Eigen's templates: batch them (CI time)
+set_target_properties(eom_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 5)
 gtest_discover_tests(eom_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(eom_cli_tests cli/eval_cli_test.cpp cli/bad_input_cli_test.cpp cli/derive_cli_test.cpp cli/mechanics_cli_test.cpp io/urdf_test.cpp docs/docs_test.cpp)
 target_link_libraries(eom_cli_tests PRIVATE eom_test_support GTest::gtest_main)
+set_target_properties(eom_cli_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 3)
 add_dependencies(eom_cli_tests eom_cli)
 gtest_discover_tests(eom_cli_tests DISCOVERY_TIMEOUT 60)
 
@@ -91,14 +94,17 @@ target_link_libraries(eom_codegen_tests PRIVATE eom_test_support GTest::gtest_ma
 gtest_discover_tests(eom_codegen_tests DISCOVERY_TIMEOUT 60)
 
 # agreement with DART 6.12 on the shared robots (built where DART is installed;
-# elsewhere one visible skip stands in for it)
+# elsewhere one visible skip stands in for it). Not in sanitizer builds: under
+# ASan, Eigen stops trusting malloc's alignment, so vectors that libdart (not
+# instrumented) allocates could not be freed by instrumented code.
 find_package(DART 6.12 QUIET CONFIG COMPONENTS utils-urdf)
-if(DART_FOUND)
+if(DART_FOUND AND NOT EOM_SANITIZE)
   add_executable(eom_peer_tests peers/dart_agreement_test.cpp)
   target_link_libraries(eom_peer_tests PRIVATE eom_test_support GTest::gtest_main dart dart-utils-urdf fmt::fmt nlohmann_json::nlohmann_json)
   add_dependencies(eom_peer_tests eom_cli)
   gtest_discover_tests(eom_peer_tests DISCOVERY_TIMEOUT 60)
 else()
-  add_test(NAME DartAgreement.skipped COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: DART 6.12 (libdart-dev, libdart-utils-urdf-dev) not found")
+  add_test(NAME DartAgreement.skipped COMMAND ${CMAKE_COMMAND} -E echo
+    "SKIPPED: DART 6.12 (libdart-dev, libdart-utils-urdf-dev) not found, or a sanitizer build")
   set_tests_properties(DartAgreement.skipped PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED")
 endif()

@@ -33,7 +33,7 @@ void for_floating_trees(Check check) {
   }
 }
 
-double scale(const Eigen::MatrixXd& m) { return 1.0 + m.cwiseAbs().maxCoeff(); }
+using test::scale;
 
 TEST(FloatingBase, CoordinateNamesFollowPinocchio) {
   std::mt19937 rng(1);

@@ -36,7 +36,7 @@ void for_random_trees(Check check) {
   }
 }
 
-double scale(const Eigen::MatrixXd& m) { return 1.0 + m.cwiseAbs().maxCoeff(); }
+using test::scale;
 
 bool every_joint_carries_mass(const Model& model) {
   std::vector<double> subtree(model.link_mass);

@@ -8,7 +8,7 @@
 namespace eom {
 namespace {
 
-const std::string kModel = std::string(EOM_SOURCE_DIR) + "/examples/three_link.yaml";
+const std::string kBipedFile = std::string(EOM_SOURCE_DIR) + "/examples/three_link.yaml";
 const std::string kQ = "--q \"0.5 sqrt(3)/2 150deg 120deg 30deg\"";
 
 using test::BadRun;
@@ -38,26 +38,26 @@ const std::string kArmUrdf = test::write_temp_file("arm.urdf", R"(<robot name="a
 INSTANTIATE_TEST_SUITE_P(
     Cases, EvalBadInput,
     ::testing::Values(
-        BadRun{"wrong_count", "eval " + kModel + " --q \"1 2 3 4\"", "--q: error: expected 5 values (x y q1 q2 q3), got 4"},
-        BadRun{"nan", "eval " + kModel + " --q \"1 2 nan 4 5\"", "not a finite number"},
-        BadRun{"infinite", "eval " + kModel + " --q \"1 2 1e999 4 5\"", "out of range"},
-        BadRun{"unknown_unit", "eval " + kModel + " --q \"1 2 150dg 4 5\"", "unknown unit 'dg'"},
-        BadRun{"bad_expression", "eval " + kModel + " --q \"1 2 sqrt(3 4 5\"", "--q"},
-        BadRun{"qd_count", "eval " + kModel + " " + kQ + " --qd \"1 2\"", "--qd: error: expected 5 values"},
-        BadRun{"u_count", "eval " + kModel + " " + kQ + " --u \"1 2 3\"", "--u: error: expected 2 values"},
-        BadRun{"unknown_parameter", "eval " + kModel + " " + kQ + " --set m_lg=3", "did you mean 'm_leg'?"},
+        BadRun{"wrong_count", "eval " + kBipedFile + " --q \"1 2 3 4\"", "--q: error: expected 5 values (x y q1 q2 q3), got 4"},
+        BadRun{"nan", "eval " + kBipedFile + " --q \"1 2 nan 4 5\"", "not a finite number"},
+        BadRun{"infinite", "eval " + kBipedFile + " --q \"1 2 1e999 4 5\"", "out of range"},
+        BadRun{"unknown_unit", "eval " + kBipedFile + " --q \"1 2 150dg 4 5\"", "unknown unit 'dg'"},
+        BadRun{"bad_expression", "eval " + kBipedFile + " --q \"1 2 sqrt(3 4 5\"", "--q"},
+        BadRun{"qd_count", "eval " + kBipedFile + " " + kQ + " --qd \"1 2\"", "--qd: error: expected 5 values"},
+        BadRun{"u_count", "eval " + kBipedFile + " " + kQ + " --u \"1 2 3\"", "--u: error: expected 2 values"},
+        BadRun{"unknown_parameter", "eval " + kBipedFile + " " + kQ + " --set m_lg=3", "did you mean 'm_leg'?"},
         BadRun{"missing_file", "eval /nonexistent.yaml " + kQ, "/nonexistent.yaml: error: cannot open"},
         BadRun{"bad_mass", "eval " + kBadMass + " --q 0", "bad_mass.yaml:6: error: link 'a': mass must be positive"},
-        BadRun{"unknown_format", "eval " + kModel + " " + kQ + " --format xml", "--format"},
+        BadRun{"unknown_format", "eval " + kBipedFile + " " + kQ + " --format xml", "--format"},
         BadRun{"no_subcommand", "", "eom: error"},
-        BadRun{"unknown_option", "eval " + kModel + " " + kQ + " --qq 1", "--qq"},
+        BadRun{"unknown_option", "eval " + kBipedFile + " " + kQ + " --qq 1", "--qq"},
         BadRun{"floating_zero_quaternion",
                "eval " + kArmUrdf + " --floating-base --q \"0 0 0 0 0 0 0 0.1 0.2\"",
                "free joint 'base_link' is zero"},
-        BadRun{"floating_moving_root", "eval " + kModel + " --floating-base " + kQ, "a floating base replaces a fixed one"},
+        BadRun{"floating_moving_root", "eval " + kBipedFile + " --floating-base " + kQ, "a floating base replaces a fixed one"},
         BadRun{"derive_floating", "derive " + kArmUrdf + " --floating-base",
                "closed-form equations need one coordinate per velocity"},
-        BadRun{"codegen_unwritable", "codegen " + kModel + " -o /proc/eom_cannot", "cannot create the output folder"}),
+        BadRun{"codegen_unwritable", "codegen " + kBipedFile + " -o /proc/eom_cannot", "cannot create the output folder"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -120,6 +120,13 @@ TEST(InfoCli, FloatingBaseComesFirst) {
   const test::CommandResult e = test::run_eom("eval " + urdf + " --floating-base --q \"0 0 1 0 0 0 1 0.3\" --format json");
   ASSERT_EQ(e.status, 0) << e.err;
   EXPECT_NE(e.out.find("\"D\""), std::string::npos);
+  // the base frame turned a quarter about z: its body-frame velocities map through R
+  const test::CommandResult j = test::run_eom("jacobian " + urdf + " --floating-base --body base_link --point origin --q \"1 2 3 0 0 0.7071067811865476 0.7071067811865476 0\" --format json");
+  ASSERT_EQ(j.status, 0) << j.err;
+  const nlohmann::json J = nlohmann::json::parse(j.out);
+  EXPECT_EQ(J["velocities"][0], "base_vx");
+  expect_matrix(J["Jv"], {{0, -1, 0, 0, 0, 0, 0}, {1, 0, 0, 0, 0, 0, 0}, {0, 0, 1, 0, 0, 0, 0}}, 1e-12);
+  expect_matrix(J["Jw"], {{0, 0, 0, 0, -1, 0, 0}, {0, 0, 0, 1, 0, 0, 0}, {0, 0, 0, 0, 0, 1, 0}}, 1e-12);
 }
 
 TEST(CodegenCli, WritesOneHeaderWhole) {

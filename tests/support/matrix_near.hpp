@@ -48,6 +48,9 @@ inline Eigen::MatrixXd matrix(std::initializer_list<std::initializer_list<double
   return out;
 }
 
+/// 1 + the largest |entry|: the scale relative tolerances multiply.
+inline double scale(const Eigen::MatrixXd& m) { return 1.0 + m.cwiseAbs().maxCoeff(); }
+
 }  // namespace eom::test
 
 #define EXPECT_MATRIX_NEAR(a, b, tol) EXPECT_TRUE(::eom::test::matrix_near((a), (b), (tol)))

@@ -19,7 +19,7 @@
 namespace eom {
 namespace {
 
-constexpr double kPrinted = 0.5e-4 + 1e-12;
+constexpr double kPrintedDigits = 0.5e-4 + 1e-12;
 const std::string kSeedMap = "x, y, th1 = q1 + q3 - pi, th2 = pi - q2 - q3, th3 = q3";
 
 struct Biped {
@@ -58,7 +58,7 @@ void PrintTo(const SeedState& s, std::ostream* os) { *os << s.name; }
 
 Eigen::MatrixXd rows(std::initializer_list<std::initializer_list<double>> r) { return test::matrix(r); }
 
-const double kDeg = std::numbers::pi / 180;
+const double kDegree = std::numbers::pi / 180;
 
 class SeedTransform : public ::testing::TestWithParam<SeedState> {};
 
@@ -69,12 +69,12 @@ TEST_P(SeedTransform, NumbersAtTheSeedsStates) {
   const CoordinateMap map = parse_coordinate_map(kSeedMap, b.q, {});
   const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(s.q.data(), 5), qd = Eigen::Map<const Eigen::VectorXd>(s.qd.data(), 5);
   const TransformedState t = transform_at_state(b.model, map, q, qd);
-  EXPECT_MATRIX_NEAR(t.qt, Eigen::Map<const Eigen::VectorXd>(s.qt.data(), 5), kPrinted);
-  EXPECT_MATRIX_NEAR(t.qtd, Eigen::Map<const Eigen::VectorXd>(s.qtd.data(), 5), kPrinted);
-  EXPECT_MATRIX_NEAR(t.D, s.D, kPrinted);
-  EXPECT_MATRIX_NEAR(t.C, s.C, kPrinted);
-  EXPECT_MATRIX_NEAR(t.G, s.G, kPrinted);
-  EXPECT_MATRIX_NEAR(t.Cqd, s.Cqd, kPrinted);
+  EXPECT_MATRIX_NEAR(t.qt, Eigen::Map<const Eigen::VectorXd>(s.qt.data(), 5), kPrintedDigits);
+  EXPECT_MATRIX_NEAR(t.qtd, Eigen::Map<const Eigen::VectorXd>(s.qtd.data(), 5), kPrintedDigits);
+  EXPECT_MATRIX_NEAR(t.D, s.D, kPrintedDigits);
+  EXPECT_MATRIX_NEAR(t.C, s.C, kPrintedDigits);
+  EXPECT_MATRIX_NEAR(t.G, s.G, kPrintedDigits);
+  EXPECT_MATRIX_NEAR(t.Cqd, s.Cqd, kPrintedDigits);
   EXPECT_MATRIX_NEAR(t.B, rows({{0, 0}, {0, 0}, {1, 0}, {0, -1}, {-1, -1}}), 1e-15);
   // 1.2 (e), (f) as the seed writes them for this affine map: T^-T D T^-1, T^-T G, T^-T B
   Data data(b.model);
@@ -90,7 +90,7 @@ INSTANTIATE_TEST_SUITE_P(
     Seed000, SeedTransform,
     ::testing::Values(
         SeedState{"config_i",
-                  {0.5, std::sqrt(3.0) / 2, 150 * kDeg, 120 * kDeg, 30 * kDeg},
+                  {0.5, std::sqrt(3.0) / 2, 150 * kDegree, 120 * kDegree, 30 * kDegree},
                   {-0.8049, -0.4430, 0.0938, 0.9150, 0.9298},
                   {0.5, 0.8660, 0, 0.5236, 0.5236},
                   {-0.8049, -0.4430, 1.0236, -1.8448, 0.9298},
@@ -99,7 +99,7 @@ INSTANTIATE_TEST_SUITE_P(
                   rows({{0}, {196.2}, {0}, {12.2625}, {-12.2625}}),
                   rows({{-5.3348}, {8.1160}, {0}, {0}, {0}})},
         SeedState{"config_ii",
-                  {0.3420, 0.9397, 170 * kDeg, 20 * kDeg, 30 * kDeg},
+                  {0.3420, 0.9397, 170 * kDegree, 20 * kDegree, 30 * kDegree},
                   {-0.1225, -0.2369, 0.5310, 0.5904, 0.6263},
                   {0.3420, 0.9397, 0.3491, 2.2689, 0.5236},
                   {-0.1225, -0.2369, 1.1573, -1.2167, 0.6263},
