@@ -3,6 +3,7 @@
 // Exit status: 0 on success, 2 on bad input (one line on stderr saying what
 // and where), 1 on an internal error.
 #include <iostream>
+#include <new>
 
 #include "commands.hpp"
 #include "eom/algorithm/check.hpp"
@@ -43,6 +44,10 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const eom::ArgumentError& e) {
     std::cerr << "eom: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::bad_alloc&) {
+    // exact arithmetic past its cap (expression.cpp): the input asks for a huge number
+    std::cerr << "eom: error: a number in this model is too large to compute exactly\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "eom: internal error: " << e.what() << "\n";

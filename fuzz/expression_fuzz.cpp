@@ -6,7 +6,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     const GiNaC::symbol x("x");
     const GiNaC::ex e = eom::parse_expression(text, {{"x", x}});
-    eom::expression_value(e.subs(x == 2));
+    eom::expression_value_at(e, x == 2);  // exact substitution, as derive does
   }
   EOM_FUZZ_ALLOWED_ERRORS
   return 0;

@@ -40,7 +40,7 @@ class Evaluator {
 
   double value(const GiNaC::ex& e, const SourceLocation& where, const std::string& what) const {
     try {
-      return expression_value(e.subs(values_));
+      return expression_value_at(e, values_);
     } catch (const ExpressionError& error) {
       throw InputError(where, what + ": " + error.what());
     }

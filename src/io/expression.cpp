@@ -98,6 +98,18 @@ GiNaC::ex parse_expression(std::string_view text, const SymbolTable& symbols,
   std::string out;  // the same expression in GiNaC's syntax
   std::vector<int> open_parens;  // columns of unclosed '('
   bool expect_operand = true;    // grammar state: operand next, or operator next
+  bool after_caret = false;      // the last token was '^'
+  // A sign after '^' starts the exponent alone, as in MATLAB and Python:
+  // 2^-2*3 = (2^-2)*3, where GiNaC's grammar would read 2^(-(2*3)). Such an
+  // exponent is wrapped in parentheses, closed at the next operator other
+  // than '^' at the same depth (recorded here).
+  std::vector<std::size_t> close_exponent_at;
+  const auto close_exponents = [&] {
+    while (!close_exponent_at.empty() && close_exponent_at.back() == open_parens.size()) {
+      out += ')';
+      close_exponent_at.pop_back();
+    }
+  };
   std::size_t i = 0;
   const auto column = [&](std::size_t at) { return static_cast<int>(at) + 1; };
 
@@ -113,6 +125,8 @@ GiNaC::ex parse_expression(std::string_view text, const SymbolTable& symbols,
       continue;
     }
     const std::size_t start = i;
+    const bool caret_before = after_caret;
+    after_caret = false;
     if (is_digit(c) || (c == '.' && i + 1 < text.size() && is_digit(text[i + 1]))) {
       // number, then an optional exponent and an optional unit
       if (!expect_operand) throw ExpressionError(column(start), "expected an operator before number");
@@ -184,16 +198,25 @@ GiNaC::ex parse_expression(std::string_view text, const SymbolTable& symbols,
     } else if (c == ')' || c == ',') {
       if (expect_operand) throw ExpressionError(column(start), std::string("expected a value before '") + c + "'");
       if (open_parens.empty()) throw ExpressionError(column(start), std::string("unmatched '") + c + "'");
+      close_exponents();
       if (c == ')') open_parens.pop_back();
       out += c;
       expect_operand = c == ',';
       ++i;
     } else if (c == '+' || c == '-') {
+      if (!expect_operand) close_exponents();
+      if (expect_operand && caret_before) {
+        out += '(';
+        close_exponent_at.push_back(open_parens.size());
+        after_caret = false;
+      }
       out += c;  // binary, or unary where an operand is expected
       expect_operand = true;
       ++i;
     } else if (c == '*' || c == '/' || c == '^') {
       if (expect_operand) throw ExpressionError(column(start), std::string("expected a value before '") + c + "'");
+      if (c != '^') close_exponents();
+      after_caret = c == '^';
       if (c == '^') {
         // GiNaC raises exact numbers to integer powers eagerly: x^94734369833440 would
         // exhaust memory (a fuzzer found it); no model needs a literal power above 1000
@@ -214,6 +237,7 @@ GiNaC::ex parse_expression(std::string_view text, const SymbolTable& symbols,
       throw ExpressionError(column(start), std::string("unexpected character '") + c + "'");
     }
   }
+  close_exponents();
   if (out.empty()) throw ExpressionError(1, "empty expression");
   if (expect_operand) throw ExpressionError(column(text.size()), "expression ends too early");
   if (!open_parens.empty()) throw ExpressionError(open_parens.back(), "unclosed '('");
@@ -234,8 +258,21 @@ GiNaC::ex parse_expression(std::string_view text, const SymbolTable& symbols,
   }
 }
 
+double expression_value_at(const GiNaC::ex& e, const GiNaC::ex& values) {
+  try {
+    return expression_value(e.subs(values));
+  } catch (const std::bad_alloc&) {
+    throw ExpressionError(0, "a number in this expression is too large to compute exactly");
+  }
+}
+
 double expression_value(const GiNaC::ex& e) {
-  const GiNaC::ex value = GiNaC::evalf(e);
+  GiNaC::ex value;
+  try {
+    value = GiNaC::evalf(e);
+  } catch (const std::bad_alloc&) {
+    throw ExpressionError(0, "a number in this expression is too large to compute exactly");
+  }
   if (!GiNaC::is_a<GiNaC::numeric>(value)) {
     throw ExpressionError(0, "expression '" + [&] {
       std::ostringstream s;

@@ -79,3 +79,24 @@ TEST(Expression, ValueNeedsNoFreeSymbolsAndFiniteReal) {
 
 }  // namespace
 }  // namespace eom
+
+namespace eom {
+namespace {
+
+TEST(Expression, SignedExponentBindsAloneAsInMatlab) {
+  // GiNaC alone would read 2^-2*3 as 2^(-(2*3)); MATLAB, Python and eom read (2^-2)*3
+  const auto value = [](const char* text) { return expression_value(parse_expression(text, {})); };
+  EXPECT_DOUBLE_EQ(value("2^-2*3"), 0.75);
+  EXPECT_DOUBLE_EQ(value("2^-2 * 3"), 0.75);
+  EXPECT_DOUBLE_EQ(value("2^-(1+1)*3"), 0.75);
+  EXPECT_DOUBLE_EQ(value("2^-1+1"), 1.5);
+  EXPECT_DOUBLE_EQ(value("2^+2/8"), 0.5);
+  EXPECT_DOUBLE_EQ(value("2^-2^2"), 0.0625);  // the exponent's own power stays in it
+  EXPECT_DOUBLE_EQ(value("sin(2^-1*pi)"), 1.0);
+  EXPECT_DOUBLE_EQ(value("atan2(2^-1, 2^-1)*4"), std::numbers::pi);
+  EXPECT_DOUBLE_EQ(value("(3^-1)*3"), 1.0);
+  EXPECT_DOUBLE_EQ(value("-2^2"), -4.0);
+}
+
+}  // namespace
+}  // namespace eom

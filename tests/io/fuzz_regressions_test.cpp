@@ -18,7 +18,7 @@ void run_target(const std::string& target, const std::string& text) {
   try {
     if (target == "expression") {
       const GiNaC::symbol x("x");
-      expression_value(parse_expression(text, {{"x", x}}).subs(x == 2));
+      expression_value_at(parse_expression(text, {{"x", x}}), x == 2);
     } else if (target == "yaml") {
       build_model(read_model_yaml_string(text, "fuzz.yaml"));
     } else if (target == "urdf") {
@@ -59,6 +59,9 @@ TEST(FuzzRegressions, HugeExponentIsAnErrorAtItsColumn) {
 
 TEST(FuzzRegressions, HugePowerIsAnError) {
   EXPECT_THROW(parse_expression("2^94734369833440", {}), ExpressionError);
+  // an exact rational power GiNaC computes in full once x is 2: a cap error, not bad_alloc (fuzzer)
+  const GiNaC::symbol x("x");
+  EXPECT_THROW(expression_value_at(parse_expression("x^(-880.225580*38388888888888)", {{"x", x}}), x == 2), ExpressionError);
   EXPECT_DOUBLE_EQ(expression_value(parse_expression("2^10", {})), 1024);
 }
 

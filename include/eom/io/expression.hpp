@@ -40,4 +40,9 @@ GiNaC::ex parse_expression(std::string_view text, const SymbolTable& symbols,
 /// (column 0) if a symbol remains or the value is not a finite real number.
 double expression_value(const GiNaC::ex& e);
 
+/// expression_value(e.subs(values)). Exact substitution can make GiNaC compute
+/// an enormous exact power (2^(-88022558/100000)); that, like any number
+/// beyond the allocation cap, is an ExpressionError, never std::bad_alloc.
+double expression_value_at(const GiNaC::ex& e, const GiNaC::ex& values);
+
 }  // namespace eom
