@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 #include <set>
+#include <stdexcept>
 #include <vector>
 
 #include <cln/malloc.h>
@@ -259,11 +260,15 @@ GiNaC::ex parse_expression(std::string_view text, const SymbolTable& symbols,
 }
 
 double expression_value_at(const GiNaC::ex& e, const GiNaC::ex& values) {
+  GiNaC::ex substituted;
   try {
-    return expression_value(e.subs(values));
+    substituted = e.subs(values);
   } catch (const std::bad_alloc&) {
     throw ExpressionError(0, "a number in this expression is too large to compute exactly");
+  } catch (const std::domain_error&) {  // GiNaC::pole_error: 0^-1 once the values are in
+    throw ExpressionError(0, "the expression divides by zero at these values");
   }
+  return expression_value(substituted);
 }
 
 double expression_value(const GiNaC::ex& e) {
@@ -272,6 +277,8 @@ double expression_value(const GiNaC::ex& e) {
     value = GiNaC::evalf(e);
   } catch (const std::bad_alloc&) {
     throw ExpressionError(0, "a number in this expression is too large to compute exactly");
+  } catch (const std::domain_error&) {
+    throw ExpressionError(0, "the expression divides by zero");
   }
   if (!GiNaC::is_a<GiNaC::numeric>(value)) {
     throw ExpressionError(0, "expression '" + [&] {

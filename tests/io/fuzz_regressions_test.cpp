@@ -62,6 +62,8 @@ TEST(FuzzRegressions, HugePowerIsAnError) {
   // an exact rational power GiNaC computes in full once x is 2: a cap error, not bad_alloc (fuzzer)
   const GiNaC::symbol x("x");
   EXPECT_THROW(expression_value_at(parse_expression("x^(-880.225580*38388888888888)", {{"x", x}}), x == 2), ExpressionError);
+  // 0^-(2^45) once x is 2: GiNaC's pole_error becomes an ExpressionError
+  EXPECT_THROW(expression_value_at(parse_expression("pi*0^-x^45", {{"x", x}}), x == 2), ExpressionError);
   EXPECT_DOUBLE_EQ(expression_value(parse_expression("2^10", {})), 1024);
 }
 
