@@ -17,6 +17,15 @@ namespace {
 
 using dart::dynamics::BodyNode;
 
+// one body and the joint to its parent; every joint type gets its name and placement here
+template <typename Joint>
+BodyNode* add_body(dart::dynamics::Skeleton& skeleton, BodyNode* parent, typename Joint::Properties joint,
+                   const std::string& name, const Eigen::Isometry3d& X, const BodyNode::Properties& body) {
+  joint.mName = name;
+  joint.mT_ParentBodyToJoint = X;
+  return skeleton.createJointAndBodyNodePair<Joint>(parent, joint, body).second;
+}
+
 class DartPeer : public Peer {
  public:
   DartPeer(const Model& model, const State& s) : nv_(model.nv), index_(model.nv) {
@@ -36,34 +45,23 @@ class DartPeer : public Peer {
       switch (model.joint_type[i]) {
         case JointType::kRevolute: {
           dart::dynamics::RevoluteJoint::Properties p;
-          p.mName = "j_" + model.link_name[i];
-          p.mT_ParentBodyToJoint = X;
           p.mAxis = model.joint_axis[i];
-          body[i] = skeleton_->createJointAndBodyNodePair<dart::dynamics::RevoluteJoint>(parent, p, body_properties).second;
+          body[i] = add_body<dart::dynamics::RevoluteJoint>(*skeleton_, parent, p, "j_" + model.link_name[i], X, body_properties);
           index_[v0] = next_dof++;
           break;
         }
         case JointType::kPrismatic: {
           dart::dynamics::PrismaticJoint::Properties p;
-          p.mName = "j_" + model.link_name[i];
-          p.mT_ParentBodyToJoint = X;
           p.mAxis = model.joint_axis[i];
-          body[i] = skeleton_->createJointAndBodyNodePair<dart::dynamics::PrismaticJoint>(parent, p, body_properties).second;
+          body[i] = add_body<dart::dynamics::PrismaticJoint>(*skeleton_, parent, p, "j_" + model.link_name[i], X, body_properties);
           index_[v0] = next_dof++;
           break;
         }
-        case JointType::kFixed: {
-          dart::dynamics::WeldJoint::Properties p;
-          p.mName = "j_" + model.link_name[i];
-          p.mT_ParentBodyToJoint = X;
-          body[i] = skeleton_->createJointAndBodyNodePair<dart::dynamics::WeldJoint>(parent, p, body_properties).second;
+        case JointType::kFixed:
+          body[i] = add_body<dart::dynamics::WeldJoint>(*skeleton_, parent, {}, "j_" + model.link_name[i], X, body_properties);
           break;
-        }
-        case JointType::kFree: {
-          dart::dynamics::FreeJoint::Properties p;
-          p.mName = "j_" + model.link_name[i];
-          p.mT_ParentBodyToJoint = X;
-          body[i] = skeleton_->createJointAndBodyNodePair<dart::dynamics::FreeJoint>(parent, p, body_properties).second;
+        case JointType::kFree:
+          body[i] = add_body<dart::dynamics::FreeJoint>(*skeleton_, parent, {}, "j_" + model.link_name[i], X, body_properties);
           for (int k = 0; k < 3; ++k) {
             index_[v0 + k] = next_dof + 3 + k;
             index_[v0 + 3 + k] = next_dof + k;
@@ -71,7 +69,6 @@ class DartPeer : public Peer {
           free_.push_back({model.joint_q_index[i], next_dof});
           next_dof += 6;
           break;
-        }
       }
     }
     skeleton_->setGravity(model.gravity);

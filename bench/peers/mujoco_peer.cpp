@@ -92,8 +92,9 @@ class MujocoPeer : public Peer {
     if (m_->nv != nv_) throw std::runtime_error("MuJoCo: nv differs");
 
     // eom velocity k -> MuJoCo dof; eom q -> qpos; T maps eom v to MuJoCo qvel
-    index_.assign(nv_, -1);
-    T_ = Eigen::MatrixXd::Identity(nv_, nv_);
+    std::vector<int> index(nv_, -1);
+    Eigen::MatrixXd T = Eigen::MatrixXd::Identity(nv_, nv_);
+    std::vector<std::pair<int, Mat3<double>>> rotation_blocks;  // (first velocity, R_WB) of free joints
     Data data(model);
     compute_forward_kinematics(model, data, s.q);
     for (int i = 0; i < model.nlink; ++i) {
@@ -106,17 +107,17 @@ class MujocoPeer : public Peer {
         const Eigen::Quaterniond r(data.link_R_WL[i]);
         for (int k = 0; k < 3; ++k) d_->qpos[qadr + k] = data.link_p_WL[i][k];
         d_->qpos[qadr + 3] = r.w(), d_->qpos[qadr + 4] = r.x(), d_->qpos[qadr + 5] = r.y(), d_->qpos[qadr + 6] = r.z();
-        for (int k = 0; k < 6; ++k) index_[v0 + k] = dof + k;
-        rotation_blocks_.push_back({v0, data.link_R_WL[i]});
+        for (int k = 0; k < 6; ++k) index[v0 + k] = dof + k;
+        rotation_blocks.push_back({v0, data.link_R_WL[i]});
       } else {
         d_->qpos[qadr] = s.q[q0];
-        index_[v0] = dof;
+        index[v0] = dof;
       }
     }
     Eigen::MatrixXd P = Eigen::MatrixXd::Zero(nv_, nv_);  // qvel = P T v
-    for (int k = 0; k < nv_; ++k) P(index_[k], k) = 1;
-    for (const auto& [v0, R] : rotation_blocks_) T_.block<3, 3>(v0, v0) = R;
-    M_ = P * T_;  // MuJoCo qvel = M_ v; generalized forces: tau_eom = M_^T f
+    for (int k = 0; k < nv_; ++k) P(index[k], k) = 1;
+    for (const auto& [v0, R] : rotation_blocks) T.block<3, 3>(v0, v0) = R;
+    M_ = P * T;  // MuJoCo qvel = M_ v; generalized forces: tau_eom = M_^T f
     const Eigen::VectorXd qvel = M_ * s.v, qacc = M_ * s.a;
     // tau_eom = M_^T f  =>  f = M_^-T tau_eom
     const Eigen::VectorXd f = M_.transpose().fullPivLu().solve(s.tau);
@@ -127,7 +128,6 @@ class MujocoPeer : public Peer {
     }
     mju_copy(d_rest_->qpos, d_->qpos, m_->nq);
     out_.resize(nv_);
-    full_.resize(nv_ * nv_);
     for (int i = 0; i < model.nlink; ++i) {
       if (model.link_mass[i] == 0 && model.joint_type[i] != JointType::kFixed) {
         inexact_ = "MuJoCo gives massless moving links a minimum mass";
@@ -136,12 +136,12 @@ class MujocoPeer : public Peer {
     // MuJoCo's free-joint linear velocity is in the world frame, so its
     // velocity basis turns with the base: bias forces differ by D w, where
     // w = T^-1 Tdot v = (w_base x v_base, 0) on each free joint
-    D_ = compute_mass_matrix(model, data, s.q);
+    const Eigen::MatrixXd D = compute_mass_matrix(model, data, s.q);
     w_ = Eigen::VectorXd::Zero(nv_);
-    for (const auto& [v0, R] : rotation_blocks_) {
+    for (const auto& [v0, R] : rotation_blocks) {
       w_.segment<3>(v0) = Vec3<double>(s.v.segment<3>(v0 + 3)).cross(Vec3<double>(s.v.segment<3>(v0)));
     }
-    Dw_ = D_ * w_;
+    Dw_ = D * w_;
   }
   ~MujocoPeer() override {
     mj_deleteData(d_);
@@ -210,11 +210,8 @@ class MujocoPeer : public Peer {
   mjModel* m_nogravity_ = nullptr;
   mjData* d_ = nullptr;
   mjData* d_rest_ = nullptr;
-  std::vector<int> index_;
-  std::vector<std::pair<int, Mat3<double>>> rotation_blocks_;
-  Eigen::MatrixXd T_, M_, D_;
+  Eigen::MatrixXd M_;  // eom velocities -> MuJoCo qvel
   Eigen::VectorXd out_, w_, Dw_;
-  std::vector<double> full_;
   std::string inexact_;
 };
 
