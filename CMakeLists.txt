@@ -22,6 +22,7 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
+pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)  # urdfdom's XML reader: lines for URDF errors
 find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -49,6 +50,8 @@ add_library(eom
   src/io/expression.cpp
   src/io/yaml.cpp
   src/io/build_model.cpp
+  src/io/text_file.cpp
+  src/io/urdf_document.cpp
   src/io/urdf.cpp
   src/symbolic/trig_poly.cpp
   src/symbolic/derive.cpp
@@ -66,7 +69,7 @@ target_compile_features(eom PUBLIC cxx_std_20)
 target_include_directories(eom PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(eom PUBLIC Eigen3::Eigen PkgConfig::GINAC PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json ${urdfdom_LIBRARIES} console_bridge)
+target_link_libraries(eom PUBLIC Eigen3::Eigen PkgConfig::GINAC PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json PkgConfig::TINYXML ${urdfdom_LIBRARIES} console_bridge)
 target_include_directories(eom SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 set_target_properties(eom PROPERTIES POSITION_INDEPENDENT_CODE ON)
 eom_set_warnings(eom)

@@ -1,5 +1,6 @@
 // eom eval: every numeric term of the equations of motion at one state.
 #include <cmath>
+#include <iomanip>
 #include <iostream>
 
 #include <fmt/format.h>
@@ -91,26 +92,27 @@ void print_result(const EvalOptions& o, const EvalResult& r) {
     out["B"] = json_matrix(r.B, p);
     if (r.tau.size() > 0) out["tau"] = json_vector(r.tau, p);
     if (r.qdd.size() > 0) out["qdd"] = json_vector(r.qdd, p);
-    std::cout << out.dump(2) << "\n";
+    std::cout << std::setw(2) << out << "\n";  // streamed: a 2,000-dof D is 100 MB of text
     return;
   }
   const int p = o.precision < 0 ? 4 : o.precision;
-  std::string text = r.header + "\n\n";
+  // written a block and a row at a time: a 2,000-dof D is 50 MB of text
+  std::ostream& out = std::cout;
+  out << r.header << "\n\n";
   if (r.has_bodies) {
     const std::string columns = "columns " + joined(r.bodies);
-    text += labelled("P", "centre of mass of each body, m; " + columns, r.P, p);
-    text += labelled("Pdot", "velocity of each centre of mass, m/s; " + columns, r.Pdot, p);
+    write_labelled(out, "P", "centre of mass of each body, m; " + columns, r.P, p);
+    write_labelled(out, "Pdot", "velocity of each centre of mass, m/s; " + columns, r.Pdot, p);
   }
-  text += fmt::format("T = {} J (kinetic energy)\n", format_number(r.T, p));
-  text += fmt::format("U = {} J (potential energy)\n\n", format_number(r.U, p));
-  text += labelled("D", "mass matrix", r.D, p);
-  text += labelled("C", "Coriolis matrix, Christoffel symbols", r.C, p);
-  text += labelled("Cqd", "C(q, qd) qd", r.Cqd, p);
-  text += labelled("G", "gravity vector", r.G, p);
-  text += labelled("B", "input matrix; columns " + joined(r.inputs), r.B, p);
-  if (r.tau.size() > 0) text += labelled("tau", "inverse dynamics D qdd + C qd + G", r.tau, p);
-  if (r.qdd.size() > 0) text += labelled("qdd", "forward dynamics D^-1 (B u - C qd - G)", r.qdd, p);
-  std::cout << text;
+  out << fmt::format("T = {} J (kinetic energy)\n", format_number(r.T, p));
+  out << fmt::format("U = {} J (potential energy)\n\n", format_number(r.U, p));
+  write_labelled(out, "D", "mass matrix", r.D, p);
+  write_labelled(out, "C", "Coriolis matrix, Christoffel symbols", r.C, p);
+  write_labelled(out, "Cqd", "C(q, qd) qd", r.Cqd, p);
+  write_labelled(out, "G", "gravity vector", r.G, p);
+  write_labelled(out, "B", "input matrix; columns " + joined(r.inputs), r.B, p);
+  if (r.tau.size() > 0) write_labelled(out, "tau", "inverse dynamics D qdd + C qd + G", r.tau, p);
+  if (r.qdd.size() > 0) write_labelled(out, "qdd", "forward dynamics D^-1 (B u - C qd - G)", r.qdd, p);
 }
 
 std::vector<std::string> suffixed(const std::vector<std::string>& names, const std::string& suffix) {
@@ -162,13 +164,14 @@ EvalResult eval_model(const EvalOptions& o, const ParameterValues& overrides) {
   for (int i : model.body_link) r.bodies.push_back(model.link_name[i]);
   r.header = fmt::format("model {}: coordinates q = ({}), bodies {}, inputs u = ({})", model.name.empty() ? o.model : model.name,
                          joined(r.coordinates), joined(r.bodies), joined(r.inputs));
-  r.q = parse_vector("--q", o.q, r.coordinates);
+  r.q = parse_vector("--q", o.q, r.coordinates, coordinates_hint(model, o.model_options, false));
   // free joints: the quaternion must be a rotation; a non-unit one is scaled, and said so
   const double off = normalize_configuration(model, r.q);
   if (off > 1e-9) {
     std::cerr << fmt::format("--q: warning: a base quaternion's norm differed from 1 by {:.3g}; normalised\n", off);
   }
-  r.qd = o.qd.empty() ? Eigen::VectorXd::Zero(model.nv) : parse_vector("--qd", o.qd, r.velocities);
+  r.qd = o.qd.empty() ? Eigen::VectorXd::Zero(model.nv)
+                      : parse_vector("--qd", o.qd, r.velocities, coordinates_hint(model, o.model_options, true));
   std::vector<std::string> accelerations;
   for (const std::string& v : r.velocities) {
     const bool dot = v.size() > 3 && v.compare(v.size() - 3, 3, "dot") == 0;
@@ -189,13 +192,28 @@ EvalResult eval_model(const EvalOptions& o, const ParameterValues& overrides) {
   if (!o.qdd.empty()) {
     r.tau = compute_inverse_dynamics(model, data, r.q, r.qd, parse_vector("--qdd", o.qdd, accelerations));
   }
-  if (!o.u.empty()) r.qdd = compute_forward_dynamics(model, data, r.q, r.qd, parse_vector("--u", o.u, r.inputs));
+  if (!o.u.empty()) r.qdd = compute_forward_dynamics(model, data, r.q, r.qd, parse_vector("--u", o.u, r.inputs, inputs_hint(model)));
   return r;
+}
+
+// Nothing non-finite is printed: an overflow is an error naming the quantity.
+void check_finite(const EvalResult& r) {
+  for (const auto& [name, value] : std::initializer_list<std::pair<const char*, const Eigen::MatrixXd*>>{
+           {"P", &r.P}, {"Pdot", &r.Pdot}, {"D", &r.D}, {"C", &r.C}, {"B", &r.B}}) {
+    require_finite(*value, name);
+  }
+  for (const auto& [name, value] : std::initializer_list<std::pair<const char*, const Eigen::VectorXd*>>{
+           {"C qd", &r.Cqd}, {"G", &r.G}, {"tau", &r.tau}, {"qdd", &r.qdd}}) {
+    require_finite(*value, name);
+  }
+  require_finite(Eigen::Vector2d(r.T, r.U), "the energy T, U");
 }
 
 void run_eval(const EvalOptions& o) {
   const ParameterValues overrides = parse_overrides(o.set);
-  print_result(o, is_energy_file(o.model) ? eval_energy(o, overrides) : eval_model(o, overrides));
+  const EvalResult r = is_energy_file(o.model) ? eval_energy(o, overrides) : eval_model(o, overrides);
+  check_finite(r);
+  print_result(o, r);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "eom/algorithm/check.hpp"
 #include "eom/io/error.hpp"
 #include "eom/io/build_model.hpp"
 #include "eom/io/expression.hpp"
@@ -21,6 +22,33 @@ std::string trim(const std::string& s) {
 }
 
 }  // namespace
+
+std::function<std::string(std::size_t)> coordinates_hint(const Model& model, const ModelOptions& options,
+                                                         bool velocities) {
+  const int n = velocities ? model.nv : model.nq;
+  const bool can_float = !options.floating_base && model.nlink > 0 && model.joint_type[0] == JointType::kFixed;
+  return [=](std::size_t got) -> std::string {
+    if (can_float && static_cast<int>(got) == n + (velocities ? 6 : 7)) {
+      return velocities ? "; with --floating-base the base's 6 velocities come first"
+                        : "; with --floating-base the base's 7 coordinates (x y z qx qy qz qw) come first";
+    }
+    return "";
+  };
+}
+
+std::function<std::string(std::size_t)> inputs_hint(const Model& model) {
+  const bool none = model.nu == 0;
+  return [none](std::size_t) -> std::string {
+    return none ? "; the model has no inputs: list the actuated coordinates under 'actuated:' in the model file" : "";
+  };
+}
+
+void require_finite(const Eigen::Ref<const Eigen::MatrixXd>& value, const std::string& name) {
+  if (!value.allFinite()) {
+    throw ArgumentError(name + " is not finite (overflow): the model's or the state's numbers are too large "
+                               "for double precision");
+  }
+}
 
 std::vector<std::string> split_values(const std::string& text) {
   // words at parenthesis depth 0, split on commas and white space
@@ -66,13 +94,15 @@ std::vector<std::string> split_values(const std::string& text) {
 }
 
 Eigen::VectorXd parse_vector(const std::string& option, const std::string& text,
-                             const std::vector<std::string>& names) {
+                             const std::vector<std::string>& names,
+                             const std::function<std::string(std::size_t)>& hint) {
   const std::vector<std::string> values = split_values(text);
   if (values.size() != names.size()) {
     std::string list;
     for (const auto& n : names) list += (list.empty() ? "" : " ") + n;
-    throw InputError({option, 0}, fmt::format("expected {} values ({}), got {}", names.size(),
-                                              list, values.size()));
+    if (list.size() > 200) list = list.substr(0, 200) + " ...";
+    throw InputError({option, 0}, fmt::format("expected {} values ({}), got {}{}", names.size(), list,
+                                              values.size(), hint ? hint(values.size()) : ""));
   }
   Eigen::VectorXd out(static_cast<Eigen::Index>(values.size()));
   for (std::size_t k = 0; k < values.size(); ++k) {
@@ -80,7 +110,7 @@ Eigen::VectorXd parse_vector(const std::string& option, const std::string& text,
       out[static_cast<Eigen::Index>(k)] = expression_value(parse_expression(values[k], {}));
     } catch (const ExpressionError& e) {
       throw InputError({option, 0}, fmt::format("value {} ({}) '{}': {}", k + 1, names[k],
-                                                values[k], e.what()));
+                                                values[k].size() > 60 ? values[k].substr(0, 60) + "..." : values[k], e.what()));
     }
   }
   return out;

@@ -2,6 +2,7 @@
 // parameter assignments.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,9 +21,15 @@ namespace eom::cli {
 std::vector<std::string> split_values(const std::string& text);
 
 /// Parses an option's vector: exactly names.size() values, each an expression
-/// (numbers, pi, deg/rad units, functions). Errors name the option and the entry.
+/// (numbers, pi, deg/rad units, functions). Errors name the option and the entry;
+/// on a wrong count, `hint(count given)` may add what to do.
 Eigen::VectorXd parse_vector(const std::string& option, const std::string& text,
-                             const std::vector<std::string>& names);
+                             const std::vector<std::string>& names,
+                             const std::function<std::string(std::size_t)>& hint = {});
+
+/// Throws ArgumentError when a result has a NaN or an infinity: the numbers
+/// of the model or the state are too large for double precision.
+void require_finite(const Eigen::Ref<const Eigen::MatrixXd>& value, const std::string& name);
 
 /// --keep-symbolic: "m_leg,l_leg", "all", "none", or "" for the model file's
 /// own `symbolic:` default (spec may be null).
@@ -33,6 +40,11 @@ struct ModelOptions {
   bool strict = false;         // degenerate inertias are errors, not warnings
   bool floating_base = false;  // a free-flyer joint replaces the root's weld to the world
 };
+/// The hints of parse_vector for a model's --q, --qd and --u.
+std::function<std::string(std::size_t)> coordinates_hint(const Model& model, const ModelOptions& options,
+                                                         bool velocities);
+std::function<std::string(std::size_t)> inputs_hint(const Model& model);
+
 /// Adds --strict and --floating-base to a subcommand.
 void add_model_options(CLI::App* sub, ModelOptions& options);
 

@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev          # linear algebra
   libginac-dev libcln-dev  # computer algebra (expressions, symbolic derivation)
   libyaml-cpp-dev        # model files
-  liburdfdom-dev         # URDF robot descriptions
+  liburdfdom-dev libtinyxml-dev  # URDF robot descriptions (and the XML reader behind them)
   libcli11-dev           # command line
   libfmt-dev             # formatting
   nlohmann-json3-dev     # JSON output

@@ -8,18 +8,36 @@
 #include <Eigen/Cholesky>
 
 namespace eom {
+namespace {
+
+// Why D is singular, in the user's names: the joint whose subtree carries no
+// mass or inertia along it (built only on the error path).
+[[noreturn]] void throw_singular(const char* function, const Model& model, int link) {
+  const bool free = model.joint_type[link] == JointType::kFree;
+  throw ArgumentError(std::string(function) + ": the mass matrix is singular: " +
+                      (free ? "the free joint" : "coordinate '" + model.coordinate_name[model.joint_q_index[link]] + "'") + " of link '" +
+                      model.link_name[link] + "' moves no mass or inertia" + (free ? " in some direction" : "") +
+                      "; give link '" + model.link_name[link] + "' or a link below it a mass and inertia");
+}
+
+int link_of_velocity(const Model& model, int v) {
+  for (int i = 0; i < model.nlink; ++i) {
+    const int v0 = model.joint_v_index[i];
+    if (v0 >= 0 && v >= v0 && v < v0 + joint_nv(model.joint_type[i])) return i;
+  }
+  return 0;
+}
+
+}  // namespace
 
 void factor_mass_matrix(const Model& model, Data& data) {
-  (void)model;
   MatX<double>& H = data.D_factor;
   H = data.D;
   const std::vector<int>& parent = data.velocity_parent;
   // leaves first; every update touches only (descendant, ancestor) entries
   for (auto t = data.velocity_tree_order.rbegin(); t != data.velocity_tree_order.rend(); ++t) {
     const int k = *t;
-    if (!(H(k, k) > 0)) {
-      throw ArgumentError("compute_forward_dynamics: the mass matrix is not positive definite");
-    }
+    if (!(H(k, k) > 0)) throw_singular("factor_mass_matrix", model, link_of_velocity(model, k));
     for (int i = parent[k]; i >= 0; i = parent[i]) {
       const double a = H(k, i) / H(k, k);
       for (int j = i; j >= 0; j = parent[j]) H(i, j) -= a * H(k, j);
@@ -72,7 +90,7 @@ const VecX<double>& compute_forward_dynamics_tau(const Model& model, Data& data,
       const Vec6<double> S = data.joint_S_W.col(v0);
       const Vec6<double> U = IA * S;
       const double D = S.dot(U);
-      if (!(D > 0)) throw ArgumentError("compute_forward_dynamics: the mass matrix is not positive definite");
+      if (!(D > 0)) throw_singular("compute_forward_dynamics", model, i);
       const double Dinv = 1 / D;
       const double u = tau[v0] - S.dot(pA);
       data.joint_U_W.col(v0) = U;
@@ -87,9 +105,7 @@ const VecX<double>& compute_forward_dynamics_tau(const Model& model, Data& data,
       U.noalias() = IA * S;
       const Mat6<double> D = S.transpose() * U;
       const Eigen::LLT<Mat6<double>> llt(D);
-      if (llt.info() != Eigen::Success) {
-        throw ArgumentError("compute_forward_dynamics: the mass matrix is not positive definite");
-      }
+      if (llt.info() != Eigen::Success) throw_singular("compute_forward_dynamics", model, i);
       Mat6<double>& Dinv = data.joint_Dinv[i];
       Dinv = llt.solve(Mat6<double>::Identity());
       const Vec6<double> u = tau.segment<6>(v0) - S.transpose() * pA;

@@ -1,6 +1,8 @@
 // ModelSpec -> Model: numbers, tree order, coordinates, B, and physical checks.
 #include "eom/io/build_model.hpp"
 
+#include <sys/stat.h>
+
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -15,6 +17,12 @@
 
 namespace eom {
 namespace {
+
+std::string fmt_g(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", x);
+  return text;
+}
 
 // Evaluates the file's expressions once the parameters have numbers.
 class Evaluator {
@@ -98,13 +106,15 @@ Tree read_tree(const ModelSpec& spec) {
     }
   }
   std::vector<int>& order = tree.order;
-  std::function<void(int)> visit = [&](int parent) {
-    for (int child : children[parent]) {
-      order.push_back(child);
-      visit(child);
-    }
-  };
-  visit(n);
+  // depth first, children in file order; a stack, not recursion: a chain of
+  // 100,000 links must not overflow the call stack
+  std::vector<int> stack(children[n].rbegin(), children[n].rend());
+  while (!stack.empty()) {
+    const int link = stack.back();
+    stack.pop_back();
+    order.push_back(link);
+    stack.insert(stack.end(), children[link].rbegin(), children[link].rend());
+  }
   if (static_cast<int>(order.size()) != n) {
     std::vector<bool> reached(n, false);
     for (int i : order) reached[i] = true;
@@ -172,6 +182,11 @@ Model build_model(const ModelSpec& spec, const ParameterValues& overrides, std::
       double v[6];
       for (int k = 0; k < 6; ++k) v[k] = eval.value(link.inertia[k], link.inertia_where, what + " inertia");
       inertia << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
+      // each value is finite; the spatial inertia about the joint (m c c^T) must be too
+      if (!std::isfinite(mass * (1 + com.squaredNorm())) || !std::isfinite(inertia.sum() + mass * com.squaredNorm())) {
+        throw InputError(link.mass_where, what + ": mass and centre of mass overflow double precision (m |c|^2 = " +
+                                              fmt_g(mass * com.squaredNorm()) + ")");
+      }
       const std::string problem = inertia_problem(inertia);
       if (!problem.empty()) {
         if (!spec.degenerate_inertia_is_warning || !inertia_is_degenerate_only(inertia)) {
@@ -259,22 +274,35 @@ Model build_model(const ModelSpec& spec, const ParameterValues& overrides, std::
     model.effort_limit[model.joint_v_index[t]] = link.effort_limit;
   }
 
-  // B = (d q_act / d q)^T, constant because each input is affine in q
+  // B = (d q_act / d q)^T, constant because each input is affine in q. Each
+  // input is differentiated only by the coordinates it contains (one walk of
+  // its expression), so building B is linear in the number of inputs.
   model.nu = static_cast<int>(spec.inputs.size());
   model.input_matrix = MatX<double>::Zero(model.nv, model.nu);
+  std::map<std::string, int> coordinate_column;
+  for (std::size_t c = 0; c < coordinates.size(); ++c) coordinate_column[coordinates[c]] = 6 * nfree + static_cast<int>(c);
+  const auto coordinates_in = [&](const GiNaC::ex& e) {
+    std::map<int, GiNaC::symbol> found;
+    for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+      if (!GiNaC::is_a<GiNaC::symbol>(*it)) continue;
+      const GiNaC::symbol& s = GiNaC::ex_to<GiNaC::symbol>(*it);
+      const auto named = spec.coordinate_symbols.find(s.get_name());
+      const auto column = coordinate_column.find(s.get_name());
+      if (named != spec.coordinate_symbols.end() && named->second == s && column != coordinate_column.end()) {
+        found.emplace(column->second, s);
+      }
+    }
+    return found;
+  };
   for (int j = 0; j < model.nu; ++j) {
     const InputSpec& input = spec.inputs[j];
     model.input_name.push_back(input.name);
-    for (std::size_t c = 0; c < coordinates.size(); ++c) {
-      const int k = 6 * nfree + static_cast<int>(c);
-      const GiNaC::symbol& qk = spec.coordinate_symbols.at(coordinates[c]);
+    for (const auto& [k, qk] : coordinates_in(input.value)) {
       const GiNaC::ex derivative = input.value.diff(qk);
-      for (const auto& [name, symbol] : spec.coordinate_symbols) {
-        if (derivative.has(symbol)) {
-          throw InputError(input.where, "actuated coordinate '" + input.name +
-                                            "' is not affine in the coordinates, so B would "
-                                            "depend on q; eom needs a constant B");
-        }
+      if (!coordinates_in(derivative).empty()) {
+        throw InputError(input.where, "actuated coordinate '" + input.name +
+                                          "' is not affine in the coordinates, so B would "
+                                          "depend on q; eom needs a constant B");
       }
       model.input_matrix(k, j) = eval.value(derivative, input.where, "actuated coordinate '" + input.name + "'");
     }
@@ -317,6 +345,10 @@ std::vector<double> parameter_values(const ModelSpec& spec, const ParameterValue
 }
 
 ModelSpec read_model_spec(const std::string& path, std::vector<std::string>* warnings) {
+  struct stat info {};
+  if (::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode)) {
+    throw InputError({path, 0}, "is a directory, not a model file");
+  }
   const auto ends_with = [&](const std::string& suffix) {
     return path.size() >= suffix.size() && path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
   };

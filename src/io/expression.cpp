@@ -46,6 +46,8 @@ extern "C" const char* __lsan_default_options() { return "print_suppressions=0";
 namespace eom {
 namespace {
 
+constexpr std::size_t kMaxDepth = 200;
+
 const std::set<std::string>& function_names() {
   static const std::set<std::string> names = {"sin",  "cos",  "tan",  "asin", "acos",
                                               "atan", "atan2", "sinh", "cosh", "tanh",
@@ -99,11 +101,11 @@ GiNaC::ex parse_expression(std::string_view text, const SymbolTable& symbols,
   std::string out;  // the same expression in GiNaC's syntax
   std::vector<int> open_parens;  // columns of unclosed '('
   bool expect_operand = true;    // grammar state: operand next, or operator next
-  bool after_caret = false;      // the last token was '^'
-  // A sign after '^' starts the exponent alone, as in MATLAB and Python:
-  // 2^-2*3 = (2^-2)*3, where GiNaC's grammar would read 2^(-(2*3)). Such an
-  // exponent is wrapped in parentheses, closed at the next operator other
-  // than '^' at the same depth (recorded here).
+  // An exponent binds alone, as in MATLAB and Python: 2^-2*3 = (2^-2)*3,
+  // where GiNaC's grammar would read 2^(-(2*3)), and a^b^c = a^(b^c) (as in
+  // Python and in print), which GiNaC refuses. Each exponent is wrapped in
+  // parentheses, closed at the next operator other than '^' at the same depth
+  // (recorded here).
   std::vector<std::size_t> close_exponent_at;
   const auto close_exponents = [&] {
     while (!close_exponent_at.empty() && close_exponent_at.back() == open_parens.size()) {
@@ -113,6 +115,14 @@ GiNaC::ex parse_expression(std::string_view text, const SymbolTable& symbols,
   };
   std::size_t i = 0;
   const auto column = [&](std::size_t at) { return static_cast<int>(at) + 1; };
+  // GiNaC's parser and evaluator recurse: bound the nesting (parentheses and
+  // powers) and runs of unary signs; no model needs more than a few levels
+  std::size_t unary_run = 0;
+  const auto check_depth = [&](std::size_t at) {
+    if (open_parens.size() + close_exponent_at.size() > kMaxDepth) {
+      throw ExpressionError(column(at), "nested too deeply (more than " + std::to_string(kMaxDepth) + " levels)");
+    }
+  };
 
   std::vector<std::string> known(function_names().begin(), function_names().end());
   known.insert(known.end(), extra_functions.begin(), extra_functions.end());
@@ -126,8 +136,7 @@ GiNaC::ex parse_expression(std::string_view text, const SymbolTable& symbols,
       continue;
     }
     const std::size_t start = i;
-    const bool caret_before = after_caret;
-    after_caret = false;
+    if (c != '+' && c != '-') unary_run = 0;
     if (is_digit(c) || (c == '.' && i + 1 < text.size() && is_digit(text[i + 1]))) {
       // number, then an optional exponent and an optional unit
       if (!expect_operand) throw ExpressionError(column(start), "expected an operator before number");
@@ -194,6 +203,7 @@ GiNaC::ex parse_expression(std::string_view text, const SymbolTable& symbols,
     } else if (c == '(') {
       if (!expect_operand) throw ExpressionError(column(start), "expected an operator before '('");
       open_parens.push_back(column(start));
+      check_depth(start);
       out += c;
       ++i;
     } else if (c == ')' || c == ',') {
@@ -205,11 +215,11 @@ GiNaC::ex parse_expression(std::string_view text, const SymbolTable& symbols,
       expect_operand = c == ',';
       ++i;
     } else if (c == '+' || c == '-') {
-      if (!expect_operand) close_exponents();
-      if (expect_operand && caret_before) {
-        out += '(';
-        close_exponent_at.push_back(open_parens.size());
-        after_caret = false;
+      if (!expect_operand) {
+        close_exponents();
+        unary_run = 0;
+      } else if (++unary_run > kMaxDepth) {
+        throw ExpressionError(column(start), "too many signs in a row");
       }
       out += c;  // binary, or unary where an operand is expected
       expect_operand = true;
@@ -217,7 +227,6 @@ GiNaC::ex parse_expression(std::string_view text, const SymbolTable& symbols,
     } else if (c == '*' || c == '/' || c == '^') {
       if (expect_operand) throw ExpressionError(column(start), std::string("expected a value before '") + c + "'");
       if (c != '^') close_exponents();
-      after_caret = c == '^';
       if (c == '^') {
         // GiNaC raises exact numbers to integer powers eagerly: x^94734369833440 would
         // exhaust memory (a fuzzer found it); no model needs a literal power above 1000
@@ -232,6 +241,13 @@ GiNaC::ex parse_expression(std::string_view text, const SymbolTable& symbols,
         if (magnitude > 1000) throw ExpressionError(column(j), "exponent too large (at most 1000)");
       }
       out += c;
+      if (c == '^') {
+        // every exponent is wrapped, closed at the next operator other than '^'
+        // at the same depth: a^b^c = a^(b^c), 2^-2*3 = (2^-2)*3
+        out += '(';
+        close_exponent_at.push_back(open_parens.size());
+        check_depth(start);
+      }
       expect_operand = true;
       ++i;
     } else {

@@ -5,13 +5,14 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
-#include <fstream>
+#include <cstring>
 #include <cmath>
-#include <regex>
 #include <set>
 #include <sstream>
 
+#include "eom/io/text_file.hpp"
 #include "eom/spatial/rotation.hpp"
+#include "urdf_document.hpp"
 
 namespace eom {
 namespace {
@@ -27,32 +28,24 @@ class Capture : public console_bridge::OutputHandler {
   std::string first_error;
 };
 
-// The line of the first `<tag ... name="name"` in the file, or 0.
-int line_of(const std::string& text, const std::string& tag, const std::string& name) {
-  const std::regex pattern("<" + tag + "\\b[^>]*\\bname\\s*=\\s*\"" + std::regex_replace(name, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") + "\"");
-  std::smatch m;
-  if (!std::regex_search(text, m, pattern)) return 0;
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + m.position(0), '\n'));
-}
-
 GiNaC::ex num(double x) { return GiNaC::numeric(x); }
 
-// urdfdom reads "1.x" as 1 without a word; every numeric attribute must be numbers.
-void check_numbers(const std::string& text, const std::string& path) {
-  static const std::regex attribute(
-      R"re(\b(value|xyz|rpy|ixx|ixy|ixz|iyy|iyz|izz|lower|upper|effort|velocity|damping|friction|multiplier|offset)\s*=\s*"([^"]*)")re");
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), attribute); it != std::sregex_iterator(); ++it) {
-    std::istringstream words((*it)[2].str());
-    std::string word;
-    while (words >> word) {
-      char* end = nullptr;
-      const double v = std::strtod(word.c_str(), &end);
-      if (end != word.c_str() + word.size() || !std::isfinite(v)) {
-        const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + it->position(0), '\n'));
-        throw InputError({path, line}, "'" + word + "' in " + (*it)[1].str() + "=\"" + (*it)[2].str() + "\" is not a finite number");
-      }
+// The line of the link or joint that urdfdom's message names ("link [x]",
+// "joint 'x'"), or 0.
+int line_named_in(const std::string& message, const UrdfLines& lines) {
+  for (const auto& [kind, table] : {std::pair{"link", &lines.link}, std::pair{"joint", &lines.joint}}) {
+    for (std::size_t at = message.find(kind); at != std::string::npos; at = message.find(kind, at + 1)) {
+      std::size_t open = at + std::strlen(kind);
+      while (open < message.size() && message[open] == ' ') ++open;
+      if (open >= message.size() || (message[open] != '[' && message[open] != '\'' && message[open] != '"')) continue;
+      const char close = message[open] == '[' ? ']' : message[open];
+      const std::size_t end = message.find(close, open + 1);
+      if (end == std::string::npos) continue;
+      const auto it = table->find(message.substr(open + 1, end - open - 1));
+      if (it != table->end()) return it->second;
     }
   }
+  return 0;
 }
 
 Mat3<double> rotation(const urdf::Rotation& r) {
@@ -64,11 +57,7 @@ Mat3<double> rotation(const urdf::Rotation& r) {
 }  // namespace
 
 ModelSpec read_model_urdf(const std::string& path, std::vector<std::string>* warnings) {
-  std::ifstream in(path);
-  if (!in) throw InputError({path, 0}, "cannot open the URDF file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return read_model_urdf_string(buffer.str(), path, warnings);
+  return read_model_urdf_string(read_text_file(path, "URDF file"), path, warnings);
 }
 
 ModelSpec read_model_urdf_string(const std::string& text, const std::string& path, std::vector<std::string>* warnings) {
@@ -76,7 +65,13 @@ ModelSpec read_model_urdf_string(const std::string& text, const std::string& pat
     if (warnings) warnings->push_back(SourceLocation{path, line}.str() + ": warning: " + message);
   };
 
-  check_numbers(text, path);
+  check_text(text, path);
+  const UrdfLines lines = check_urdf_document(text, path);
+  const auto line_of = [&](const char* kind, const std::string& name) {
+    const auto& table = std::string(kind) == "link" ? lines.link : lines.joint;
+    const auto it = table.find(name);
+    return it != table.end() ? it->second : 0;
+  };
   urdf::ModelInterfaceSharedPtr urdf;
   {
     Capture capture;
@@ -85,11 +80,7 @@ ModelSpec read_model_urdf_string(const std::string& text, const std::string& pat
       std::string message = capture.first_error.empty() ? "malformed URDF" : capture.first_error;
       message = message.substr(0, message.find('\n'));
       // point at the element the message names, when it names one
-      int line = 0;
-      const std::regex named("(link|joint) [\\['\"]([^\\]'\"]+)[\\]'\"]");
-      for (auto it = std::sregex_iterator(message.begin(), message.end(), named); it != std::sregex_iterator() && line == 0; ++it) {
-        line = line_of(text, (*it)[1], (*it)[2]);
-      }
+      const int line = line_named_in(message, lines);
       // the first sentence says what is wrong
       const auto stop = message.find(".  ");
       if (stop != std::string::npos) message = message.substr(0, stop + 1);
@@ -109,17 +100,17 @@ ModelSpec read_model_urdf_string(const std::string& text, const std::string& pat
     const urdf::LinkConstSharedPtr link = stack.back();
     stack.pop_back();
     if (!visited.insert(link->name).second) {
-      throw InputError({path, line_of(text, "link", link->name)},
+      throw InputError({path, line_of("link", link->name)},
                        "link '" + link->name + "' is reached twice from the root: the joints form a closed loop, which a tree cannot hold");
     }
     for (auto it = link->child_links.rbegin(); it != link->child_links.rend(); ++it) stack.push_back(*it);
     if (link == root && world_root) {
-      if (link->inertial && link->inertial->mass > 0) warn(line_of(text, "link", link->name), "the root link 'world' has a mass; it is ignored (it stands for the world)");
+      if (link->inertial && link->inertial->mass > 0) warn(line_of("link", link->name), "the root link 'world' has a mass; it is ignored (it stands for the world)");
       continue;
     }
     LinkSpec l;
     l.name = link->name;
-    l.where = {path, line_of(text, "link", link->name)};
+    l.where = {path, line_of("link", link->name)};
     const urdf::JointConstSharedPtr joint = link->parent_joint;
     if (!joint) {
       l.parent = "world";
@@ -127,7 +118,7 @@ ModelSpec read_model_urdf_string(const std::string& text, const std::string& pat
       l.joint_where = l.where;
     } else {
       l.parent = joint->parent_link_name == "world" && world_root ? "world" : joint->parent_link_name;
-      l.joint_where = {path, line_of(text, "joint", joint->name)};
+      l.joint_where = {path, line_of("joint", joint->name)};
       l.parent_where = l.joint_where;
       switch (joint->type) {
         case urdf::Joint::REVOLUTE:

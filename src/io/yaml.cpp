@@ -9,6 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "eom/io/expression.hpp"
+#include "eom/io/text_file.hpp"
 #include "yaml_reader.hpp"
 
 namespace eom {
@@ -273,11 +274,7 @@ ModelSpec read_model_yaml_string(const std::string& text, const std::string& fil
 }
 
 ModelSpec read_model_yaml(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError({path, 0}, "cannot open the model file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return read_model_yaml_string(buffer.str(), path);
+  return read_model_yaml_string(read_text_file(path, "model file"), path);
 }
 
 }  // namespace eom

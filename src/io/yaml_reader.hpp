@@ -7,11 +7,13 @@
 #include <string>
 #include <vector>
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include "eom/io/error.hpp"
 #include "eom/io/expression.hpp"
 #include "eom/io/model_spec.hpp"
+#include "eom/io/text_file.hpp"
 
 namespace eom {
 
@@ -53,7 +55,7 @@ class Reader {
     try {
       return parse_expression(s, symbols, extra_functions);
     } catch (const ExpressionError& e) {
-      fail(node, what + " '" + s + "': " + e.what() +
+      fail(node, what + " '" + (s.size() > 60 ? s.substr(0, 60) + "..." : s) + "': " + e.what() +
                      (e.column() > 0 ? " (column " + std::to_string(e.column()) + ")" : ""));
     }
   }
@@ -74,7 +76,10 @@ class Reader {
 /// Parses YAML text; a syntax error becomes "file:line: malformed YAML: ...".
 inline YAML::Node load_yaml(const std::string& text, const std::string& file) {
   try {
+    check_text(text, file);
     return YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    throw InputError({file, e.mark.line >= 0 ? e.mark.line + 1 : 0}, "malformed YAML: nested more than 500 levels deep");
   } catch (const YAML::Exception& e) {
     throw InputError({file, e.mark.line >= 0 ? e.mark.line + 1 : 0}, "malformed YAML: " + e.msg);
   }

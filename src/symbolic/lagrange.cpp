@@ -1,5 +1,6 @@
 #include "eom/symbolic/lagrange.hpp"
 
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -135,8 +136,14 @@ EnergySpec read_energy_yaml_string(const std::string& text, const std::string& f
 }
 
 bool is_energy_file(const std::string& path) {
+  const auto ends_with = [&](const char* suffix) {
+    const std::size_t n = std::strlen(suffix);
+    return path.size() >= n && path.compare(path.size() - n, n, suffix) == 0;
+  };
+  if (!ends_with(".yaml") && !ends_with(".yml")) return false;
   try {
-    const YAML::Node root = YAML::LoadFile(path);
+    // bounded read: a device or a huge file is the model reader's to refuse
+    const YAML::Node root = YAML::Load(read_text_file(path));
     return root.IsMap() && root["kinetic_energy"];
   } catch (const std::exception&) {
     return false;  // the model reader will say what is wrong
@@ -144,11 +151,7 @@ bool is_energy_file(const std::string& path) {
 }
 
 EnergySpec read_energy_yaml(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError({path, 0}, "cannot open the energy file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return read_energy_yaml_string(buffer.str(), path);
+  return read_energy_yaml_string(read_text_file(path, "energy file"), path);
 }
 
 Equations lagrange_equations(const EnergySpec& spec, const KeepSymbolic& keep,
