@@ -8,6 +8,7 @@ add_executable(eom_cli
   lagrange.cpp
   inertia.cpp
   jacobian.cpp
+  pose.cpp
   transform.cpp
   trajectory.cpp
   info.cpp

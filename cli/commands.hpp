@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <set>
 
 #include <CLI/CLI.hpp>
 
@@ -26,6 +27,8 @@ Run add_jacobian(CLI::App& app);
 Run add_transform(CLI::App& app);
 /// `eom trajectory`: polynomial trajectories.
 Run add_trajectory(CLI::App& app);
+/// `eom pose`: poses of link and centre-of-mass frames.
+Run add_pose(CLI::App& app);
 /// `eom info`: a model's summary.
 Run add_info(CLI::App& app);
 /// `eom codegen`: a robot's dynamics as generated C++.
@@ -33,6 +36,8 @@ Run add_codegen(CLI::App& app);
 
 /// Closed forms in one of the output formats (shared by derive and lagrange).
 std::string write_equations(const Equations& eq, const std::string& format, const std::string& source);
+/// --only: a comma-separated list of term names (selectable_terms()).
+std::set<std::string> parse_only(const std::string& text);
 /// --format and -o options for commands that print closed forms.
 void add_equation_output_options(CLI::App* sub, std::string& format, std::string& output);
 

@@ -12,6 +12,19 @@
 namespace eom::cli {
 namespace {
 
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::string item;
+  std::istringstream in(text);
+  while (std::getline(in, item, ',')) {
+    const auto b = item.find_first_not_of(' ');
+    if (b == std::string::npos) continue;
+    out.push_back(item.substr(b, item.find_last_not_of(' ') - b + 1));
+  }
+  return out;
+}
+
+
 struct DeriveOptions {
   std::string model;
   std::string format = "text";
@@ -25,41 +38,47 @@ struct DeriveOptions {
   ModelOptions model_options;
 };
 
-std::vector<std::string> split_list(const std::string& text) {
-  std::vector<std::string> out;
-  std::string item;
-  std::istringstream in(text);
-  while (std::getline(in, item, ',')) {
-    const auto b = item.find_first_not_of(' ');
-    if (b == std::string::npos) continue;
-    out.push_back(item.substr(b, item.find_last_not_of(' ') - b + 1));
-  }
-  return out;
-}
+}  // namespace
 
-void run_derive(const DeriveOptions& o) {
-  const ParameterValues overrides = parse_overrides(o.set);
+std::set<std::string> parse_only(const std::string& text) {
   std::set<std::string> only;
-  for (const std::string& t : split_list(o.only)) {
-    const auto& known = standard_term_order();
+  for (const std::string& t : split_list(text)) {
+    const auto& known = selectable_terms();
     if (std::find(known.begin(), known.end(), t) == known.end()) {
       throw InputError({"--only", 0}, "unknown term '" + t + "'" + did_you_mean(t, known) +
-                                          "; the terms are P, Pdot, T, U, D, C, Cqd, G, B");
+                                          "; the terms are P, Pdot, T, U, D, C, Cqd, G, B, tau");
     }
     only.insert(t);
   }
+  return only;
+}
+
+namespace {
+
+void run_derive(const DeriveOptions& o) {
+  const ParameterValues overrides = parse_overrides(o.set);
+  const std::set<std::string> only = parse_only(o.only);
   if (is_energy_file(o.model)) {  // the energy route, as `eom lagrange`
     if (o.regressor || o.form == "craig") throw InputError({o.model, 0}, "--regressor and --form craig need a model file, not an energy file");
-    const Equations eq = lagrange_equations(read_energy_yaml(o.model), parse_keep(o.keep, nullptr), overrides);
+    Equations eq = lagrange_equations(read_energy_yaml(o.model), parse_keep(o.keep, nullptr), overrides);
+    if (only.count("tau") != 0) add_inverse_dynamics(eq);
+    select_terms(eq, only);
     write_output(o.output, write_equations(eq, o.format, o.model));
     return;
   }
   const ModelSpec spec = read_spec_for_cli(o.model, o.model_options, overrides);
   const SymbolicModel model = build_symbolic_model(spec, parse_keep(o.keep, &spec), overrides);
   if (o.partials && o.form != "craig") throw InputError({"--partials", 0}, "goes with --form craig");
-  const Equations eq = o.regressor        ? derive_regressor(model)
-                       : o.form == "craig" ? derive_craig(model, o.partials)
-                                           : derive_equations(model, only);
+  if ((o.regressor || o.form == "craig") && !only.empty()) {
+    throw InputError({"--only", 0}, "goes with the Lagrange form, not with --regressor or --form craig");
+  }
+  std::set<std::string> needed = only;
+  if (only.count("tau") != 0) needed.insert({"D", "Cqd", "G"});
+  Equations eq = o.regressor        ? derive_regressor(model)
+                 : o.form == "craig" ? derive_craig(model, o.partials)
+                                     : derive_equations(model, needed);
+  if (only.count("tau") != 0) add_inverse_dynamics(eq);
+  select_terms(eq, only);
   const AngleScope scope(*model.angles);
   write_output(o.output, write_equations(eq, o.format, o.model));
 }
@@ -87,7 +106,7 @@ Run add_derive(CLI::App& app) {
   sub->add_option("MODEL", o->model, "Model file (.yaml, .urdf) or energy file")->required();
   add_equation_output_options(sub, o->format, o->output);
   sub->add_option("--keep-symbolic", o->keep, "Parameters left as symbols: m_leg,l_leg, all or none (default: the model file's 'symbolic:', else none)");
-  sub->add_option("--only", o->only, "Terms to derive, e.g. D,C,G (default: all)");
+  sub->add_option("--only", o->only, "Terms to derive, e.g. D,C,G, or tau (D qdd + C qd + G, with qdd named q1ddot...) (default: all but tau)");
   sub->add_option("--form", o->form, "lagrange (default: D, C, G, B) or craig (M, centrifugal, Coriolis, G)")
       ->check(CLI::IsMember({"lagrange", "craig"}));
   sub->add_flag("--partials", o->partials, "With --form craig: also the partial derivatives m_ijk = dM_ij/dq_k");

@@ -115,6 +115,7 @@ void placement(const InertiaOptions& o, SymbolTable& symbols, Mat3<S>& R, Vec3<S
     Vec3<S> a(v[0], v[1], v[2]);
     const S n2 = a.dot(a);
     if (!n2.is_constant()) throw InputError({"--axis-angle", 0}, "the axis must not depend on an angle");
+    if (n2.to_ex().is_zero()) throw InputError({"--axis-angle", 0}, "the axis is zero; give a direction, like 0 0 1");
     const GiNaC::ex norm = GiNaC::sqrt(n2.constant_part());
     a = a / S(norm);
     R = axis_angle_rotation<S>(a, v[3]);
@@ -132,6 +133,11 @@ void placement(const InertiaOptions& o, SymbolTable& symbols, Mat3<S>& R, Vec3<S
                        fmt::format("not a rotation: R^T R differs from the identity by {:.3g} (det R = {:.4g}); "
                                    "write exact entries such as sqrt(2)/2",
                                    error, Rv.determinant()));
+    }
+    if (error > 1e-9) {  // 0.7071 for sqrt(2)/2: accepted, but the user should know
+      std::cerr << fmt::format("{}: warning: R^T R differs from the identity by {:.3g}: the result is off by as much; "
+                               "write exact entries such as sqrt(2)/2 or use --rpy / --axis-angle\n",
+                               o.transform.empty() ? "--rotation" : "--transform", error);
     }
   }
 }
@@ -255,6 +261,7 @@ Run add_inertia(CLI::App& app) {
   auto o = std::make_shared<InertiaOptions>();
   CLI::App* sub = app.add_subcommand("inertia", "Inertia tensors: solids, frame changes, composite bodies, checks");
   sub->require_subcommand(1);
+  sub->fallthrough();  // --format may come before or after the subcommand
   sub->add_option("--format", o->format, "text or json")->check(CLI::IsMember({"text", "json"}));
   sub->footer("Values may be numbers or expressions with symbols (m1/6*h^2): unknown names stay symbols.");
   std::vector<std::pair<CLI::App*, std::string>> solids;

@@ -7,6 +7,7 @@
 #include <new>
 
 #include "commands.hpp"
+#include "output_file.hpp"
 #include "eom/algorithm/check.hpp"
 #include "eom/io/error.hpp"
 #include "eom/io/text_file.hpp"
@@ -71,6 +72,7 @@ int main(int argc, char** argv) {
   runs.push_back(eom::cli::add_lagrange(app));
   runs.push_back(eom::cli::add_inertia(app));
   runs.push_back(eom::cli::add_jacobian(app));
+  runs.push_back(eom::cli::add_pose(app));
   runs.push_back(eom::cli::add_transform(app));
   runs.push_back(eom::cli::add_trajectory(app));
   runs.push_back(eom::cli::add_info(app));
@@ -101,6 +103,7 @@ int main(int argc, char** argv) {
 
   try {
     for (const auto& run : runs) run();  // each runs only if its subcommand was given
+    eom::cli::commit_outputs();          // all of its outputs, or none
   } catch (const eom::InputError& e) {
     std::cerr << e.where().str() << ": error: " << e.message() << "\n";
     return 2;

@@ -3,28 +3,53 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <utility>
+#include <vector>
 
 #include "eom/io/error.hpp"
 
 namespace eom::cli {
+namespace {
+
+std::vector<std::pair<std::string, std::string>>& staged() {
+  static std::vector<std::pair<std::string, std::string>> outputs;
+  return outputs;
+}
+
+}  // namespace
 
 void write_output(const std::string& path, const std::string& text) {
-  if (path.empty() || path == "-") {
-    std::cout << text;
-    return;
-  }
-  const std::string temp = path + ".eom-partial";
-  {
-    std::ofstream out(temp, std::ios::binary);
-    out << text;
-    if (!out) {
-      std::remove(temp.c_str());
-      throw InputError({path, 0}, "cannot write the output file");
-    }
-  }
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    std::remove(temp.c_str());
+  staged().emplace_back(path == "-" ? "" : path, text);
+}
+
+void commit_outputs() {
+  std::vector<std::pair<std::string, std::string>> outputs = std::move(staged());
+  staged().clear();
+  std::vector<std::string> temporaries;
+  const auto fail = [&](const std::string& path) {
+    for (const std::string& t : temporaries) std::remove(t.c_str());
     throw InputError({path, 0}, "cannot write the output file");
+  };
+  for (const auto& [path, text] : outputs) {
+    if (path.empty()) continue;
+    const std::string temp = path + ".eom-partial";
+    std::ofstream out(temp, std::ios::binary);
+    if (out) temporaries.push_back(temp);
+    out << text;
+    out.close();
+    if (!out) fail(path);
+  }
+  std::size_t k = 0;
+  for (const auto& [path, text] : outputs) {
+    if (path.empty()) continue;
+    if (std::rename(temporaries[k].c_str(), path.c_str()) != 0) {
+      temporaries.erase(temporaries.begin(), temporaries.begin() + static_cast<long>(k));
+      fail(path);
+    }
+    ++k;
+  }
+  for (const auto& [path, text] : outputs) {
+    if (path.empty()) std::cout << text;
   }
 }
 

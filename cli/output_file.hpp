@@ -1,12 +1,18 @@
-// Writing results: to stdout, or to a file that appears whole or not at all.
+// Writing results: every command's outputs appear whole, and all of them or
+// none. Commands stage what they write; main commits it once the command has
+// succeeded, so a failure after one output leaves no file behind.
 #pragma once
 
 #include <string>
 
 namespace eom::cli {
 
-/// Writes `text` to `path` ("" or "-" means stdout). A file is written to a
-/// temporary beside it and renamed, so a failure leaves no partial file.
+/// Stages `text` for `path` ("" or "-" means stdout).
 void write_output(const std::string& path, const std::string& text);
+
+/// Writes every staged output: each file to a temporary beside it, then all
+/// renamed into place, then stdout. If any file cannot be written, none is
+/// left (temporaries removed) and InputError names it.
+void commit_outputs();
 
 }  // namespace eom::cli

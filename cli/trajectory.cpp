@@ -1,5 +1,6 @@
 // eom trajectory: cubic (Hermite) and quintic segments, and cubic splines
 // through via points, for one or several joints; coefficients, samples, plot.
+#include <cmath>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -80,6 +81,16 @@ std::string hermite_report() {
 
 void emit(const TrajectoryOptions& o, const std::vector<Trajectory>& joints, const std::vector<double>& knots,
           const std::string& kind, std::string text) {
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    for (const PolynomialSegment& s : joints[j].segments) {
+      for (double a : s.a) {
+        if (!std::isfinite(a)) {
+          throw InputError({"--tf", 0}, fmt::format("joint {}: the coefficients overflow double precision on [{:g}, {:g}]; "
+                                                    "the times are too close together", j + 1, s.t0, s.t1));
+        }
+      }
+    }
+  }
   const double t0 = joints.front().start(), t1 = joints.front().end();
   const int n = o.samples > 1 ? o.samples : 201;
   std::vector<double> ts;

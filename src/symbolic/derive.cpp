@@ -18,6 +18,49 @@ const std::vector<std::string>& standard_term_order() {
   return order;
 }
 
+const std::vector<std::string>& selectable_terms() {
+  static const std::vector<std::string> terms = [] {
+    std::vector<std::string> t = standard_term_order();
+    t.push_back("tau");
+    return t;
+  }();
+  return terms;
+}
+
+void add_inverse_dynamics(Equations& eq) {
+  const ExMatrix& D = eq.terms.at("D");
+  const ExMatrix& Cqd = eq.terms.at("Cqd");
+  const ExMatrix& G = eq.terms.at("G");
+  if (eq.qdd.empty()) {
+    for (const GiNaC::symbol& q : eq.q) eq.qdd.push_back(GiNaC::symbol(q.get_name() + "ddot"));
+  }
+  ExMatrix tau(D.rows, 1);
+  for (int i = 0; i < D.rows; ++i) {
+    GiNaC::ex sum = Cqd(i, 0) + G(i, 0);
+    for (int j = 0; j < D.cols; ++j) sum += D(i, j) * eq.qdd[static_cast<std::size_t>(j)];
+    tau(i, 0) = sum.expand();
+  }
+  eq.order.push_back("tau");
+  eq.descriptions["tau"] = "inverse dynamics D(q) qdd + C(q, qd) qd + G(q)";
+  eq.terms["tau"] = tau;
+}
+
+void select_terms(Equations& eq, const std::set<std::string>& only) {
+  if (only.empty()) return;
+  std::vector<std::string> order;
+  for (const std::string& t : eq.order) {
+    if (only.count(t) != 0) {
+      order.push_back(t);
+    } else {
+      eq.terms.erase(t);
+      eq.descriptions.erase(t);
+    }
+  }
+  eq.order = order;
+  // accelerations are arguments only where tau is printed
+  if (eq.terms.count("tau") == 0 && eq.terms.count("Y") == 0) eq.qdd.clear();
+}
+
 GiNaC::lst Equations::point(const std::vector<double>& q_values,
                             const std::vector<double>& qd_values) const {
   GiNaC::lst out;
@@ -276,6 +319,32 @@ Equations derive_regressor(const SymbolicModel& sm) {
   add_term(eq, "Y", "regressor: tau = Y(q, qd, qdd) pi", to_ex(Y));
   add_term(eq, "pi", "inertial parameters of each body (about the link origin, link frame)", pi);
   add_term(eq, "pi_value", "their values in this model", to_ex(pi_value));
+  return eq;
+}
+
+Equations derive_poses(const SymbolicModel& sm, const std::vector<FrameRequest>& frames) {
+  const AngleScope scope(*sm.angles);
+  const SymModel& model = sm.model;
+  Equations eq = equations_of(sm);
+  DataTpl<Sym> data(model);
+  VecX<Sym> q, qd;
+  symbolic_state(sm, q, qd);
+  compute_forward_kinematics(model, data, q);
+  for (const FrameRequest& f : frames) {
+    const auto at = std::find(model.link_name.begin(), model.link_name.end(), f.link);
+    if (at == model.link_name.end()) {
+      throw InputError({"--frame", 0}, "unknown link '" + f.link + "'" + did_you_mean(f.link, model.link_name));
+    }
+    const auto i = static_cast<std::size_t>(at - model.link_name.begin());
+    ExMatrix T(4, 4);
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) T(r, c) = data.link_R_WL[i](r, c).to_ex();
+      T(r, 3) = (f.at_com ? data.link_com_W[i][r] : data.link_p_WL[i][r]).to_ex();
+    }
+    T(3, 3) = 1;
+    add_term(eq, f.term(), std::string("pose of ") + (f.at_com ? "the centre-of-mass frame of '" : "the frame of '") +
+                               f.link + "' in the world: [R p; 0 1]", T);
+  }
   return eq;
 }
 

@@ -68,6 +68,43 @@ TEST(Derive, RandomTreesSymbolicEqualsNumeric) {
   }
 }
 
+// tau = D qdd + C qd + G in closed form equals RNEA; the poses equal forward
+// kinematics (random trees, random states)
+TEST(Derive, TauAndPosesEqualTheNumericAlgorithms) {
+  for (int nlink = 1; nlink <= 4; ++nlink) {
+    std::mt19937 rng(700u + static_cast<unsigned>(nlink));
+    const ModelSpec spec = test::random_model_spec(rng, nlink);
+    const SymbolicModel sm = build_symbolic_model(spec, {});
+    Equations eq = derive_equations(sm, {"D", "Cqd", "G"});
+    add_inverse_dynamics(eq);
+    select_terms(eq, {"tau"});
+    ASSERT_EQ(eq.order, std::vector<std::string>{"tau"});
+    std::vector<FrameRequest> frames;
+    for (const std::string& link : sm.model.link_name) frames.push_back({link, true}), frames.push_back({link, false});
+    const Equations poses = derive_poses(sm, frames);
+    const Model model = build_model(spec);
+    Data data(model);
+    for (int s = 0; s < 10; ++s) {
+      const Eigen::VectorXd q = test::random_vector(rng, model.nq, 3.0);
+      const Eigen::VectorXd qd = test::random_vector(rng, model.nv, 2.0);
+      const Eigen::VectorXd qdd = test::random_vector(rng, model.nv, 2.0);
+      GiNaC::lst at = eq.point(std_vector(q), std_vector(qd));
+      for (int k = 0; k < model.nv; ++k) at.append(eq.qdd[static_cast<std::size_t>(k)] == qdd[k]);
+      const Eigen::VectorXd tau = compute_inverse_dynamics(model, data, q, qd, qdd);
+      EXPECT_MATRIX_NEAR(test::value_of(eq.terms.at("tau"), at), tau, relative_tolerance(tau));
+      compute_forward_kinematics(model, data, q);
+      const GiNaC::lst at_q = poses.point(std_vector(q), {});
+      for (const FrameRequest& f : frames) {
+        const int i = static_cast<int>(std::find(model.link_name.begin(), model.link_name.end(), f.link) - model.link_name.begin());
+        Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+        T.topLeftCorner<3, 3>() = data.link_R_WL[i];
+        T.topRightCorner<3, 1>() = f.at_com ? data.link_com_W[i] : data.link_p_WL[i];
+        EXPECT_MATRIX_NEAR(test::value_of(poses.terms.at(f.term()), at_q), T, 1e-12);
+      }
+    }
+  }
+}
+
 // Canonical comparison: equal as trigonometric polynomials.
 bool same(const GiNaC::ex& a, const GiNaC::ex& b) { return TrigPoly::from_ex(a) == TrigPoly::from_ex(b); }
 

@@ -54,4 +54,18 @@ Equations derive_craig(const SymbolicModel& model, bool partials = false);
 /// and "pi_value" with their values for this model).
 Equations derive_regressor(const SymbolicModel& model);
 
+/// A frame whose pose is asked for: a link's own frame, or the frame at the
+/// link's centre of mass with the link's orientation (the {C_i} of textbooks).
+struct FrameRequest {
+  std::string link;
+  bool at_com = false;
+  /// "link1" or "link1@com": the name of the term ("T_link1", "T_link1_com").
+  std::string term() const { return "T_" + link + (at_com ? "_com" : ""); }
+};
+
+/// The homogeneous transforms 0_T_F = [R p; 0 1] of the frames in the world,
+/// in closed form (terms named FrameRequest::term()). Throws InputError for
+/// an unknown link.
+Equations derive_poses(const SymbolicModel& model, const std::vector<FrameRequest>& frames);
+
 }  // namespace eom

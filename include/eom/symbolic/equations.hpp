@@ -3,6 +3,7 @@
 #pragma once
 
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -51,5 +52,16 @@ struct Equations {
 
 /// Term names in the order outputs list them.
 const std::vector<std::string>& standard_term_order();
+
+/// The terms `--only` may name: the standard ones and "tau".
+const std::vector<std::string>& selectable_terms();
+
+/// Adds "tau" = D qdd + C qd + G, the inverse dynamics in closed form, with
+/// acceleration symbols named after the coordinates (q1ddot, xddot). Needs
+/// the terms D, Cqd and G.
+void add_inverse_dynamics(Equations& eq);
+
+/// Keeps only the terms in `only` (all when it is empty), in output order.
+void select_terms(Equations& eq, const std::set<std::string>& only);
 
 }  // namespace eom
