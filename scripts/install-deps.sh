@@ -15,6 +15,7 @@ packages=(
   libgtest-dev           # tests
   libbenchmark-dev       # benchmarks
   python3-numpy python3-sympy  # tests run the generated Python and parse the JSON with SymPy
+  texlive-latex-base     # tests compile every LaTeX document eom writes (pdflatex)
   # peers: agreement tests (DART) and side-by-side benchmarks (DART, KDL, MuJoCo)
   libdart-dev libdart-utils-urdf-dev liborocos-kdl-dev libmujoco-dev
 )

@@ -126,6 +126,9 @@ std::string latex_text(const std::string& text) {
       case '^': out += "\\^{}"; break;
       case '~': out += "\\~{}"; break;
       case '\\': out += "\\textbackslash{}"; break;
+      case '<': out += "\\textless{}"; break;  // OT1 would print an inverted '!'
+      case '>': out += "\\textgreater{}"; break;
+      case '|': out += "\\textbar{}"; break;
       default: out += c;
     }
   }
@@ -202,6 +205,57 @@ std::string write_text(const Equations& eq, const std::string& source) {
   return out;
 }
 
+// A term's symbol in mathematics: the textbooks' letters, in math mode.
+std::string latex_term_symbol(const std::string& name) {
+  static const std::map<std::string, std::string> symbols = {
+      {"Pdot", "\\dot{P}"},         {"Cqd", "C(q, \\dot q)\\, \\dot q"}, {"pi", "\\pi"},
+      {"pi_value", "\\pi_0"},       {"tau", "\\tau"},                    {"centrifugal", "C(q)"},
+      {"coriolis", "B(q)"},          {"coriolis_pairs", "[\\dot q \\dot q]"}, {"M", "M(q)"}};
+  const auto it = symbols.find(name);
+  if (it != symbols.end()) return it->second;
+  if (name.rfind("T_", 0) == 0) {  // a pose: {}^0 T_{frame}
+    return "{}^{0}T_{\\mathrm{" + latex_text(name.substr(2)) + "}}";
+  }
+  if (name.rfind("dM_d", 0) == 0) return "\\partial M / \\partial \\mathrm{" + latex_text(name.substr(4)) + "}";
+  if (name.size() == 1) return name;
+  return "\\mathrm{" + latex_text(name) + "}";
+}
+
+// A description as prose, with its formulas set as mathematics.
+std::string latex_description(const std::string& text) {
+  static const std::vector<std::pair<std::string, std::string>> formulas = {
+      {"D(q) qdd + C(q, qd) qd + G(q)", "$D(q)\\ddot q + C(q, \\dot q)\\dot q + G(q)$"},
+      {"C(q, qd) qd", "$C(q, \\dot q)\\, \\dot q$"},
+      {"qd_j qd_k, j < k", "$\\dot q_j \\dot q_k$, $j < k$"},
+      {"qd_j^2", "$\\dot q_j^2$"},
+      {"(d q_act / d q)^T", "$(\\partial q_{\\mathrm{act}} / \\partial q)^T$"},
+      {"dU/dq", "$\\partial U / \\partial q$"},
+      {"m_ijk = dM_ij/dq_k", "$m_{ijk} = \\partial M_{ij} / \\partial q_k$"},
+      {"tau = Y(q, qd, qdd) pi", "$\\tau = Y(q, \\dot q, \\ddot q)\\, \\pi$"},
+      {"[R p; 0 1]", "$\\begin{bmatrix} R & p \\\\ 0 & 1 \\end{bmatrix}$"},
+      {"coriolis_pairs", "$[\\dot q \\dot q]$"},
+  };
+  std::string out;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    bool matched = false;
+    for (const auto& [plain, math] : formulas) {
+      if (text.compare(i, plain.size(), plain) == 0) {
+        out += math;
+        i += plain.size();
+        matched = true;
+        break;
+      }
+    }
+    if (matched) continue;
+    std::size_t next = text.size();
+    for (const auto& [plain, math] : formulas) next = std::min(next, text.find(plain, i + 1));
+    out += latex_text(text.substr(i, next - i));
+    i = next;
+  }
+  return out;
+}
+
 std::string write_latex(const Equations& eq, const std::string& source) {
   const ExpressionPrinter printer(Syntax::kLatex, symbol_order(eq), state_count(eq));
   const auto list = [&](const std::vector<GiNaC::symbol>& symbols) {
@@ -230,11 +284,23 @@ std::string write_latex(const Equations& eq, const std::string& source) {
       "\\begin{document}\n"
       "\\section*{Equations of motion of " + latex_text(eq.name) + "}\n"
       "$D(q)\\ddot q + C(q, \\dot q)\\dot q + G(q) = B u$ with\n"
-      "$q = (" + list(eq.q) + ")$ and $\\dot q = (" + list(eq.qd) + ")$.\n";
+      "$q = (" + list(eq.q) + ")$" + (eq.qdd.empty() ? " and " : ", ") + "$\\dot q = (" + list(eq.qd) + ")$" +
+      (eq.qdd.empty() ? "" : " and $\\ddot q = (" + list(eq.qdd) + ")$") + ".\n";
   for (const std::string& name : eq.order) {
     const ExMatrix& m = eq.terms.at(name);
-    const std::string symbol = name == "Pdot" ? "\\dot{P}" : name == "Cqd" ? "C \\dot q" : name == "pi" ? "\\pi" : name == "pi_value" ? "\\pi_0" : name;
-    out += "\\subsection*{$" + symbol + "$: " + latex_text(eq.descriptions.count(name) ? eq.descriptions.at(name) : name) + "}\n";
+    std::string symbol = latex_term_symbol(name);
+    if (name.rfind("dM_d", 0) == 0) {  // the coordinate as a symbol: dM/d theta_1
+      for (const GiNaC::symbol& q : eq.q) {
+        if (q.get_name() == name.substr(4)) symbol = "\\partial M / \\partial " + printer.print(q);
+      }
+    }
+    // an entry of a compound symbol is (C \dot q)_2, not C \dot q_2 (C times qdot_2)
+    const bool compound = symbol.find_first_of(" }_") != std::string::npos;
+    const bool of_q = symbol.size() > 3 && symbol.compare(symbol.size() - 3, 3, "(q)") == 0;
+    const std::string entry_base = of_q       ? symbol.substr(0, symbol.size() - 3)
+                                   : compound ? "\\left(" + symbol + "\\right)"
+                                              : symbol;
+    out += "\\subsection*{$" + symbol + "$: " + latex_description(eq.descriptions.count(name) ? eq.descriptions.at(name) : name) + "}\n";
     if (is_scalar(m)) {
       out += "\\begin{align*}\n" + symbol + " &= " + broken(m(0, 0)) + "\n\\end{align*}\n";
       continue;
@@ -261,7 +327,7 @@ std::string write_latex(const Equations& eq, const std::string& source) {
           if (!first) out += " \\\\\n";
           first = false;
           const std::string index = m.cols == 1 ? std::to_string(r + 1) : std::to_string(r + 1) + "," + std::to_string(c + 1);
-          out += "  " + symbol + "_{" + index + "} &= " + broken(m(r, c));
+          out += "  " + entry_base + "_{" + index + "} &= " + broken(m(r, c));
         }
       }
       out += "\n\\end{align*}\n";

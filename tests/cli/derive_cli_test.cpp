@@ -108,12 +108,53 @@ TEST(DeriveCli, LatexIsACompleteDocument) {
   EXPECT_NE(r.out.find("\\documentclass"), std::string::npos);
   EXPECT_NE(r.out.find("\\begin{bmatrix}"), std::string::npos);
   EXPECT_NE(r.out.find("\\frac{5}{2} \\cos\\left(q_{1} + q_{3}\\right)"), std::string::npos) << r.out;
+  // an entry of C qdot is (C qdot)_2, never C \dot q_2 (C times qdot_2)
+  EXPECT_NE(r.out.find("\\left(C(q, \\dot q)\\, \\dot q\\right)_{2} &="), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\\end{document}"), std::string::npos);
-  if (std::system("which pdflatex >/dev/null 2>&1") != 0) GTEST_SKIP() << "no TeX engine (pdflatex) installed";
-  const std::string tex = test::write_temp_file("biped.tex", r.out);
-  const std::string cmd = "cd $(dirname " + tex + ") && pdflatex -interaction=nonstopmode -halt-on-error biped.tex >/dev/null 2>&1";
-  EXPECT_EQ(std::system(cmd.c_str()), 0) << "pdflatex failed on the generated document";
 }
+
+// Every LaTeX document eom writes typesets: pdflatex (installed by
+// scripts/install-deps.sh) compiles it without errors and without overfull
+// boxes, and no plain-text notation (qd_j^2, coriolis_pairs) is left in it.
+struct LatexCase {
+  const char* name;
+  std::string args;
+};
+void PrintTo(const LatexCase& c, std::ostream* os) { *os << c.name; }
+class LatexDocument : public ::testing::TestWithParam<LatexCase> {};
+
+TEST_P(LatexDocument, CompilesCleanly) {
+  const test::CommandResult r = test::run_eom(GetParam().args + " --format latex");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* plain : {"qd\\_", "coriolis\\_pairs", "\\textless{}", "C \\dot q_"}) {
+    EXPECT_EQ(r.out.find(plain), std::string::npos) << plain << " in\n" << r.out;
+  }
+  ASSERT_EQ(std::system("which pdflatex >/dev/null 2>&1"), 0) << "pdflatex is missing: run scripts/install-deps.sh";
+  const std::string name = std::string(GetParam().name);
+  const std::string tex = test::write_temp_file(name + ".tex", r.out);
+  const std::string dir = tex.substr(0, tex.rfind('/'));
+  const std::string cmd = "cd " + dir + " && pdflatex -interaction=nonstopmode -halt-on-error " + name + ".tex >/dev/null 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << "pdflatex failed; see " << dir << "/" << name << ".log";
+  std::ifstream log(dir + "/" + name + ".log");
+  std::string line;
+  while (std::getline(log, line)) {
+    EXPECT_EQ(line.rfind("!", 0), std::string::npos) << line;
+    EXPECT_EQ(line.find("Overfull"), std::string::npos) << line;
+  }
+}
+
+const std::string kRpArmModel = std::string(EOM_SOURCE_DIR) + "/examples/rp_manipulator.yaml";
+INSTANTIATE_TEST_SUITE_P(
+    Documents, LatexDocument,
+    ::testing::Values(LatexCase{"biped", "derive " + kBiped},
+                      LatexCase{"biped_symbolic", "derive " + kBiped + " --keep-symbolic all"},
+                      LatexCase{"craig", "derive " + kRpArmModel + " --form craig --partials"},
+                      LatexCase{"tau", "derive " + kRpArmModel + " --only tau"},
+                      LatexCase{"regressor", "derive " + kRpArmModel + " --regressor"},
+                      LatexCase{"lagrange", "lagrange " + std::string(EOM_SOURCE_DIR) + "/examples/three_link_absolute_energy.yaml"},
+                      LatexCase{"transform", "transform " + kBiped + " --to \"x, y, th1 = q1 + q3 - pi, th2 = pi - q2 - q3, th3 = q3\""},
+                      LatexCase{"pose", "pose " + kRpArmModel + " --frame link1@com,link2@com"}),
+    [](const auto& info) { return std::string(info.param.name); });
 
 TEST(DeriveCli, MatlabIsAFunctionFile) {
   const test::CommandResult r = test::run_eom("derive " + kBiped + " --format matlab");

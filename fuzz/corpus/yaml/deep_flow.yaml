@@ -1,0 +1,2 @@
+name: x
+parameters: {a: [[[[[[[[1]]]]]]]]}
