@@ -28,8 +28,10 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(urdfdom REQUIRED)
 
-# the library: algorithms, model building, file readers
-add_library(eom
+# eom::dynamics, the numeric library: model, algorithms, URDF reading. No
+# computer algebra (GiNaC, CLN) and C++17 public headers, so that it fits into
+# a controller's code base (ROS 2 among them).
+add_library(eom_dynamics
   src/model/joint.cpp
   src/model/model.cpp
   src/model/data.cpp
@@ -47,13 +49,30 @@ add_library(eom
   src/algorithm/configuration.cpp
   src/algorithm/frames.cpp
   src/io/error.cpp
+  src/io/text_file.cpp
+  src/io/model_description.cpp
+  src/io/urdf_document.cpp
+  src/io/urdf.cpp
+  src/io/load.cpp
+)
+add_library(eom::dynamics ALIAS eom_dynamics)
+set_target_properties(eom_dynamics PROPERTIES EXPORT_NAME dynamics POSITION_INDEPENDENT_CODE ON)
+target_compile_features(eom_dynamics PUBLIC cxx_std_17)
+target_include_directories(eom_dynamics PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(eom_dynamics PUBLIC Eigen3::Eigen PRIVATE fmt::fmt PkgConfig::TINYXML ${urdfdom_LIBRARIES} console_bridge)
+target_include_directories(eom_dynamics SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
+eom_set_warnings(eom_dynamics)
+
+# eom::eom, everything: model files with expressions (YAML), closed forms,
+# code generation, trajectories, plots
+add_library(eom
   src/io/expression.cpp
   src/io/yaml.cpp
   src/io/build_model.cpp
-  src/io/text_file.cpp
-  src/io/urdf_document.cpp
-  src/io/urdf.cpp
   src/symbolic/trig_poly.cpp
+  src/symbolic/trig_poly_instances.cpp
   src/symbolic/derive.cpp
   src/symbolic/expression_printer.cpp
   src/symbolic/output.cpp
@@ -69,8 +88,7 @@ target_compile_features(eom PUBLIC cxx_std_20)
 target_include_directories(eom PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(eom PUBLIC Eigen3::Eigen PkgConfig::GINAC PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json PkgConfig::TINYXML ${urdfdom_LIBRARIES} console_bridge)
-target_include_directories(eom SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(eom PUBLIC eom_dynamics Eigen3::Eigen PkgConfig::GINAC PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
 set_target_properties(eom PROPERTIES POSITION_INDEPENDENT_CODE ON)
 eom_set_warnings(eom)
 
@@ -94,7 +112,7 @@ endif()
 # installation: headers, library, and a package config for find_package(eom)
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/eom DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS eom EXPORT eomTargets
+install(TARGETS eom_dynamics eom EXPORT eomTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT eomTargets NAMESPACE eom:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/eom)

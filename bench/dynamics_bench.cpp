@@ -12,6 +12,7 @@
 #include <random>
 
 #include "eom/eom.hpp"
+#include "eom/io/build_model.hpp"
 #include "eom/io/model_spec.hpp"
 #include "peers/peer.hpp"
 

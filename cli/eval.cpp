@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "eom/eom.hpp"
+#include "eom/io/build_model.hpp"
 #include "eom/io/expression.hpp"
 #include "eom/symbolic/lagrange.hpp"
 #include <Eigen/Cholesky>

@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "eom/eom.hpp"
+#include "eom/io/build_model.hpp"
 #include "output_file.hpp"
 #include "values.hpp"
 

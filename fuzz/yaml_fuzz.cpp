@@ -1,5 +1,6 @@
 // Fuzzes the YAML model reader and the model builder.
 #include "eom/eom.hpp"
+#include "eom/io/build_model.hpp"
 #include "eom/io/yaml.hpp"
 #include "fuzz_target.hpp"
 

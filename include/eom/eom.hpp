@@ -1,4 +1,6 @@
-// Umbrella header: the whole numeric library.
+// Umbrella header: the numeric library, eom::dynamics (model, algorithms,
+// URDF reading). C++17, no computer algebra. Model files with expressions
+// (YAML) and closed forms are in eom::eom: eom/io/build_model.hpp, eom/symbolic/.
 #pragma once
 
 #include "eom/algorithm/check.hpp"
@@ -13,8 +15,10 @@
 #include "eom/algorithm/mass_matrix.hpp"
 #include "eom/algorithm/regressor.hpp"
 #include "eom/algorithm/rnea.hpp"
-#include "eom/io/build_model.hpp"
 #include "eom/io/error.hpp"
+#include "eom/io/load.hpp"
+#include "eom/io/model_description.hpp"
+#include "eom/io/urdf.hpp"
 #include "eom/model/data.hpp"
 #include "eom/model/lump_fixed_links.hpp"
 #include "eom/model/model.hpp"

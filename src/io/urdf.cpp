@@ -1,4 +1,4 @@
-// URDF -> ModelSpec. urdfdom parses; this file maps its model onto eom's and
+// URDF -> ModelDescription. urdfdom parses; this file maps its model onto eom's and
 // turns urdfdom's console messages into one located error line.
 #include "eom/io/urdf.hpp"
 
@@ -28,8 +28,6 @@ class Capture : public console_bridge::OutputHandler {
   std::string first_error;
 };
 
-GiNaC::ex num(double x) { return GiNaC::numeric(x); }
-
 // The line of the link or joint that urdfdom's message names ("link [x]",
 // "joint 'x'"), or 0.
 int line_named_in(const std::string& message, const UrdfLines& lines) {
@@ -56,11 +54,11 @@ Mat3<double> rotation(const urdf::Rotation& r) {
 
 }  // namespace
 
-ModelSpec read_model_urdf(const std::string& path, std::vector<std::string>* warnings) {
-  return read_model_urdf_string(read_text_file(path, "URDF file"), path, warnings);
+ModelDescription read_urdf(const std::string& path, std::vector<std::string>* warnings) {
+  return read_urdf_string(read_text_file(path, "URDF file"), path, warnings);
 }
 
-ModelSpec read_model_urdf_string(const std::string& text, const std::string& path, std::vector<std::string>* warnings) {
+ModelDescription read_urdf_string(const std::string& text, const std::string& path, std::vector<std::string>* warnings) {
   const auto warn = [&](int line, const std::string& message) {
     if (warnings) warnings->push_back(SourceLocation{path, line}.str() + ": warning: " + message);
   };
@@ -88,7 +86,7 @@ ModelSpec read_model_urdf_string(const std::string& text, const std::string& pat
     }
   }
 
-  ModelSpec spec;
+  ModelDescription spec;
   spec.file = path;
   spec.name = urdf->getName();
   const urdf::LinkConstSharedPtr root = urdf->getRoot();
@@ -108,7 +106,7 @@ ModelSpec read_model_urdf_string(const std::string& text, const std::string& pat
       if (link->inertial && link->inertial->mass > 0) warn(line_of("link", link->name), "the root link 'world' has a mass; it is ignored (it stands for the world)");
       continue;
     }
-    LinkSpec l;
+    LinkDescription l;
     l.name = link->name;
     l.where = {path, line_of("link", link->name)};
     const urdf::JointConstSharedPtr joint = link->parent_joint;
@@ -131,16 +129,13 @@ ModelSpec read_model_urdf_string(const std::string& text, const std::string& pat
                                               (joint->type == urdf::Joint::PLANAR ? "planar" : "of unknown type") +
                                               "; eom supports revolute, continuous, prismatic, fixed and floating joints");
       }
+      l.joint_name = joint->name;
       if (l.joint_type != JointType::kFixed) l.coordinate = joint->name;
       if (l.joint_type == JointType::kRevolute || l.joint_type == JointType::kPrismatic) {
-        l.axis = {num(joint->axis.x), num(joint->axis.y), num(joint->axis.z)};
+        l.axis = {joint->axis.x, joint->axis.y, joint->axis.z};
       }
       const urdf::Pose& X = joint->parent_to_joint_origin_transform;
-      l.origin_xyz = {num(X.position.x), num(X.position.y), num(X.position.z)};
-      const Mat3<double> R = rotation(X.rotation);
-      std::array<GiNaC::ex, 9> r;
-      for (int k = 0; k < 9; ++k) r[k] = num(R(k / 3, k % 3));
-      l.origin_rotation = r;
+      l.placement = {rotation(X.rotation), Vec3<double>(X.position.x, X.position.y, X.position.z)};
       if (joint->limits) {
         // continuous joints carry <limit> for effort and velocity only
         if (joint->type != urdf::Joint::CONTINUOUS && joint->limits->lower < joint->limits->upper) {
@@ -155,25 +150,22 @@ ModelSpec read_model_urdf_string(const std::string& text, const std::string& pat
     if (link->inertial && link->inertial->mass != 0) {
       const urdf::Inertial& I = *link->inertial;
       l.has_mass = true;
-      l.mass = num(I.mass);
+      l.mass = I.mass;
       l.mass_where = l.where;
       l.inertia_where = l.where;
-      l.com = {num(I.origin.position.x), num(I.origin.position.y), num(I.origin.position.z)};
+      l.com = {I.origin.position.x, I.origin.position.y, I.origin.position.z};
       // the tensor is given in the inertial frame: rotate it into the link frame
       Mat3<double> tensor;
       tensor << I.ixx, I.ixy, I.ixz, I.ixy, I.iyy, I.iyz, I.ixz, I.iyz, I.izz;
       const Mat3<double> R = rotation(I.origin.rotation);
-      const Mat3<double> T = R * tensor * R.transpose();
-      l.inertia = {num(T(0, 0)), num(T(1, 1)), num(T(2, 2)), num(T(0, 1)), num(T(0, 2)), num(T(1, 2))};
+      l.inertia = R * tensor * R.transpose();
     }
     spec.links.push_back(l);
   }
   // every movable joint is actuated, in tree order
-  for (const LinkSpec& l : spec.links) {
+  for (const LinkDescription& l : spec.links) {
     if (l.coordinate.empty() || l.joint_type == JointType::kFree) continue;
-    const GiNaC::symbol s(l.coordinate);
-    spec.coordinate_symbols.emplace(l.coordinate, s);
-    spec.inputs.push_back({l.coordinate, s, l.joint_where});
+    spec.inputs.push_back({l.coordinate, {{l.coordinate, 1.0}}, l.joint_where});
   }
   spec.degenerate_inertia_is_warning = true;
   return spec;

@@ -39,6 +39,7 @@ Model lump_fixed_links(const Model& model) {
       out.link_name.push_back(model.link_name[i]);
       out.link_parent.push_back(parent_owner);
       out.joint_type.push_back(model.joint_type[i]);
+      if (static_cast<std::size_t>(i) < model.joint_name.size()) out.joint_name.push_back(model.joint_name[i]);
       out.joint_q_index.push_back(model.joint_q_index[i]);
       out.joint_v_index.push_back(model.joint_v_index[i]);
       out.joint_placement.push_back(placement);
@@ -62,7 +63,15 @@ Model lump_fixed_links(const Model& model) {
     out.link_mass.push_back(I.mass);
     out.link_com.push_back(c);
     out.link_inertia.push_back(I.rotational - I.mass * (c.squaredNorm() * Mat3<double>::Identity() - c * c.transpose()));
-    if (I.mass > 0) out.body_link.push_back(j);
+  }
+  // bodies in the original's order (the columns of P stay where they were)
+  std::vector<bool> listed(out.nlink, false);
+  for (const int b : model.body_link) {
+    const int j = owner[b];
+    if (j >= 0 && !listed[j] && out.link_mass[j] > 0) {
+      listed[j] = true;
+      out.body_link.push_back(j);
+    }
   }
   return out;
 }

@@ -1,56 +1,5 @@
-#include "eom/model/model.hpp"
-
-#include "eom/symbolic/trig_poly.hpp"
+#include "eom/model/detail/model_impl.hpp"
 
 namespace eom {
-
-template <typename Scalar>
-int ModelTpl<Scalar>::link_index(const std::string& n) const {
-  for (int i = 0; i < nlink; ++i) {
-    if (link_name[i] == n) return i;
-  }
-  return -1;
-}
-
-template <typename Scalar>
-int ModelTpl<Scalar>::coordinate_index(const std::string& n) const {
-  for (int k = 0; k < nq; ++k) {
-    if (coordinate_name[k] == n) return k;
-  }
-  return -1;
-}
-
-template <typename Scalar>
-int ModelTpl<Scalar>::frame_index(const std::string& n) const {
-  for (std::size_t k = 0; k < frame_name.size(); ++k) {
-    if (frame_name[k] == n) return static_cast<int>(k);
-  }
-  return -1;
-}
-
-template <typename Scalar>
-int ModelTpl<Scalar>::velocity_index(const std::string& n) const {
-  for (int k = 0; k < nv; ++k) {
-    if (velocity_name[k] == n) return k;
-  }
-  return -1;
-}
-
-template <typename Scalar>
-int ModelTpl<Scalar>::free_joint_count() const {
-  int count = 0;
-  for (JointType t : joint_type) count += t == JointType::kFree ? 1 : 0;
-  return count;
-}
-
-template <typename Scalar>
-Scalar ModelTpl<Scalar>::total_mass() const {
-  Scalar m = Scalar(0);
-  for (const Scalar& mi : link_mass) m += mi;
-  return m;
-}
-
 template struct ModelTpl<double>;
-template struct ModelTpl<TrigPoly>;
-
 }  // namespace eom

@@ -181,6 +181,7 @@ SymbolicModel build_symbolic_model(const ModelSpec& spec, const KeepSymbolic& ke
   m.link_name = numeric.link_name;
   m.link_parent = numeric.link_parent;
   m.joint_type = numeric.joint_type;
+  m.joint_name = numeric.joint_name;
   m.joint_q_index = numeric.joint_q_index;
   m.joint_v_index = numeric.joint_v_index;
   m.velocity_name = numeric.velocity_name;

@@ -17,6 +17,7 @@
 #include <random>
 
 #include "eom/eom.hpp"
+#include "eom/io/build_model.hpp"
 #include "support/matrix_near.hpp"
 
 namespace eom {

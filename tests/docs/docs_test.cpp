@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "eom/eom.hpp"
+#include "eom/io/build_model.hpp"
 #include "eom/io/yaml.hpp"
 #include "support/run_command.hpp"
 

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "eom/eom.hpp"
+#include "eom/io/build_model.hpp"
 #include "eom/io/yaml.hpp"
 #include "support/matrix_near.hpp"
 

@@ -12,6 +12,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "eom/eom.hpp"
+#include "eom/io/build_model.hpp"
 #include "eom/io/urdf.hpp"
 #include "support/matrix_near.hpp"
 #include "support/random_model.hpp"
@@ -129,6 +130,44 @@ TEST(Urdf, LimitsAreKeptAndFloatingJointsFloat) {
   EXPECT_TRUE(std::isinf(model.position_lower[c]) && std::isinf(model.position_upper[c]));  // continuous
   EXPECT_EQ(model.velocity_limit[model.velocity_index("spindot")], 9.0);
   EXPECT_TRUE(std::isinf(model.position_upper[0]));  // free joints have none
+}
+
+// The library as a controller uses it: one call, options, warnings, joints by name.
+TEST(Urdf, LoadModelForNumericUse) {
+  const std::string path = write("controller.urdf", R"(<robot name="r">
+  <link name="base"><inertial><mass value="2"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <link name="l1"><inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <link name="tool"><inertial><mass value="1e-6"/><inertia ixx="1e-6" iyy="1e-6" izz="1e-6" ixy="1e-6" ixz="1e-6" iyz="1e-6"/></inertial></link>
+  <joint name="j1" type="continuous"><parent link="base"/><child link="l1"/><axis xyz="0 0 1"/></joint>
+  <joint name="weld" type="fixed"><parent link="l1"/><child link="tool"/><origin xyz="0.1 0 0"/></joint>
+</robot>)");
+  std::vector<std::string> warnings;
+  LoadOptions options;
+  options.floating_base = true;
+  const Model model = load_urdf(path, options, &warnings);
+  ASSERT_EQ(warnings.size(), 1u);  // the placeholder tensor of 'tool'
+  EXPECT_NE(warnings[0].find("controller.urdf:4: warning: link 'tool'"), std::string::npos) << warnings[0];
+  EXPECT_EQ(model.nlink, 2);                     // tool lumped into l1
+  EXPECT_GE(model.frame_index("tool"), 0);       // and kept as a frame
+  EXPECT_EQ(model.nq, 8);
+  const JointRef j1 = model.joint("j1");
+  EXPECT_EQ(j1.q_index, 7);
+  EXPECT_EQ(j1.nq, 1);
+  EXPECT_EQ(j1.v_index, 6);
+  EXPECT_EQ(j1.nv, 1);
+  EXPECT_EQ(model.joint("base").nq, 7);          // the free joint, by the prefix of its coordinates
+  try {
+    model.joint("j_1");
+    FAIL() << "no error";
+  } catch (const ArgumentError& e) {
+    EXPECT_NE(std::string(e.what()).find("no joint 'j_1' in model 'r' (did you mean 'j1'?)"), std::string::npos) << e.what();
+  }
+  // the full library's load_model does the same for URDF and model files
+  EXPECT_EQ(load_model(path, options).nlink, 2);
+  options.lump_fixed_links = false;
+  EXPECT_EQ(load_model(path, options).nlink, 3);
+  options.strict = true;
+  EXPECT_THROW(load_model(path, options), InputError);
 }
 
 TEST(Urdf, FloatingBaseNeedsOneWeldedRoot) {

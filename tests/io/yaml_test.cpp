@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "eom/eom.hpp"
+#include "eom/io/build_model.hpp"
 #include "eom/io/yaml.hpp"
 #include "support/matrix_near.hpp"
 

@@ -1,15 +1,40 @@
 #!/usr/bin/env bash
-# Installs eom into a temporary prefix, builds a consumer project with
-# find_package(eom), and runs it on the biped (D(0,0) = total mass = 20).
+# Installs eom into a temporary prefix and builds two consumer projects with
+# find_package(eom), as users' would: one with eom::eom (the biped's model
+# file; D(0,0) = total mass = 20), one in C++17 with eom::dynamics alone (a
+# URDF with a floating base), which must not link GiNaC or CLN.
 set -euo pipefail
 build_dir=$1
 source_dir=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cmake --install "$build_dir" --prefix "$work/prefix" >/dev/null
-cmake -S "$source_dir/tests/packaging/consumer" -B "$work/build" \
-  -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$work/build" -j 2 >/dev/null
-out=$("$work/build/consumer" "$source_dir/examples/three_link.yaml")
+for consumer in consumer numeric_consumer; do
+  cmake -S "$source_dir/tests/packaging/$consumer" -B "$work/$consumer" \
+    -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build "$work/$consumer" -j 2 >/dev/null
+done
+out=$("$work/consumer/consumer" "$source_dir/examples/three_link.yaml")
 echo "consumer printed $out"
 [[ "$out" == "20.0000" ]]
+
+cat > "$work/arm.urdf" <<'URDF'
+<robot name="arm">
+  <link name="base"><inertial><mass value="2"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <link name="l1"><inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <link name="tool"><inertial><mass value="0.5"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <link name="l2"><inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <joint name="j1" type="continuous"><parent link="base"/><child link="l1"/><axis xyz="0 0 1"/></joint>
+  <joint name="weld" type="fixed"><parent link="l1"/><child link="tool"/><origin xyz="0.1 0 0"/></joint>
+  <joint name="j2" type="mimic_me_not" /></robot>
+URDF
+# (a valid second joint; the line above is replaced so the file stays readable)
+sed -i 's|<joint name="j2" type="mimic_me_not" /></robot>|<joint name="j2" type="continuous"><parent link="l1"/><child link="l2"/><axis xyz="0 1 0"/></joint></robot>|' "$work/arm.urdf"
+out=$("$work/numeric_consumer/numeric_consumer" "$work/arm.urdf")
+echo "numeric consumer printed $out"
+# total mass 4.5; q: 7 base coordinates, j1 at 7, j2 at 8; v: 6 base velocities, j2 at 7; no warnings
+[[ "$out" == "4.5000 8 1 7 1 0" ]]
+if ldd "$work/numeric_consumer/numeric_consumer" | grep -E "libginac|libcln"; then
+  echo "the numeric consumer links computer algebra"
+  exit 1
+fi

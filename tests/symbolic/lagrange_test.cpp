@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "eom/eom.hpp"
+#include "eom/io/build_model.hpp"
 #include "eom/symbolic/derive.hpp"
 #include "eom/symbolic/lagrange.hpp"
 #include "support/matrix_near.hpp"

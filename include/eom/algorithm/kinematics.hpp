@@ -8,10 +8,18 @@
 
 namespace eom {
 
-// Vector arguments: any Eigen vector expression of the model's scalar, no copy.
-// type_identity keeps the scalar deduced from the Model alone.
+namespace detail {
+// std::type_identity (C++20), spelt out: these headers are C++17
 template <typename S>
-using VecRef = Eigen::Ref<const VecX<std::type_identity_t<S>>>;
+struct identity {
+  using type = S;
+};
+}  // namespace detail
+
+// Vector arguments: any Eigen vector expression of the model's scalar, no copy.
+// The identity keeps the scalar deduced from the Model alone.
+template <typename S>
+using VecRef = Eigen::Ref<const VecX<typename detail::identity<S>::type>>;
 
 /// Places every link for configuration q.
 ///

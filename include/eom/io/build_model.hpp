@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "eom/io/load.hpp"
+#include "eom/io/model_description.hpp"
 #include "eom/io/model_spec.hpp"
 #include "eom/model/model.hpp"
 
@@ -31,8 +33,28 @@ void add_floating_base(ModelSpec& spec, const std::string& prefix = "base");
 /// `overrides` applied.
 std::vector<double> parameter_values(const ModelSpec& spec, const ParameterValues& overrides = {});
 
-/// Reads and builds a model file (by extension: .yaml, .yml or .urdf).
-Model load_model(const std::string& path, const ParameterValues& overrides = {});
+/// The file's expressions evaluated with its parameter values (replaced by
+/// `overrides` where given): the numbers build_model(ModelDescription) needs.
+/// Throws InputError at the line of an expression that has no finite value.
+ModelDescription describe_model(const ModelSpec& spec, const ParameterValues& overrides = {});
+
+/// A description in numbers as a spec of exact constants (URDF robots, for
+/// the closed forms).
+ModelSpec spec_of(const ModelDescription& description);
+
+/// read_urdf as a spec (for the closed forms).
+ModelSpec read_model_urdf(const std::string& path, std::vector<std::string>* warnings = nullptr);
+ModelSpec read_model_urdf_string(const std::string& text, const std::string& file,
+                                 std::vector<std::string>* warnings = nullptr);
+
+/// Reads and builds a model file (.yaml, .yml or .urdf) for numeric use:
+/// floating base, lumping of fixed links (on by default; every link stays a
+/// frame), strictness and parameter values as `options` say; warnings are
+/// appended to `warnings`.
+Model load_model(const std::string& path, const LoadOptions& options = {}, std::vector<std::string>* warnings = nullptr);
+
+/// The model exactly as the file has it (no lumping), with parameter values.
+Model load_model(const std::string& path, const ParameterValues& overrides);
 
 /// Reads a model file into its spec (by extension: .yaml, .yml or .urdf);
 /// reader warnings (URDF) go to `warnings`.

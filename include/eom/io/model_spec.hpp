@@ -13,6 +13,7 @@
 #include <ginac/ginac.h>
 
 #include "eom/io/error.hpp"
+#include "eom/io/model_description.hpp"  // ParameterValues
 #include "eom/model/joint.hpp"
 
 namespace eom {
@@ -35,6 +36,7 @@ struct LinkSpec {
   SourceLocation parent_where;
 
   JointType joint_type = JointType::kFixed;
+  std::string joint_name;  // URDF joint name; "" in model files (the coordinate or link name is used)
   SourceLocation joint_where;
   std::string coordinate;                       // name of the joint's q; "" if fixed
   Expr3 axis = {GiNaC::ex(0), GiNaC::ex(0), GiNaC::ex(1)};  // in the joint frame
@@ -81,7 +83,5 @@ struct ModelSpec {
   bool degenerate_inertia_is_warning = false;
 };
 
-/// Parameter values that replace the file's (`--set m_leg=6`), by name.
-using ParameterValues = std::map<std::string, double>;
 
 }  // namespace eom

@@ -17,6 +17,16 @@ namespace eom {
 ///
 /// Coordinates q are numbered in the order the user chose (model files'
 /// `coordinates:`), which need not follow the tree: joint_q_index maps.
+/// Where a joint is: its link, and its coordinates and velocities
+/// (q.segment(q_index, nq), v.segment(v_index, nv)); nq = nv = 0 when fixed.
+struct JointRef {
+  int link = -1;
+  int q_index = -1;
+  int nq = 0;
+  int v_index = -1;
+  int nv = 0;
+};
+
 template <typename Scalar>
 struct ModelTpl {
   std::string name;
@@ -30,6 +40,7 @@ struct ModelTpl {
   std::vector<std::string> link_name;  // unique names                      (nlink)
   std::vector<int> link_parent;        // parent link, -1 for the world      (nlink)
   std::vector<JointType> joint_type;   // joint between link and its parent  (nlink)
+  std::vector<std::string> joint_name; // its name (URDF joint names; model files: the coordinate or link name) (nlink)
   std::vector<int> joint_q_index;      // index of the joint's first q, -1 if fixed (nlink)
   std::vector<int> joint_v_index;      // index of the joint's first velocity, -1 if fixed (nlink)
   std::vector<int> body_link;          // links with mass, in file order     (nbody)
@@ -59,6 +70,10 @@ struct ModelTpl {
   std::vector<std::string> velocity_name;    // names of v, in order       (nv)
   std::vector<std::string> input_name;       // names of u, in order       (nu)
   MatX<Scalar> input_matrix;                 // B = (d q_act / d q)^T      (nv x nu)
+
+  /// The joint called `name`. Throws ArgumentError, naming the nearest joint,
+  /// when there is none.
+  JointRef joint(const std::string& name) const;
 
   /// Index of the link called `name`, or -1.
   int link_index(const std::string& name) const;

@@ -58,3 +58,10 @@ const VecX<Scalar>& compute_coriolis_vector(const ModelTpl<Scalar>& model, DataT
 }
 
 }  // namespace eom
+
+// Explicit instantiation for a scalar S (double here; the symbolic layer adds its own).
+#define EOM_INSTANTIATE_CORIOLIS(S)                                                                  \
+  template const MatX<S>& compute_coriolis_matrix(const ModelTpl<S>&, DataTpl<S>&,         \
+                                                  const VecRef<S>&, const VecRef<S>&);     \
+  template const VecX<S>& compute_coriolis_vector(const ModelTpl<S>&, DataTpl<S>&,         \
+                                                  const VecRef<S>&, const VecRef<S>&);

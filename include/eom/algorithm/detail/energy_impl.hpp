@@ -31,3 +31,9 @@ const Scalar& compute_potential_energy(const ModelTpl<Scalar>& model, DataTpl<Sc
 }
 
 }  // namespace eom
+
+// Explicit instantiation for a scalar S (double here; the symbolic layer adds its own).
+#define EOM_INSTANTIATE_ENERGY(S)                                                                   \
+  template const S& compute_kinetic_energy(const ModelTpl<S>&, DataTpl<S>&, const VecRef<S>&, \
+                                           const VecRef<S>&);                               \
+  template const S& compute_potential_energy(const ModelTpl<S>&, DataTpl<S>&, const VecRef<S>&);

@@ -36,3 +36,6 @@ const VecX<Scalar>& compute_gravity(const ModelTpl<Scalar>& model, DataTpl<Scala
 }
 
 }  // namespace eom
+
+// Explicit instantiation for a scalar S (double here; the symbolic layer adds its own).
+#define EOM_INSTANTIATE_GRAVITY(S) template const VecX<S>& compute_gravity(const ModelTpl<S>&, DataTpl<S>&, const VecRef<S>&);

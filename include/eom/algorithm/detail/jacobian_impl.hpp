@@ -40,3 +40,12 @@ const Mat6X<Scalar>& compute_link_jacobian(const ModelTpl<Scalar>& model, DataTp
 }
 
 }  // namespace eom
+
+// Explicit instantiation for a scalar S (double here; the symbolic layer adds its own).
+#define EOM_INSTANTIATE_JACOBIAN(S)                                                                      \
+  template const Mat6X<S>& compute_point_jacobian(const ModelTpl<S>&, DataTpl<S>&,            \
+                                                  const VecRef<S>&, int, const Vec3<S>&);     \
+  template const Mat6X<S>& compute_com_jacobian(const ModelTpl<S>&, DataTpl<S>&,              \
+                                                const VecRef<S>&, int);                       \
+  template const Mat6X<S>& compute_link_jacobian(const ModelTpl<S>&, DataTpl<S>&,             \
+                                                 const VecRef<S>&, int);

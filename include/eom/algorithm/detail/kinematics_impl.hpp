@@ -104,3 +104,9 @@ void compute_velocities(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
 }
 
 }  // namespace eom
+
+// Explicit instantiation for a scalar S (double here; the symbolic layer adds its own).
+#define EOM_INSTANTIATE_KINEMATICS(S)                                                                       \
+  template void compute_forward_kinematics(const ModelTpl<S>&, DataTpl<S>&, const VecRef<S>&); \
+  template void compute_velocities(const ModelTpl<S>&, DataTpl<S>&, const VecRef<S>&,          \
+                                   const VecRef<S>&);

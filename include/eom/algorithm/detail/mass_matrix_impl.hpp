@@ -36,3 +36,6 @@ const MatX<Scalar>& compute_mass_matrix(const ModelTpl<Scalar>& model, DataTpl<S
 }
 
 }  // namespace eom
+
+// Explicit instantiation for a scalar S (double here; the symbolic layer adds its own).
+#define EOM_INSTANTIATE_MASS_MATRIX(S) template const MatX<S>& compute_mass_matrix(const ModelTpl<S>&, DataTpl<S>&, const VecRef<S>&);

@@ -101,3 +101,9 @@ void compute_regressor(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
 }
 
 }  // namespace eom
+
+// Explicit instantiation for a scalar S (double here; the symbolic layer adds its own).
+#define EOM_INSTANTIATE_REGRESSOR(S)                                                                    \
+  template void inertial_parameters(const ModelTpl<S>&, VecX<S>&);                           \
+  template void compute_regressor(const ModelTpl<S>&, DataTpl<S>&, const VecRef<S>&,         \
+                                  const VecRef<S>&, const VecRef<S>&, MatX<S>&);

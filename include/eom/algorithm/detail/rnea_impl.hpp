@@ -55,3 +55,9 @@ const VecX<Scalar>& compute_inverse_dynamics(const ModelTpl<Scalar>& model,
 }
 
 }  // namespace eom
+
+// Explicit instantiation for a scalar S (double here; the symbolic layer adds its own).
+#define EOM_INSTANTIATE_RNEA(S)                                                                  \
+  template const VecX<S>& compute_inverse_dynamics(const ModelTpl<S>&, DataTpl<S>&,        \
+                                                   const VecRef<S>&, const VecRef<S>&,     \
+                                                   const VecRef<S>&);

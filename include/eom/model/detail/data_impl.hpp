@@ -1,0 +1,59 @@
+// Internal: the member definitions of DataTpl, for explicit instantiation
+// (double in src/model, the symbolic scalar in src/symbolic).
+#pragma once
+
+#include "eom/model/data.hpp"
+
+namespace eom {
+
+template <typename Scalar>
+DataTpl<Scalar>::DataTpl(const ModelTpl<Scalar>& model)
+    : link_R_WL(model.nlink, Mat3<Scalar>::Identity()),
+      link_p_WL(model.nlink, Vec3<Scalar>::Zero()),
+      link_com_W(model.nlink, Vec3<Scalar>::Zero()),
+      joint_S_W(Mat6X<Scalar>::Zero(6, model.nv)),
+      link_I_W(model.nlink),
+      P(Mat3X<Scalar>::Zero(3, static_cast<Eigen::Index>(model.body_link.size()))),
+      link_v_W(model.nlink, Vec6<Scalar>::Zero()),
+      link_com_vel_W(model.nlink, Vec3<Scalar>::Zero()),
+      joint_dS_W(Mat6X<Scalar>::Zero(6, model.nv)),
+      Pdot(Mat3X<Scalar>::Zero(3, static_cast<Eigen::Index>(model.body_link.size()))),
+      composite_I_W(model.nlink),
+      composite_B_W(model.nlink, Mat6<Scalar>::Zero()),
+      link_a_W(model.nlink, Vec6<Scalar>::Zero()),
+      link_f_W(model.nlink, Vec6<Scalar>::Zero()),
+      articulated_I_W(model.nlink, Mat6<Scalar>::Zero()),
+      articulated_p_W(model.nlink, Vec6<Scalar>::Zero()),
+      link_c_W(model.nlink, Vec6<Scalar>::Zero()),
+      joint_Dinv(model.nlink, Mat6<Scalar>::Zero()),
+      joint_U_W(Mat6X<Scalar>::Zero(6, model.nv)),
+      joint_u(VecX<Scalar>::Zero(model.nv)),
+      subtree_mass(model.nlink, Scalar(0)),
+      subtree_mass_com(model.nlink, Vec3<Scalar>::Zero()),
+      D(MatX<Scalar>::Zero(model.nv, model.nv)),
+      C(MatX<Scalar>::Zero(model.nv, model.nv)),
+      Cqd(VecX<Scalar>::Zero(model.nv)),
+      G(VecX<Scalar>::Zero(model.nv)),
+      tau(VecX<Scalar>::Zero(model.nv)),
+      qdd(VecX<Scalar>::Zero(model.nv)),
+      J(Mat6X<Scalar>::Zero(6, model.nv)),
+      velocity_parent(model.nv, -1),
+      rhs(VecX<Scalar>::Zero(model.nv)),
+      D_factor(MatX<Scalar>::Zero(model.nv, model.nv)) {
+  // within a joint its velocities form a chain; a joint's first one hangs
+  // from the last velocity of the nearest moving ancestor
+  std::vector<int> last_velocity(model.nlink, -1);
+  for (int i = 0; i < model.nlink; ++i) {
+    const int parent = model.link_parent[i];
+    int above = parent >= 0 ? last_velocity[parent] : -1;
+    const int v0 = model.joint_v_index[i];
+    for (int k = 0; k < joint_nv(model.joint_type[i]); ++k) {
+      velocity_parent[v0 + k] = above;
+      velocity_tree_order.push_back(v0 + k);
+      above = v0 + k;
+    }
+    last_velocity[i] = above;
+  }
+}
+
+}  // namespace eom
