@@ -55,9 +55,9 @@ Run add_codegen(CLI::App& app) {
     const std::string header = generate_dynamics_header(model, name, &stats);
     const std::string path = (std::filesystem::path(o->output) / (name + ".hpp")).string();
     write_output(path, header);
-    std::cerr << fmt::format("wrote {} (nq {}, nv {}; operations: D {}, C qd {}, G {}, inverse dynamics {})\n", path,
-                             model.nq, model.nv, stats.mass_matrix, stats.coriolis_vector, stats.gravity,
-                             stats.inverse_dynamics);
+    report_after_commit(fmt::format("wrote {} (nq {}, nv {}; operations: D {}, C qd {}, G {}, inverse dynamics {})", path,
+                                    model.nq, model.nv, stats.mass_matrix, stats.coriolis_vector, stats.gravity,
+                                    stats.inverse_dynamics));
   };
 }
 

@@ -168,7 +168,7 @@ EvalResult eval_model(const EvalOptions& o, const ParameterValues& overrides) {
   r.q = parse_vector("--q", o.q, r.coordinates, coordinates_hint(model, o.model_options, false));
   // free joints: the quaternion must be a rotation; a non-unit one is scaled, and said so
   const double off = normalize_configuration(model, r.q);
-  if (off > 1e-9) {
+  if (off > 1e-6) {  // beyond the 7 digits a quaternion is usually written with
     std::cerr << fmt::format("--q: warning: a base quaternion's norm differed from 1 by {:.3g}; normalised\n", off);
   }
   r.qd = o.qd.empty() ? Eigen::VectorXd::Zero(model.nv)

@@ -16,7 +16,14 @@ std::vector<std::pair<std::string, std::string>>& staged() {
   return outputs;
 }
 
+std::vector<std::string>& reports() {
+  static std::vector<std::string> messages;
+  return messages;
+}
+
 }  // namespace
+
+void report_after_commit(const std::string& message) { reports().push_back(message); }
 
 void write_output(const std::string& path, const std::string& text) {
   staged().emplace_back(path == "-" ? "" : path, text);
@@ -51,6 +58,9 @@ void commit_outputs() {
   for (const auto& [path, text] : outputs) {
     if (path.empty()) std::cout << text;
   }
+  std::cout.flush();
+  for (const std::string& m : reports()) std::cerr << m << "\n";
+  reports().clear();
 }
 
 }  // namespace eom::cli

@@ -15,4 +15,7 @@ void write_output(const std::string& path, const std::string& text);
 /// left (temporaries removed) and InputError names it.
 void commit_outputs();
 
+/// A message for stderr once the outputs are committed ("plot written to ...").
+void report_after_commit(const std::string& message);
+
 }  // namespace eom::cli

@@ -19,6 +19,7 @@ namespace {
 
 struct TrajectoryOptions {
   std::string q0, qf, qd0, qdf, qdd0, qddf, tf;
+  std::string names;
   std::string times, points, velocities;
   bool heuristic = false, natural = false, clamped = false;
   std::string format = "text", plot, output;
@@ -79,6 +80,20 @@ std::string hermite_report() {
   return out;
 }
 
+std::vector<std::string> split_names(const std::string& text) {
+  std::vector<std::string> out;
+  std::string item;
+  for (char c : text + ",") {
+    if (c == ',' || c == ' ') {
+      if (!item.empty()) out.push_back(item);
+      item.clear();
+    } else {
+      item += c;
+    }
+  }
+  return out;
+}
+
 void emit(const TrajectoryOptions& o, const std::vector<Trajectory>& joints, const std::vector<double>& knots,
           const std::string& kind, std::string text) {
   for (std::size_t j = 0; j < joints.size(); ++j) {
@@ -95,21 +110,36 @@ void emit(const TrajectoryOptions& o, const std::vector<Trajectory>& joints, con
   const int n = o.samples > 1 ? o.samples : 201;
   std::vector<double> ts;
   for (int i = 0; i < n; ++i) ts.push_back(t0 + (t1 - t0) * i / (n - 1));
+  // names: --names, else q1, q2, ... (as in the CSV header)
+  std::vector<std::string> names = split_names(o.names);
+  if (!names.empty() && names.size() != joints.size()) {
+    throw InputError({"--names", 0}, fmt::format("expected {} names, one per joint, got {}", joints.size(), names.size()));
+  }
+  for (std::size_t j = names.size(); j < joints.size(); ++j) names.push_back("q" + std::to_string(j + 1));
+  // samples of each joint's q, qd, qdd; round-off below 1e-12 of a column's
+  // largest value printed as the zero it is (2.2e-16 is not a result)
+  const auto sampled = [&](const Trajectory& tr, int derivative, const std::vector<double>& at) {
+    std::vector<double> v;
+    for (double t : at) v.push_back(derivative == 0 ? tr.position(t) : derivative == 1 ? tr.velocity(t) : tr.acceleration(t));
+    double largest = 0;
+    for (double x : v) largest = std::max(largest, std::abs(x));
+    for (double& x : v) x = std::abs(x) <= 1e-12 * largest ? 0.0 : x;
+    return v;
+  };
 
   if (!o.plot.empty()) {
+    // the plot's own resolution: smooth curves whatever --samples says
+    std::vector<double> fine;
+    for (int i = 0; i < 501; ++i) fine.push_back(t0 + (t1 - t0) * i / 500);
     Plot plot;
     plot.title = kind + " trajectory" + (knots.size() > 2 ? fmt::format(", {} knots (dashed)", knots.size()) : "");
     plot.x_label = "t (s)";
-    plot.x = ts;
+    plot.x = fine;
     plot.markers = knots;
     const char* labels[3] = {"position q (rad or m)", "velocity dq/dt (per s)", "acceleration (per s^2)"};
     for (int d = 0; d < 3; ++d) {
       PlotPanel panel{labels[d], {}};
-      for (std::size_t j = 0; j < joints.size(); ++j) {
-        PlotSeries s{"joint " + std::to_string(j + 1), {}};
-        for (double t : ts) s.y.push_back(d == 0 ? joints[j].position(t) : d == 1 ? joints[j].velocity(t) : joints[j].acceleration(t));
-        panel.series.push_back(s);
-      }
+      for (std::size_t j = 0; j < joints.size(); ++j) panel.series.push_back(PlotSeries{names[j], sampled(joints[j], d, fine)});
       plot.panels.push_back(panel);
     }
     write_output(o.plot, svg_plot(plot));
@@ -127,29 +157,29 @@ void emit(const TrajectoryOptions& o, const std::vector<Trajectory>& joints, con
     j["segments"] = coefficients;
     if (o.samples > 1) {
       j["t"] = ts;
+      j["names"] = names;
       for (const char* key : {"q", "qd", "qdd"}) j[key] = nlohmann::json::array();
       for (const Trajectory& tr : joints) {
-        std::vector<double> q, qd, qdd;
-        for (double t : ts) {
-          q.push_back(tr.position(t));
-          qd.push_back(tr.velocity(t));
-          qdd.push_back(tr.acceleration(t));
-        }
-        j["q"].push_back(q);
-        j["qd"].push_back(qd);
-        j["qdd"].push_back(qdd);
+        j["q"].push_back(sampled(tr, 0, ts));
+        j["qd"].push_back(sampled(tr, 1, ts));
+        j["qdd"].push_back(sampled(tr, 2, ts));
       }
     }
     write_output(o.output, j.dump(2) + "\n");
     return;
   }
+  // the samples as columns: t, then q, qd, qdd of each joint
+  std::vector<std::vector<double>> columns;
+  for (const Trajectory& tr : joints) {
+    for (int d = 0; d < 3; ++d) columns.push_back(sampled(tr, d, ts));
+  }
   if (o.format == "csv") {
     std::string csv = "t";
-    for (std::size_t k = 1; k <= joints.size(); ++k) csv += fmt::format(",q{0},qd{0},qdd{0}", k);
+    for (const std::string& name : names) csv += fmt::format(",{0},{0}dot,{0}ddot", name);
     csv += "\n";
-    for (double t : ts) {
-      csv += fmt::format("{:.9g}", t);
-      for (const Trajectory& tr : joints) csv += fmt::format(",{:.9g},{:.9g},{:.9g}", tr.position(t), tr.velocity(t), tr.acceleration(t));
+    for (std::size_t i = 0; i < ts.size(); ++i) {
+      csv += fmt::format("{:.9g}", ts[i]);
+      for (const auto& c : columns) csv += fmt::format(",{:.9g}", c[i]);
       csv += "\n";
     }
     write_output(o.output, csv);
@@ -165,15 +195,15 @@ void emit(const TrajectoryOptions& o, const std::vector<Trajectory>& joints, con
   }
   if (o.samples > 1) {
     text += "\n      t";
-    for (std::size_t k = 1; k <= joints.size(); ++k) text += fmt::format("  {:>10}  {:>10}  {:>10}", "q" + std::to_string(k), "qd" + std::to_string(k), "qdd" + std::to_string(k));
+    for (const std::string& name : names) text += fmt::format("  {:>10}  {:>10}  {:>10}", name, name + "dot", name + "ddot");
     text += "\n";
-    for (double t : ts) {
-      text += fmt::format("{:7.4f}", t);
-      for (const Trajectory& tr : joints) text += fmt::format("  {:10.5f}  {:10.5f}  {:10.5f}", tr.position(t), tr.velocity(t), tr.acceleration(t));
+    for (std::size_t i = 0; i < ts.size(); ++i) {
+      text += fmt::format("{:7.4f}", ts[i]);
+      for (const auto& c : columns) text += fmt::format("  {:10.5f}", c[i]);
       text += "\n";
     }
   }
-  if (!o.plot.empty()) text += "\nplot written to " + o.plot + "\n";
+  if (!o.plot.empty()) report_after_commit("plot written to " + o.plot);
   write_output(o.output, text);
 }
 
@@ -232,7 +262,8 @@ void run_spline(const TrajectoryOptions& o) {
 void add_output_options(CLI::App* s, TrajectoryOptions& o) {
   s->add_option("--samples", o.samples, "Also print this many samples of (t, q, qd, qdd)")->check(CLI::Range(2, 1000000));
   s->add_option("--format", o.format, "text, json or csv (csv: samples, 201 unless --samples)")->check(CLI::IsMember({"text", "json", "csv"}));
-  s->add_option("--plot", o.plot, "Write an SVG plot of position, velocity and acceleration against time");
+  s->add_option("--plot", o.plot, "Write an SVG plot of position, velocity and acceleration against time (its own resolution)");
+  s->add_option("--names", o.names, "Names of the joints, for legends and columns: shoulder,elbow (default q1, q2, ...)");
   s->add_option("-o,--output", o.output, "Write the printout to this file");
 }
 

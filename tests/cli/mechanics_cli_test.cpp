@@ -185,10 +185,12 @@ TEST(TrajectoryCli, AcceptanceCubicWithPlot) {
   std::ifstream in(svg);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_EQ(text.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\"", 0), 0u);
-  for (const char* label : {"t (s)", "position q (rad or m)", "velocity dq/dt (per s)", "acceleration (per s^2)", "joint 1"}) {
+  for (const char* label : {"t (s)", "position q (rad or m)", "velocity dq/dt (per s)", "acceleration (per s^2)", "q1"}) {
     EXPECT_NE(text.find(label), std::string::npos) << label;
   }
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n') > 10, true);
+  EXPECT_NE(r.err.find("plot written to " + svg), std::string::npos) << r.err;  // a message, not a result
+  EXPECT_EQ(r.out.find("plot written"), std::string::npos);
   if (std::system("/usr/bin/python3 -c 'import xml.etree.ElementTree' 2>/dev/null") == 0) {
     EXPECT_EQ(std::system(("/usr/bin/python3 -c 'import sys, xml.etree.ElementTree as E; r = E.parse(sys.argv[1]).getroot(); "
                            "sys.exit(0 if len(r.findall(\"{http://www.w3.org/2000/svg}polyline\")) == 3 else 1)' " + svg).c_str()),
@@ -199,7 +201,18 @@ TEST(TrajectoryCli, AcceptanceCubicWithPlot) {
 TEST(TrajectoryCli, SamplesAsCsvAndJson) {
   const test::CommandResult csv = test::run_eom("trajectory cubic --q0 \"0 1\" --qf \"1 -1\" --tf 2 --format csv --samples 5");
   ASSERT_EQ(csv.status, 0) << csv.err;
-  EXPECT_EQ(csv.out.rfind("t,q1,qd1,qdd1,q2,qd2,qdd2\n0,0,0,1.5,1,0,-3\n", 0), 0u) << csv.out;
+  EXPECT_EQ(csv.out.rfind("t,q1,q1dot,q1ddot,q2,q2dot,q2ddot\n0,0,0,1.5,1,0,-3\n", 0), 0u) << csv.out;
+  // round-off is printed as the zero it is, names label the columns, and
+  // --samples leaves the plot's resolution alone
+  const std::string svg = test::write_temp_file("few.svg", "");
+  const test::CommandResult named = test::run_eom("trajectory spline --times \"0 1 3\" --points \"0 1 0\" --natural --format csv --samples 7 --names elbow --plot " + svg);
+  ASSERT_EQ(named.status, 0) << named.err;
+  EXPECT_EQ(named.out.rfind("t,elbow,elbowdot,elbowddot\n", 0), 0u) << named.out;
+  EXPECT_EQ(named.out.find("e-1"), std::string::npos) << named.out;  // no 2.2e-16
+  std::ifstream in(svg);
+  const std::string plot((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(plot.find("elbow"), std::string::npos);
+  EXPECT_GT(std::count(plot.begin(), plot.end(), ','), 3 * 400);  // 501 points a curve, not 7
   const nlohmann::json j = json_of("trajectory spline --times \"0 1 3\" --points \"0 1 0\" --natural --format json --samples 3");
   EXPECT_EQ(j["segments"][0].size(), 2u);
   EXPECT_NEAR(j["qdd"][0][0].get<double>(), 0, 1e-12);
