@@ -98,6 +98,7 @@ ModelDescription describe_model(const ModelSpec& spec, const ParameterValues& ov
     l.velocity_limit = link.velocity_limit;
     l.effort_limit = link.effort_limit;
     l.has_mass = link.has_mass;
+    l.izz_only = link.izz_only;
     l.mass_where = link.mass_where;
     l.inertia_where = link.inertia_where;
     if (link.has_mass) {

@@ -88,6 +88,23 @@ Model build_model(const ModelDescription& spec, std::vector<std::string>* warnin
   model.gravity = spec.gravity;
   if (!model.gravity.allFinite()) throw InputError(spec.gravity_where, "gravity is not finite");
 
+  // planar (x-y) models: joints rotate about z and slide in the plane, frames
+  // turn about z only, gravity lies in the plane
+  bool planar = std::abs(spec.gravity.z()) == 0;
+  std::string planar_problem = planar ? "" : "gravity has a z component";
+  for (const LinkDescription& link : spec.links) {
+    if (!planar) break;
+    const Mat3<double>& R = link.placement.R;
+    const bool turns_about_z = R(2, 2) == 1 && R(0, 2) == 0 && R(1, 2) == 0 && link.placement.p.z() == 0;
+    const bool axis_ok = link.joint_type == JointType::kFixed ||
+                         (link.joint_type == JointType::kRevolute && link.axis.x() == 0 && link.axis.y() == 0) ||
+                         (link.joint_type == JointType::kPrismatic && link.axis.z() == 0);
+    if (!turns_about_z || !axis_ok || link.com.z() != 0) {
+      planar = false;
+      planar_problem = "the joint or centre of mass of link '" + link.name + "'";
+    }
+  }
+
   // topology, parents first
   const Tree tree = read_tree(spec);
   const std::vector<int>& order = tree.order;
@@ -130,12 +147,21 @@ Model build_model(const ModelDescription& spec, std::vector<std::string>* warnin
       }
       com = link.com;
       inertia = link.inertia;
+      if (link.izz_only) {
+        if (!planar) {
+          throw InputError(link.inertia_where, what + ": only izz is given, which is enough for a planar model; this one moves out of "
+                                                   "the x-y plane (" + planar_problem + "), so give ixx and iyy too");
+        }
+        inertia(0, 0) = inertia(1, 1) = inertia(2, 2);  // physical, and no planar motion sees them
+      }
       // each value is finite; the spatial inertia about the joint (m c c^T) must be too
       if (!std::isfinite(mass * (1 + com.squaredNorm())) || !std::isfinite(inertia.sum() + mass * com.squaredNorm())) {
         throw InputError(link.mass_where, what + ": mass and centre of mass overflow double precision (m |c|^2 = " +
                                               fmt_g(mass * com.squaredNorm()) + ")");
       }
-      const std::string problem = inertia_problem(inertia);
+      // a point mass (textbook walkers): mass without rotational inertia
+      const bool point_mass = mass > 0 && inertia.isZero(0) && !spec.degenerate_inertia_is_warning;
+      const std::string problem = point_mass ? std::string() : inertia_problem(inertia);
       if (!problem.empty()) {
         if (!spec.degenerate_inertia_is_warning || !inertia_is_degenerate_only(inertia)) {
           throw InputError(link.inertia_where, what + ": " + problem);

@@ -86,10 +86,13 @@ void read_inertial(const Reader& r, const YAML::Node& node, const std::string& w
     link.mass = r.expression(node["mass"], what + " mass", params);
     link.mass_where = r.at(node["mass"]);
     if (node["com"]) link.com = r.vector3(node["com"], what + " com", params);
-    if (!node["inertia"]) r.fail(node["mass"], what + " has a mass but no 'inertia'");
+    link.inertia_where = link.mass_where;
+    if (!node["inertia"]) return;  // a point mass: zero rotational inertia
     const YAML::Node inertia = node["inertia"];
     r.expect_map(inertia, "the inertia of " + what, kInertiaKeys);
     link.inertia_where = r.at(inertia);
+    // izz alone is all a planar (x-y) model needs; build_model checks that it is one
+    link.izz_only = inertia["izz"] && inertia.size() == 1;
     for (std::size_t k = 0; k < kInertiaKeys.size(); ++k) {
       if (inertia[kInertiaKeys[k]]) {
         link.inertia[k] =

@@ -148,9 +148,39 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"coordinate_twice", replace(kPendulum, "coordinate: elbow", "coordinate: shoulder"), 17,
                 "belongs to two joints"},
         BadFile{"world_is_reserved", replace(kPendulum, "name: lower", "name: world"), 14, "reserved"},
-        BadFile{"mass_without_inertia", replace(kPendulum, "    inertia: {ixx: 0.01, iyy: 0.01, izz: 0.01}\n  - name", "  - name"), 11,
-                "no 'inertia'"}),
+        BadFile{"izz_only_spatial", replace(kPendulum, "    inertia: {ixx: 0.01, iyy: 0.01, izz: 0.01}\n  - name", "    inertia: {izz: 0.01}\n  - name"), 13,
+                "only izz is given, which is enough for a planar model; this one moves out of the x-y plane"}),
     [](const auto& info) { return std::string(info.param.name); });
+
+// Textbook walkers: point masses (mass, no inertia) and planar links with izz
+// alone. The planar double pendulum of point masses, in the x-y plane about z,
+// has D11 = m1 l1^2 + m2 (l1^2 + l2^2 + 2 l1 l2 cos q2) + I2, D22 = m2 l2^2 + I2.
+TEST(YamlModel, PointMassesAndPlanarIzz) {
+  const std::string text = R"(name: planar
+gravity: [0, -9.81, 0]
+links:
+  - name: a
+    parent: world
+    joint: {type: revolute, axis: [0, 0, 1], coordinate: q1}
+    mass: 3
+    com: [0.7, 0, 0]
+  - name: b
+    parent: a
+    joint: {type: revolute, axis: [0, 0, 1], coordinate: q2, origin: {xyz: [0.7, 0, 0]}}
+    mass: 2
+    com: [0.4, 0, 0]
+    inertia: {izz: 0.05}
+)";
+  const Model model = build(text);
+  EXPECT_EQ(model.link_inertia[0], Mat3<double>::Zero());
+  EXPECT_EQ(model.link_inertia[1](0, 0), 0.05);  // ixx = iyy = izz: physical
+  Data data(model);
+  const double q2 = 0.9;
+  const Eigen::MatrixXd& D = compute_mass_matrix(model, data, Eigen::Vector2d(0.2, q2));
+  EXPECT_NEAR(D(0, 0), 3 * 0.49 + 2 * (0.49 + 0.16 + 2 * 0.7 * 0.4 * std::cos(q2)) + 0.05, 1e-12);
+  EXPECT_NEAR(D(1, 1), 2 * 0.16 + 0.05, 1e-12);
+  EXPECT_NEAR(D(0, 1), 2 * (0.16 + 0.7 * 0.4 * std::cos(q2)) + 0.05, 1e-12);
+}
 
 TEST(YamlModel, CoordinatesListMustMatchJoints) {
   const std::string text = replace(kPendulum, "actuated:", "coordinates: [elbow, shoulder, wrist]\nactuated:");

@@ -41,6 +41,7 @@ struct LinkDescription {
   SourceLocation mass_where;
   Vec3<double> com = Vec3<double>::Zero();       // in the link frame
   Mat3<double> inertia = Mat3<double>::Zero();   // about the CoM, in the link frame
+  bool izz_only = false;  // only izz given (planar models): build_model sets ixx = iyy = izz
   SourceLocation inertia_where;
 };
 

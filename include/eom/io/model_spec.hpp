@@ -53,6 +53,7 @@ struct LinkSpec {
   Expr3 com = {GiNaC::ex(0), GiNaC::ex(0), GiNaC::ex(0)};  // in the link frame
   // ixx iyy izz ixy ixz iyz, about the CoM, in the link frame
   std::array<GiNaC::ex, 6> inertia = {0, 0, 0, 0, 0, 0};
+  bool izz_only = false;  // only izz given: a planar model's link (ixx = iyy = izz is then assumed)
   SourceLocation inertia_where;
 };
 
