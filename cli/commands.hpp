@@ -35,10 +35,13 @@ Run add_info(CLI::App& app);
 Run add_codegen(CLI::App& app);
 
 /// Closed forms in one of the output formats (shared by derive and lagrange).
-std::string write_equations(const Equations& eq, const std::string& format, const std::string& source);
+std::string write_equations(const Equations& eq, const std::string& format, const std::string& source,
+                            const std::string& function_name = "");
 /// --only: a comma-separated list of term names (selectable_terms()).
 std::set<std::string> parse_only(const std::string& text);
 /// --format and -o options for commands that print closed forms.
 void add_equation_output_options(CLI::App* sub, std::string& format, std::string& output);
+/// --name: the MATLAB function's name.
+void add_function_name_option(CLI::App* sub, std::string& name);
 
 }  // namespace eom::cli

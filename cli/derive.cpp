@@ -35,6 +35,7 @@ struct DeriveOptions {
   bool partials = false;
   std::vector<std::string> set;
   std::string output;
+  std::string name;
   ModelOptions model_options;
 };
 
@@ -63,7 +64,7 @@ void run_derive(const DeriveOptions& o) {
     Equations eq = lagrange_equations(read_energy_yaml(o.model), parse_keep(o.keep, nullptr), overrides);
     if (only.count("tau") != 0) add_inverse_dynamics(eq);
     select_terms(eq, only);
-    write_output(o.output, write_equations(eq, o.format, o.model));
+    write_output(o.output, write_equations(eq, o.format, o.model, o.name));
     return;
   }
   const ModelSpec spec = read_spec_for_cli(o.model, o.model_options, overrides);
@@ -80,18 +81,26 @@ void run_derive(const DeriveOptions& o) {
   if (only.count("tau") != 0) add_inverse_dynamics(eq);
   select_terms(eq, only);
   const AngleScope scope(*model.angles);
-  write_output(o.output, write_equations(eq, o.format, o.model));
+  write_output(o.output, write_equations(eq, o.format, o.model, o.name));
 }
 
 }  // namespace
 
-std::string write_equations(const Equations& eq, const std::string& format, const std::string& source) {
+std::string write_equations(const Equations& eq, const std::string& format, const std::string& source,
+                            const std::string& function_name) {
+  if (!function_name.empty() && format != "matlab") {
+    throw InputError({"--name", 0}, "names the MATLAB function; it goes with --format matlab");
+  }
   if (format == "latex") return write_latex(eq, source);
   if (format == "json") return write_json(eq, source);
-  if (format == "matlab") return write_matlab(eq, source);
+  if (format == "matlab") return write_matlab(eq, source, function_name);
   if (format == "python") return write_python(eq, source);
   if (format == "cpp") return write_cpp(eq, source);
   return write_text(eq, source);
+}
+
+void add_function_name_option(CLI::App* sub, std::string& name) {
+  sub->add_option("--name", name, "With --format matlab: the function's name (default MODEL_dynamics)");
 }
 
 void add_equation_output_options(CLI::App* sub, std::string& format, std::string& output) {
@@ -105,6 +114,7 @@ Run add_derive(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("derive", "Closed forms of P, Pdot, T, U, D, C, C qd, G, B from a model file");
   sub->add_option("MODEL", o->model, "Model file (.yaml, .urdf) or energy file")->required();
   add_equation_output_options(sub, o->format, o->output);
+  add_function_name_option(sub, o->name);
   sub->add_option("--keep-symbolic", o->keep, "Parameters left as symbols: m_leg,l_leg, all or none (default: the model file's 'symbolic:', else none)");
   sub->add_option("--only", o->only, "Terms to derive, e.g. D,C,G, or tau (D qdd + C qd + G, with qdd named q1ddot...) (default: all but tau)");
   sub->add_option("--form", o->form, "lagrange (default: D, C, G, B) or craig (M, centrifugal, Coriolis, G)")

@@ -42,7 +42,7 @@ void run_jacobian(const JacobianOptions& o) {
 
   if (!o.q.empty()) {
     // numbers at a state
-    Eigen::VectorXd q = parse_vector("--q", o.q, model.coordinate_name);
+    Eigen::VectorXd q = parse_vector("--q", o.q, model.coordinate_name, coordinates_hint(model, o.model_options, false));
     normalize_configuration(model, q);
     Data data(model);
     Eigen::MatrixXd J = origin ? compute_link_jacobian(model, data, q, link) : compute_com_jacobian(model, data, q, link);
@@ -54,6 +54,11 @@ void run_jacobian(const JacobianOptions& o) {
     }
     if (o.format == "json") {
       nlohmann::json j;
+      j["model"] = model.name;
+      j["body"] = o.body;
+      j["frame"] = o.frame;
+      j["point"] = o.point;
+      j["q"] = std::vector<double>(q.data(), q.data() + q.size());
       j["coordinates"] = model.coordinate_name;
       j["velocities"] = model.velocity_name;  // the columns
       j["Jv"] = nlohmann::json::array();
@@ -91,6 +96,10 @@ void run_jacobian(const JacobianOptions& o) {
   for (const auto& p : sm.parameters) order.push_back(p.symbol);
   const ExpressionPrinter printer(o.format == "json" ? Syntax::kSympy : Syntax::kText, order, sm.q.size());
   nlohmann::json j;
+  j["model"] = sm.model.name;
+  j["body"] = o.body;
+  j["frame"] = o.frame;
+  j["point"] = o.point;
   j["coordinates"] = sm.model.coordinate_name;
   std::string text = fmt::format("Jacobians of the {}, {}, q = ({})\n", what, in,
                                  [&] {

@@ -12,7 +12,7 @@ namespace eom::cli {
 
 Run add_lagrange(CLI::App& app) {
   struct Options {
-    std::string file, format = "text", keep, output, only;
+    std::string file, format = "text", keep, output, only, name;
     std::vector<std::string> set;
   };
   auto o = std::make_shared<Options>();
@@ -20,6 +20,7 @@ Run add_lagrange(CLI::App& app) {
       "lagrange", "Closed forms of D, C, G, B from energies T(q, qd), U(q) and actuated quantities");
   sub->add_option("FILE", o->file, "Energy file (.yaml), see docs/model-format.md")->required();
   add_equation_output_options(sub, o->format, o->output);
+  add_function_name_option(sub, o->name);
   sub->add_option("--keep-symbolic", o->keep, "Parameters left as symbols: m_leg,l_leg or all");
   sub->add_option("--set", o->set, "Override parameter values: m_leg=6");
   sub->add_option("--only", o->only, "Terms to print, e.g. D,G, or tau (D qdd + C qd + G) (default: all but tau)");
@@ -33,7 +34,7 @@ Run add_lagrange(CLI::App& app) {
     Equations eq = lagrange_equations(spec, keep, overrides);
     if (only.count("tau") != 0) add_inverse_dynamics(eq);
     select_terms(eq, only);
-    write_output(o->output, write_equations(eq, o->format, o->file));
+    write_output(o->output, write_equations(eq, o->format, o->file, o->name));
   };
 }
 

@@ -36,12 +36,12 @@ std::string joined(const std::vector<std::string>& items, const std::string& sep
   return out;
 }
 
-bool is_vector(const ExMatrix& m) { return m.cols == 1 && m.rows > 1; }
 bool is_scalar(const ExMatrix& m) { return m.rows == 1 && m.cols == 1; }
 
-// What each term's generated function is called and which arguments it takes.
+// What each term's generated function is called and which arguments it
+// takes: one naming scheme for every code output and for `eom codegen`.
 struct CodeTerm {
-  const char* function;
+  std::string function;
   bool qd;
   bool qdd;
 };
@@ -51,12 +51,15 @@ CodeTerm code_term(const std::string& term) {
       {"P", {"com_positions", false, false}},     {"Pdot", {"com_velocities", true, false}},
       {"T", {"kinetic_energy", true, false}},     {"U", {"potential_energy", false, false}},
       {"D", {"mass_matrix", false, false}},       {"C", {"coriolis_matrix", true, false}},
-      {"Cqd", {"coriolis_vector", true, false}},  {"G", {"gravity_vector", false, false}},
+      {"Cqd", {"coriolis_vector", true, false}},  {"G", {"gravity", false, false}},
       {"B", {"input_matrix", false, false}},      {"Y", {"regressor", true, true}},
+      {"tau", {"inverse_dynamics", true, true}},  {"M", {"mass_matrix", false, false}},
       {"pi", {"parameter_names", false, false}},  {"pi_value", {"parameter_values", false, false}},
   };
   const auto it = table.find(term);
-  return it == table.end() ? CodeTerm{"term", true, true} : it->second;
+  if (it != table.end()) return it->second;
+  if (term.rfind("T_", 0) == 0) return {"pose_" + identifier(term.substr(2)), false, false};
+  return {identifier(term), true, true};
 }
 
 void count_nodes(const GiNaC::ex& e, std::map<GiNaC::ex, int, GiNaC::ex_is_less>& count) {
@@ -385,7 +388,7 @@ std::string write_json(const Equations& eq, const std::string& source) {
   return out.dump(2) + "\n";
 }
 
-std::string write_matlab(const Equations& eq, const std::string& source) {
+std::string write_matlab(const Equations& eq, const std::string& source, const std::string& function_name) {
   ExpressionPrinter printer =
       code_printer(eq, Syntax::kMatlab, true, false, [](const std::string& n) { return "p." + identifier(n); });
   // outputs D, C, G, B first, so that [D, C, G, B] = f(q, qd) works
@@ -396,14 +399,17 @@ std::string write_matlab(const Equations& eq, const std::string& source) {
   for (const std::string& t : eq.order) {
     if (std::find(order.begin(), order.end(), t) == order.end() && t != "pi") order.push_back(t);
   }
-  const std::string fname = identifier(eq.name.empty() ? "model" : eq.name) + "_dynamics";
+  const std::string fname = !function_name.empty() ? identifier(function_name)
+                            : identifier(eq.name.empty() ? "model" : eq.name) + "_dynamics";
   std::string out = "function [" + joined(order, ", ") + "] = " + fname + "(q, qd" + (eq.qdd.empty() ? "" : ", qdd") +
                     (eq.parameters.empty() ? "" : ", p") + ")\n";
   out += header_comment(eq, source, "% ");
   if (!eq.parameters.empty()) {
-    std::vector<std::string> fields;
-    for (const SymbolicParameter& p : eq.parameters) fields.push_back(fmt::format("'{}', {}", identifier(p.name), p.value));
-    out += "if nargin < " + std::to_string(eq.qdd.empty() ? 3 : 4) + "\n  p = struct(" + joined(fields, ", ") + ");\nend\n";
+    // p may be left out or give only some fields: the others keep the model file's values
+    out += "if nargin < " + std::to_string(eq.qdd.empty() ? 3 : 4) + "\n  p = struct();\nend\n";
+    for (const SymbolicParameter& p : eq.parameters) {
+      out += fmt::format("if ~isfield(p, '{0}'), p.{0} = {1}; end\n", identifier(p.name), p.value);
+    }
   }
   // one set of temporaries across all outputs
   ExMatrix all(1, 0);
@@ -476,7 +482,7 @@ std::string write_cpp(const Equations& eq, const std::string& source) {
   std::string out = header_comment(eq, source, "// ");
   out += "// Needs only Eigen; every function is allocation-free.\n";
   out += "#pragma once\n\n#include <cmath>\n\n#include <Eigen/Core>\n\nnamespace eom_generated {\nnamespace " + ns + " {\n\n";
-  out += fmt::format("constexpr int nq = {};\nconstexpr int nu = {};\nconstexpr int nbody = {};\n", n, eq.inputs.size(), eq.bodies.size());
+  out += fmt::format("constexpr int nq = {};\nconstexpr int nv = nq;\nconstexpr int nu = {};\nconstexpr int nbody = {};\n", n, eq.inputs.size(), eq.bodies.size());
   out += "using Vector = Eigen::Matrix<double, nq, 1>;\n\n";
   out += "/// Parameters kept as symbols, with the model file's values.\nstruct Parameters {\n";
   for (const SymbolicParameter& p : eq.parameters) out += fmt::format("  double {} = {};\n", identifier(p.name), p.value);
@@ -493,16 +499,22 @@ std::string write_cpp(const Equations& eq, const std::string& source) {
     out += "\n/// " + (eq.descriptions.count(t) ? eq.descriptions.at(t) : t) + "\n";
     const CodeBlock block = code_block(m, printer, "t");
     if (is_scalar(m)) {
-      out += "inline double " + std::string(ct.function) + "(" + args + params + ") {\n";
+      out += "inline double " + ct.function + "(" + args + params + ") {\n";
       for (const auto& [name, value] : block.temps) out += "  const double " + name + " = " + value + ";\n";
       out += "  return " + (block.assignments.empty() ? std::string("0.0") : block.assignments[0].second) + ";\n}\n";
       continue;
     }
-    out += "inline void " + std::string(ct.function) + "(" + args + ", " + type + "& out" + params + ") {\n";
+    out += "inline void " + ct.function + "(" + args + ", " + type + "& out" + params + ") {\n";
     for (const auto& [name, value] : block.temps) out += "  const double " + name + " = " + value + ";\n";
     out += "  out.setZero();\n";
     for (const auto& [rc, value] : block.assignments) out += fmt::format("  out({}, {}) = {};\n", rc.first, rc.second, value);
     out += "}\n";
+    // the same as a return value, as `eom codegen` offers it
+    std::string call = "q";
+    if (ct.qd) call += ", qd";
+    if (ct.qdd) call += ", qdd";
+    out += "inline " + type + " " + ct.function + "(" + args + params + ") {\n  " + type + " out;\n  " + ct.function + "(" + call +
+           ", out, p);\n  return out;\n}\n";
   }
   out += "\n}  // namespace " + ns + "\n}  // namespace eom_generated\n";
   return out;

@@ -87,7 +87,7 @@ TEST(DeriveCli, PythonModuleRunsAndMatchesEval) {
   const std::string cmd = "cd $(dirname " + module + ") && /usr/bin/python3 -c 'import json, numpy as np, biped_eom as m; "
                           "q = np.array([0.3, 0.9, 2.5, 2.1, 0.4]); qd = np.array([-0.2, 0.1, 0.5, -0.7, 0.3]); "
                           "print(json.dumps({\"D\": m.mass_matrix(q).tolist(), \"C\": m.coriolis_matrix(q, qd).tolist(), "
-                          "\"G\": m.gravity_vector(q).tolist(), \"T\": m.kinetic_energy(q, qd)}))' > " + out + " 2>&1";
+                          "\"G\": m.gravity(q).tolist(), \"T\": m.kinetic_energy(q, qd)}))' > " + out + " 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   std::ifstream in(out);
   const nlohmann::json py = nlohmann::json::parse(in);
@@ -162,6 +162,20 @@ TEST(DeriveCli, MatlabIsAFunctionFile) {
   EXPECT_EQ(r.out.rfind("function [D, C, G, B, P, Pdot, T, U, Cqd] = three_link_biped_dynamics(q, qd)\n", 0), 0u) << r.out;
   EXPECT_NE(r.out.find("D(1,3) = 5/2*"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\nend\n"), std::string::npos);
+}
+
+// --name names the function; a partial parameter struct keeps the file's
+// values for the fields it leaves out
+TEST(DeriveCli, MatlabNameAndParameterDefaults) {
+  const test::CommandResult r = test::run_eom("derive " + kBiped + " --format matlab --keep-symbolic m_leg,l_leg --name biped_eom");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("function [D, C, G, B, P, Pdot, T, U, Cqd] = biped_eom(q, qd, p)\n", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("if nargin < 3\n  p = struct();\nend\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("if ~isfield(p, 'm_leg'), p.m_leg = 5; end\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("if ~isfield(p, 'l_leg'), p.l_leg = 1; end\n"), std::string::npos) << r.out;
+  const test::CommandResult bad = test::run_eom("derive " + kBiped + " --name f");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--name: error: names the MATLAB function; it goes with --format matlab"), std::string::npos) << bad.err;
 }
 
 TEST(DeriveCli, OutputFileIsWholeOrAbsent) {

@@ -34,7 +34,7 @@ TEST(GeneratedCode, BipedAgreesWithLibrary) {
     gen::mass_matrix(q, D);
     gen::coriolis_matrix(q, qd, C);
     gen::coriolis_vector(q, qd, Cqd);
-    gen::gravity_vector(q, G);
+    gen::gravity(q, G);
     gen::input_matrix(q, B);
     gen::com_positions(q, P);
     EXPECT_MATRIX_NEAR(D, compute_mass_matrix(model, data, q), 1e-12);
@@ -42,6 +42,11 @@ TEST(GeneratedCode, BipedAgreesWithLibrary) {
     EXPECT_MATRIX_NEAR(Cqd, compute_coriolis_vector(model, data, q, qd), 1e-12);
     EXPECT_MATRIX_NEAR(G, compute_gravity(model, data, q), 1e-12);
     EXPECT_MATRIX_NEAR(B, model.input_matrix, 0.0);
+    // the return-value forms, named as in `eom codegen`
+    EXPECT_MATRIX_NEAR(gen::mass_matrix(q), D, 0.0);
+    EXPECT_MATRIX_NEAR(gen::gravity(q), G, 0.0);
+    EXPECT_MATRIX_NEAR(gen::coriolis_vector(q, qd), Cqd, 0.0);
+    static_assert(gen::nv == gen::nq);
     compute_velocities(model, data, q, qd);
     EXPECT_MATRIX_NEAR(P, data.P, 1e-12);
     EXPECT_NEAR(gen::kinetic_energy(q, qd), compute_kinetic_energy(model, data, q, qd), 1e-11);

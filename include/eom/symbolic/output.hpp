@@ -19,7 +19,7 @@ std::string write_latex(const Equations& eq, const std::string& source);
 /// `coordinates`, `velocities`, `parameters`, `bodies`, `inputs`.
 std::string write_json(const Equations& eq, const std::string& source);
 /// A MATLAB function file returning [D, C, G, B, ...].
-std::string write_matlab(const Equations& eq, const std::string& source);
+std::string write_matlab(const Equations& eq, const std::string& source, const std::string& function_name = "");
 /// A Python module of NumPy functions, one per term.
 std::string write_python(const Equations& eq, const std::string& source);
 /// A self-contained C++17 header: one allocation-free function per term on
