@@ -66,3 +66,14 @@ target_compile_definitions(eom_bench_dynamics PRIVATE EOM_SOURCE_DIR="${PROJECT_
 add_executable(eom_bench_derive derive_bench.cpp)
 target_link_libraries(eom_bench_derive PRIVATE eom::eom benchmark::benchmark)
 target_compile_definitions(eom_bench_derive PRIVATE EOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# load time against the number of links, beside MuJoCo's URDF loader
+add_executable(eom_bench_load load_bench.cpp)
+target_link_libraries(eom_bench_load PRIVATE eom::eom benchmark::benchmark)
+if(MUJOCO_LIBRARY AND MUJOCO_INCLUDE_DIR)
+  target_include_directories(eom_bench_load PRIVATE ${MUJOCO_INCLUDE_DIR})
+  target_link_libraries(eom_bench_load PRIVATE ${MUJOCO_LIBRARY})
+  target_compile_definitions(eom_bench_load PRIVATE EOM_BENCH_HAS_MUJOCO=1)
+else()
+  target_compile_definitions(eom_bench_load PRIVATE EOM_BENCH_HAS_MUJOCO=0)
+endif()
