@@ -84,14 +84,15 @@ void run_transform(const TransformOptions& o) {
   j["coordinates"] = new_names;
   j["affine"] = map.affine;
   if (map.affine) {
-    text += "\naffine: qt = T q + d, with\nT =\n" + exact(map.T, printer) + "d =\n";
+    // A, not T: T is the kinetic energy everywhere else in eom
+    text += "\naffine: qt = A q + d, with\nA =\n" + exact(map.T, printer) + "d =\n";
     for (const GiNaC::ex& e : map.d) text += "    " + printer.print(e) + "\n";
-    text += "det T = " + printer.print(map.T.determinant()) + "\nT^-1 =\n" + exact(map.T_inverse, printer);
-    text += "inverse map, q = T^-1 (qt - d):\n";
+    text += "det A = " + printer.print(map.T.determinant()) + "\nA^-1 =\n" + exact(map.T_inverse, printer);
+    text += "inverse map, q = A^-1 (qt - d):\n";
     for (std::size_t i = 0; i < old_q.size(); ++i) text += "  " + old_q[i].get_name() + " = " + printer.print(map.inverse[i]) + "\n";
-    text += "velocities: qtdot = T qdot, qdot = T^-1 qtdot\n";
-    j["T"] = json_matrix(numbers(map.T));
-    j["T_inverse"] = json_matrix(numbers(map.T_inverse));
+    text += "velocities: qtdot = A qdot, qdot = A^-1 qtdot\n";
+    j["A"] = json_matrix(numbers(map.T));
+    j["A_inverse"] = json_matrix(numbers(map.T_inverse));
   } else {
     text += "\nnot affine: J = dq/dqt = (dqt/dq)^-1 at each state\n";
   }
@@ -121,7 +122,7 @@ void run_transform(const TransformOptions& o) {
       j["Cqd"] = std::vector<double>(s.Cqd.data(), s.Cqd.data() + s.Cqd.size());
       j["G"] = std::vector<double>(s.G.data(), s.G.data() + s.G.size());
       j["B"] = json_matrix(s.B);
-      j["T_energy"] = s.T_energy;
+      j["T"] = s.T_energy;  // kinetic energy, as in eval
       write_output(o.output, j.dump(2) + "\n");
       return;
     }
@@ -172,7 +173,7 @@ Run add_transform(CLI::App& app) {
   sub->add_option("--write", o->write, "Write the transformed system as an energy file (affine maps)");
   sub->add_option("-o,--output", o->output, "Write the printout to this file");
   sub->add_option("--set", o->set, "Override parameter values");
-  sub->footer("Closed forms (no --q) need an affine map qt = T q + d, which eom recognises and inverts.\n"
+  sub->footer("Closed forms (no --q) need an affine map qt = A q + d, which eom recognises and inverts.\n"
               "D~ = J^T D J, C~ = J^T C J + J^T D Jdot, G~ = J^T G, B~ = J^T B with J = dq/dqt.");
   return [o, sub] {
     if (sub->parsed()) run_transform(*o);

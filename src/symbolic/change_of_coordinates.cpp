@@ -103,7 +103,7 @@ CoordinateMap parse_coordinate_map(const std::string& text, const std::vector<Gi
   if (map.affine) {
     const GiNaC::ex det = map.T.determinant();
     if (det.is_zero()) {
-      throw InputError(kTo, "the map is not invertible: its matrix T = dqt/dq is singular (det T = 0)");
+      throw InputError(kTo, "the map is not invertible: its matrix A = dqt/dq is singular (det A = 0)");
     }
     map.T_inverse = map.T.inverse();
     GiNaC::lst zero;
@@ -119,7 +119,7 @@ CoordinateMap parse_coordinate_map(const std::string& text, const std::vector<Gi
 }
 
 Equations transform_equations(const Equations& eq, const CoordinateMap& map) {
-  if (!map.affine) throw InputError(kTo, "closed forms need an affine map qt = T q + d; give --q and --qd for numbers at a state");
+  if (!map.affine) throw InputError(kTo, "closed forms need an affine map qt = A q + d; give --q and --qd for numbers at a state");
   const std::size_t n = map.old_q.size();
   if (eq.q.size() != n || eq.qd.size() != n) throw std::invalid_argument("transform_equations: sizes differ");
   // q = T^-1 (qt - d), qd = T^-1 qtdot (with the equations' own symbols)

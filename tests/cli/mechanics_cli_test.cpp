@@ -142,7 +142,7 @@ TEST(TransformCli, ClosedFormsAndEnergyFileRoundTrip) {
   const std::string file = test::write_temp_file("absolute.yaml", "");
   const test::CommandResult r = test::run_eom("transform " + kBiped3 + " " + kTo + " --write " + file);
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("det T = -1\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("det A = -1\n"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("q1 = pi+th1-th3\n"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("D[1,4] = 5/2*cos(th2)\n"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("G[5] = -981/40*sin(th3)\n"), std::string::npos) << r.out;
