@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "eom/codegen/codegen.hpp"
@@ -27,7 +28,7 @@ std::string identifier(const std::string& text) {
 
 Run add_codegen(CLI::App& app) {
   struct Options {
-    std::string model, output, name;
+    std::string model, output, name, format = "text";
     std::vector<std::string> set;
     ModelOptions model_options;
   };
@@ -38,6 +39,8 @@ Run add_codegen(CLI::App& app) {
   sub->add_option("-o,--output", o->output, "Folder to write NAME.hpp into (created if missing)")->required();
   sub->add_option("--name", o->name, "Namespace and file name (default: the model's name)");
   sub->add_option("--set", o->set, "Override parameters: m_leg=6,l_leg=0.9");
+  sub->add_option("--format", o->format, "text (a line on stderr) or json (a report on stdout)")
+      ->check(CLI::IsMember({"text", "json"}));
   add_model_options(sub, o->model_options);
   sub->footer(
       "The header defines eom_generated::NAME::{nq, nv, mass_matrix, coriolis_vector, gravity, "
@@ -55,6 +58,21 @@ Run add_codegen(CLI::App& app) {
     const std::string header = generate_dynamics_header(model, name, &stats);
     const std::string path = (std::filesystem::path(o->output) / (name + ".hpp")).string();
     write_output(path, header);
+    if (o->format == "json") {
+      nlohmann::json j;
+      j["model"] = model.name;
+      j["file"] = path;
+      j["namespace"] = "eom_generated::" + name;
+      j["nq"] = model.nq;
+      j["nv"] = model.nv;
+      j["functions"] = {"mass_matrix", "coriolis_vector", "gravity", "inverse_dynamics"};
+      j["operations"] = {{"mass_matrix", stats.mass_matrix},
+                         {"coriolis_vector", stats.coriolis_vector},
+                         {"gravity", stats.gravity},
+                         {"inverse_dynamics", stats.inverse_dynamics}};
+      write_output("", j.dump(2) + "\n");
+      return;
+    }
     report_after_commit(fmt::format("wrote {} (nq {}, nv {}; operations: D {}, C qd {}, G {}, inverse dynamics {})", path,
                                     model.nq, model.nv, stats.mass_matrix, stats.coriolis_vector, stats.gravity,
                                     stats.inverse_dynamics));

@@ -37,6 +37,17 @@ TEST(Docs, ModelFormatDoublePendulumIsTheTextbookOne) {
   EXPECT_EQ(model.coordinate_name, (std::vector<std::string>{"shoulder", "elbow"}));
 }
 
+// --format json on every command (the guide's rule), and --help on each
+TEST(Docs, EveryCommandHasJsonOutput) {
+  for (const char* command : {"eval", "derive", "lagrange", "inertia", "inertia box", "jacobian", "pose", "transform",
+                              "trajectory cubic", "trajectory quintic", "trajectory spline", "info", "codegen"}) {
+    const test::CommandResult help = test::run_eom(std::string(command) + " --help");
+    EXPECT_EQ(help.status, 0) << command;
+    EXPECT_NE(help.out.find("--format"), std::string::npos) << command << " has no --format";
+    EXPECT_NE(help.out.find("json"), std::string::npos) << command << " has no json format";
+  }
+}
+
 TEST(Docs, EverySubcommandIsInCliDoc) {
   const std::string doc = read(EOM_SOURCE_DIR "/docs/cli.md");
   const test::CommandResult help = test::run_eom("--help");
