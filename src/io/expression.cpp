@@ -283,6 +283,8 @@ double expression_value_at(const GiNaC::ex& e, const GiNaC::ex& values) {
     throw ExpressionError(0, "a number in this expression is too large to compute exactly");
   } catch (const std::domain_error&) {  // GiNaC::pole_error: 0^-1 once the values are in
     throw ExpressionError(0, "the expression divides by zero at these values");
+  } catch (const std::runtime_error&) {  // CLN's floating-point overflow and underflow
+    throw ExpressionError(0, "a number in this expression is too large to evaluate");
   }
   return expression_value(substituted);
 }
@@ -295,6 +297,8 @@ double expression_value(const GiNaC::ex& e) {
     throw ExpressionError(0, "a number in this expression is too large to compute exactly");
   } catch (const std::domain_error&) {
     throw ExpressionError(0, "the expression divides by zero");
+  } catch (const std::runtime_error&) {  // CLN: floating point overflow (9^-22^9^9^92deg, found by the fuzzer)
+    throw ExpressionError(0, "a number in this expression is too large to evaluate");
   }
   if (!GiNaC::is_a<GiNaC::numeric>(value)) {
     throw ExpressionError(0, "expression '" + [&] {

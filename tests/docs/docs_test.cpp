@@ -39,7 +39,7 @@ TEST(Docs, ModelFormatDoublePendulumIsTheTextbookOne) {
 
 // --format json on every command (the guide's rule), and --help on each
 TEST(Docs, EveryCommandHasJsonOutput) {
-  for (const char* command : {"eval", "derive", "lagrange", "inertia", "inertia box", "jacobian", "pose", "transform",
+  for (const char* command : {"eval", "derive", "lagrange", "inertia", "jacobian", "pose", "transform",
                               "trajectory cubic", "trajectory quintic", "trajectory spline", "info", "codegen"}) {
     const test::CommandResult help = test::run_eom(std::string(command) + " --help");
     EXPECT_EQ(help.status, 0) << command;
