@@ -187,7 +187,7 @@ void read_dh(const Reader& r, const YAML::Node& dh, const SymbolTable& params, M
 }
 
 ModelSpec read(const YAML::Node& root, const std::string& file) {
-  const Reader r(file);
+  const Reader r(file, root);
   ModelSpec spec;
   spec.file = file;
   if (!root.IsDefined() || root.IsNull()) throw InputError({file, 1}, "the model file is empty");

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -19,9 +20,14 @@ namespace eom {
 
 class Reader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
+  /// `root` is indexed so that a value is reported at its key's line: for
+  /// "joint:" followed by an indented block, yaml-cpp marks the block at its
+  /// first entry, one line below what the user sees as the joint.
+  Reader(std::string file, const YAML::Node& root) : file_(std::move(file)) { index(root, 0); }
 
   SourceLocation at(const YAML::Node& node) const {
+    const auto key = key_line_.find(node.Mark().pos);
+    if (key != key_line_.end()) return {file_, key->second};
     return {file_, node.Mark().line >= 0 ? node.Mark().line + 1 : 0};
   }
 
@@ -70,7 +76,22 @@ class Reader {
   }
 
  private:
+  void index(const YAML::Node& node, int depth) {
+    if (depth > 600) return;  // yaml-cpp refuses 500 levels already
+    if (node.IsMap()) {
+      for (const auto& item : node) {
+        if (item.second.IsMap() || item.second.IsSequence()) {
+          key_line_.emplace(item.second.Mark().pos, item.first.Mark().line + 1);
+        }
+        index(item.second, depth + 1);
+      }
+    } else if (node.IsSequence()) {
+      for (const auto& item : node) index(item, depth + 1);
+    }
+  }
+
   std::string file_;
+  std::map<int, int> key_line_;  // position of a collection value -> line of its key
 };
 
 /// Parses YAML text; a syntax error becomes "file:line: malformed YAML: ...".

@@ -49,7 +49,7 @@ bool has_any(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& symbols) {
 
 EnergySpec read_energy_yaml_string(const std::string& text, const std::string& file) {
   const YAML::Node root = load_yaml(text, file);
-  const Reader r(file);
+  const Reader r(file, root);
   EnergySpec spec;
   spec.file = file;
   if (!root.IsDefined() || root.IsNull()) throw InputError({file, 1}, "the energy file is empty");

@@ -145,9 +145,14 @@ INSTANTIATE_TEST_SUITE_P(
                 "unknown symbol 'elbw' (did you mean 'elbow'?)"},
         BadFile{"actuated_nonlinear", replace(kPendulum, "actuated: [shoulder, elbow]", "actuated: [sin(shoulder)]"), 6,
                 "not affine"},
-        BadFile{"coordinate_twice", replace(kPendulum, "coordinate: elbow", "coordinate: shoulder"), 17,
+        BadFile{"coordinate_twice", replace(kPendulum, "coordinate: elbow", "coordinate: shoulder"), 16,  // the 'joint:' line
                 "belongs to two joints"},
         BadFile{"world_is_reserved", replace(kPendulum, "name: lower", "name: world"), 14, "reserved"},
+        // an indented block is reported at its key's line, not at its first entry's
+        BadFile{"block_joint_without_axis", replace(kPendulum, "      axis: [0, 1, 0]\n      coordinate: elbow", "      coordinate: elbow"), 16,
+                "the revolute joint of link 'lower' has no 'axis'"},
+        BadFile{"block_com_too_short", replace(kPendulum, "    com: [0, 0, -l]\n", "    com:\n      - 0\n      - 0\n"), 12,
+                "com must be a list of 3 values"},
         BadFile{"izz_only_spatial", replace(kPendulum, "    inertia: {ixx: 0.01, iyy: 0.01, izz: 0.01}\n  - name", "    inertia: {izz: 0.01}\n  - name"), 13,
                 "only izz is given, which is enough for a planar model; this one moves out of the x-y plane"}),
     [](const auto& info) { return std::string(info.param.name); });
