@@ -1,5 +1,9 @@
 // eom eval: every numeric term of the equations of motion at one state.
+#include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <functional>
+#include <map>
 #include <iomanip>
 #include <iostream>
 
@@ -35,20 +39,44 @@ double rounded(double x, int precision) {
   return r == 0.0 ? 0.0 : r;
 }
 
-nlohmann::json json_matrix(const Eigen::MatrixXd& m, int precision) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (Eigen::Index r = 0; r < m.rows(); ++r) {
-    nlohmann::json row = nlohmann::json::array();
-    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(rounded(m(r, c), precision));
-    rows.push_back(row);
-  }
-  return rows;
+// A JSON number: the shortest form that reads back as the same double, with
+// ".0" on whole numbers (as nlohmann writes them).
+void write_json_number(std::string& out, double x) {
+  char text[32];
+  const auto end = std::to_chars(text, text + sizeof text, x == 0.0 ? 0.0 : x).ptr;
+  out.append(text, end);
+  if (std::find_if(text, end, [](char c) { return c == '.' || c == 'e'; }) == end) out += ".0";
 }
 
-nlohmann::json json_vector(const Eigen::VectorXd& v, int precision) {
-  nlohmann::json out = nlohmann::json::array();
-  for (Eigen::Index k = 0; k < v.size(); ++k) out.push_back(rounded(v[k], precision));
-  return out;
+// A vector on one line, a matrix a row per line: written as it goes, since a
+// 2,000-dof D is 4 million numbers.
+// Round-off: an entry below 1e-13 of its matrix's largest is printed as the
+// zero it is (4.4e-16 is not a result).
+double cleaned(double x, double largest) { return std::abs(x) <= 1e-13 * largest ? 0.0 : x; }
+
+void write_json_vector(std::ostream& os, const Eigen::VectorXd& v, int precision) {
+  const double largest = v.size() > 0 ? v.cwiseAbs().maxCoeff() : 0.0;
+  std::string line = "[";
+  for (Eigen::Index k = 0; k < v.size(); ++k) {
+    if (k > 0) line += ", ";
+    write_json_number(line, rounded(cleaned(v[k], largest), precision));
+  }
+  os << line << "]";
+}
+
+void write_json_matrix(std::ostream& os, const Eigen::MatrixXd& m, int precision) {
+  const double largest = m.size() > 0 ? m.cwiseAbs().maxCoeff() : 0.0;
+  os << "[";
+  std::string line;
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    line = r > 0 ? ",\n    [" : "\n    [";
+    for (Eigen::Index c = 0; c < m.cols(); ++c) {
+      if (c > 0) line += ", ";
+      write_json_number(line, rounded(cleaned(m(r, c), largest), precision));
+    }
+    os << line << "]";
+  }
+  os << (m.rows() > 0 ? "\n  ]" : "]");
 }
 
 std::string joined(const std::vector<std::string>& names) {
@@ -72,28 +100,46 @@ struct EvalResult {
 void print_result(const EvalOptions& o, const EvalResult& r) {
   if (o.format == "json") {
     const int p = o.precision;
-    nlohmann::json out;
-    out["model"] = r.model;
-    out["coordinates"] = r.coordinates;
-    out["velocities"] = r.velocities;
-    if (r.has_bodies) out["bodies"] = r.bodies;
-    out["inputs"] = r.inputs;
-    out["q"] = json_vector(r.q, p);
-    out["qd"] = json_vector(r.qd, p);
+    // keys in byte order, as a JSON library would sort them
+    std::map<std::string, std::function<void(std::ostream&)>> fields;
+    const auto text = [&](const char* key, const nlohmann::json& value) {
+      fields[key] = [value](std::ostream& os) { os << value.dump(); };
+    };
+    const auto vector = [&](const char* key, const Eigen::VectorXd& v) {
+      fields[key] = [&v, p](std::ostream& os) { write_json_vector(os, v, p); };
+    };
+    const auto matrix = [&](const char* key, const Eigen::MatrixXd& m) {
+      fields[key] = [&m, p](std::ostream& os) { write_json_matrix(os, m, p); };
+    };
+    text("model", r.model);
+    text("coordinates", r.coordinates);
+    text("velocities", r.velocities);
+    if (r.has_bodies) text("bodies", r.bodies);
+    text("inputs", r.inputs);
+    vector("q", r.q);
+    vector("qd", r.qd);
     if (r.has_bodies) {
-      out["P"] = json_matrix(r.P, p);
-      out["Pdot"] = json_matrix(r.Pdot, p);
+      matrix("P", r.P);
+      matrix("Pdot", r.Pdot);
     }
-    out["T"] = rounded(r.T, p);
-    out["U"] = rounded(r.U, p);
-    out["D"] = json_matrix(r.D, p);
-    out["C"] = json_matrix(r.C, p);
-    out["Cqd"] = json_vector(r.Cqd, p);
-    out["G"] = json_vector(r.G, p);
-    out["B"] = json_matrix(r.B, p);
-    if (r.tau.size() > 0) out["tau"] = json_vector(r.tau, p);
-    if (r.qdd.size() > 0) out["qdd"] = json_vector(r.qdd, p);
-    std::cout << std::setw(2) << out << "\n";  // streamed: a 2,000-dof D is 100 MB of text
+    text("T", rounded(r.T, p));
+    text("U", rounded(r.U, p));
+    matrix("D", r.D);
+    matrix("C", r.C);
+    vector("Cqd", r.Cqd);
+    vector("G", r.G);
+    matrix("B", r.B);
+    if (r.tau.size() > 0) vector("tau", r.tau);
+    if (r.qdd.size() > 0) vector("qdd", r.qdd);
+    std::ostream& os = std::cout;
+    os << "{";
+    bool first = true;
+    for (const auto& [key, write] : fields) {
+      os << (first ? "\n  \"" : ",\n  \"") << key << "\": ";
+      write(os);
+      first = false;
+    }
+    os << "\n}\n";
     return;
   }
   const int p = o.precision < 0 ? 4 : o.precision;

@@ -131,7 +131,7 @@ TEST(HostileValid, LongLinkNameLoads) {
 TEST(HostileValid, PowersAssociateToTheRight) {
   const test::CommandResult r = test::run_eom("eval " + kBiped + " --q \"2^3^2/256 0 0 0 0\" --format json");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("\"q\": [\n    2.0,"), std::string::npos) << r.out.substr(0, 400);  // 2^9/256 = 2
+  EXPECT_NE(r.out.find("\"q\": [2.0, 0.0,"), std::string::npos) << r.out.substr(0, 400);  // 2^9/256 = 2
 }
 
 TEST(HostileValid, LongChainLoadsInTreeOrder) {
