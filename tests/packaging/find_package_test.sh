@@ -26,10 +26,9 @@ cat > "$work/arm.urdf" <<'URDF'
   <link name="l2"><inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
   <joint name="j1" type="continuous"><parent link="base"/><child link="l1"/><axis xyz="0 0 1"/></joint>
   <joint name="weld" type="fixed"><parent link="l1"/><child link="tool"/><origin xyz="0.1 0 0"/></joint>
-  <joint name="j2" type="mimic_me_not" /></robot>
+  <joint name="j2" type="continuous"><parent link="l1"/><child link="l2"/><axis xyz="0 1 0"/></joint>
+</robot>
 URDF
-# (a valid second joint; the line above is replaced so the file stays readable)
-sed -i 's|<joint name="j2" type="mimic_me_not" /></robot>|<joint name="j2" type="continuous"><parent link="l1"/><child link="l2"/><axis xyz="0 1 0"/></joint></robot>|' "$work/arm.urdf"
 out=$("$work/numeric_consumer/numeric_consumer" "$work/arm.urdf")
 echo "numeric consumer printed $out"
 # total mass 4.5; q: 7 base coordinates, j1 at 7, j2 at 8; v: 6 base velocities, j2 at 7; no warnings
