@@ -12,18 +12,6 @@
 namespace eom::cli {
 namespace {
 
-std::vector<std::string> split_list(const std::string& text) {
-  std::vector<std::string> out;
-  std::string item;
-  std::istringstream in(text);
-  while (std::getline(in, item, ',')) {
-    const auto b = item.find_first_not_of(' ');
-    if (b == std::string::npos) continue;
-    out.push_back(item.substr(b, item.find_last_not_of(' ') - b + 1));
-  }
-  return out;
-}
-
 
 struct DeriveOptions {
   std::string model;

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <functional>
 #include <map>
-#include <iomanip>
 #include <iostream>
 
 #include <fmt/format.h>

@@ -1,6 +1,5 @@
 // eom pose: where a link's frame (or its centre-of-mass frame) is, as the
 // homogeneous transform 0_T_F, in closed form or at a configuration.
-#include <iomanip>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
@@ -31,12 +30,7 @@ struct PoseOptions {
 std::vector<FrameRequest> parse_frames(const std::vector<std::string>& words) {
   std::vector<FrameRequest> out;
   for (const std::string& list : words) {
-    std::size_t start = 0;
-    while (start <= list.size()) {
-      const std::size_t comma = std::min(list.find(',', start), list.size());
-      const std::string w = list.substr(start, comma - start);
-      start = comma + 1;
-      if (w.empty()) continue;
+    for (const std::string& w : split_list(list)) {
       FrameRequest f;
       const std::size_t at = w.find('@');
       f.link = w.substr(0, at);
@@ -96,8 +90,7 @@ void run_pose(const PoseOptions& o) {
     frame["T"] = nlohmann::json::array();
     for (int r = 0; r < 4; ++r) frame["T"].push_back({T(r, 0), T(r, 1), T(r, 2), T(r, 3)});
     j["frames"].push_back(frame);
-    write_labelled(text, f.term(), std::string("pose of ") + (f.at_com ? "the centre-of-mass frame of '" : "the frame of '") +
-                                     f.link + "' in the world: [R p; 0 1]", T, 4);
+    write_labelled(text, f.term(), f.description(), T, 4);
   }
   write_output(o.output, o.format == "json" ? j.dump(2) + "\n" : text.str());
 }

@@ -80,20 +80,6 @@ std::string hermite_report() {
   return out;
 }
 
-std::vector<std::string> split_names(const std::string& text) {
-  std::vector<std::string> out;
-  std::string item;
-  for (char c : text + ",") {
-    if (c == ',' || c == ' ') {
-      if (!item.empty()) out.push_back(item);
-      item.clear();
-    } else {
-      item += c;
-    }
-  }
-  return out;
-}
-
 void emit(const TrajectoryOptions& o, const std::vector<Trajectory>& joints, const std::vector<double>& knots,
           const std::string& kind, std::string text) {
   for (std::size_t j = 0; j < joints.size(); ++j) {
@@ -111,7 +97,7 @@ void emit(const TrajectoryOptions& o, const std::vector<Trajectory>& joints, con
   std::vector<double> ts;
   for (int i = 0; i < n; ++i) ts.push_back(t0 + (t1 - t0) * i / (n - 1));
   // names: --names, else q1, q2, ... (as in the CSV header)
-  std::vector<std::string> names = split_names(o.names);
+  std::vector<std::string> names = split_values(o.names);  // commas or spaces
   if (!names.empty() && names.size() != joints.size()) {
     throw InputError({"--names", 0}, fmt::format("expected {} names, one per joint, got {}", joints.size(), names.size()));
   }

@@ -1,6 +1,7 @@
 #include "values.hpp"
 
 #include <cctype>
+#include <sstream>
 
 #include <fmt/format.h>
 
@@ -48,6 +49,18 @@ void require_finite(const Eigen::Ref<const Eigen::MatrixXd>& value, const std::s
     throw ArgumentError(name + " is not finite (overflow): the model's or the state's numbers are too large "
                                "for double precision");
   }
+}
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::string item;
+  std::istringstream in(text);
+  while (std::getline(in, item, ',')) {
+    const auto b = item.find_first_not_of(' ');
+    if (b == std::string::npos) continue;
+    out.push_back(item.substr(b, item.find_last_not_of(' ') - b + 1));
+  }
+  return out;
 }
 
 std::vector<std::string> split_values(const std::string& text) {

@@ -15,6 +15,9 @@
 
 namespace eom::cli {
 
+/// Splits "D, C,G" at commas into trimmed, non-empty items.
+std::vector<std::string> split_list(const std::string& text);
+
 /// Splits "0.5 sqrt(3)/2 150deg" into its values. Commas or spaces separate
 /// values; a space next to a binary operator does not ("pi / 6" is one value),
 /// and a sign that starts a word begins a new one ("1 -2" is two), as in MATLAB.

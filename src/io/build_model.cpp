@@ -4,14 +4,10 @@
 
 #include <sys/stat.h>
 
-#include <cmath>
-#include <functional>
-#include <limits>
-#include <set>
-
-#include <Eigen/Eigenvalues>
+#include <map>
 
 #include "eom/io/expression.hpp"
+#include "eom/io/text_file.hpp"
 #include "eom/io/urdf.hpp"
 #include "eom/io/yaml.hpp"
 #include "floating_base.hpp"
@@ -221,21 +217,15 @@ ModelSpec read_model_spec(const std::string& path, std::vector<std::string>* war
   if (::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode)) {
     throw InputError({path, 0}, "is a directory, not a model file");
   }
-  const auto ends_with = [&](const std::string& suffix) {
-    return path.size() >= suffix.size() && path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
-  };
-  if (ends_with(".yaml") || ends_with(".yml")) return read_model_yaml(path);
-  if (ends_with(".urdf")) return read_model_urdf(path, warnings);
+  if (has_extension(path, ".yaml") || has_extension(path, ".yml")) return read_model_yaml(path);
+  if (has_extension(path, ".urdf")) return read_model_urdf(path, warnings);
   throw InputError({path, 0}, "unknown model file type (expected .yaml, .yml or .urdf)");
 }
 
 Model load_model(const std::string& path, const LoadOptions& options, std::vector<std::string>* warnings) {
   std::vector<std::string> local;
   std::vector<std::string>* w = warnings != nullptr ? warnings : &local;
-  const auto ends_with = [&](const std::string& suffix) {
-    return path.size() >= suffix.size() && path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
-  };
-  if (ends_with(".urdf")) return load_urdf(path, options, w);
+  if (has_extension(path, ".urdf")) return load_urdf(path, options, w);
   const ModelSpec spec = read_model_spec(path, w);
   return load_description(describe_model(spec, options.parameters), options, w);
 }

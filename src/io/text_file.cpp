@@ -39,6 +39,10 @@ std::size_t utf8_length(std::string_view text, std::size_t i) {
 
 }  // namespace
 
+bool has_extension(std::string_view path, std::string_view extension) {
+  return path.size() >= extension.size() && path.substr(path.size() - extension.size()) == extension;
+}
+
 bool is_valid_utf8(std::string_view text) {
   for (std::size_t i = 0; i < text.size();) {
     const std::size_t n = utf8_length(text, i);

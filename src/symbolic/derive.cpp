@@ -113,6 +113,19 @@ void symbolic_state(const SymbolicModel& sm, VecX<Sym>& q, VecX<Sym>& qd) {
   }
 }
 
+// What every derivation starts from: the model's angles in scope, the result's
+// names and symbols, a workspace, and the symbolic state q, qd.
+struct Derivation {
+  explicit Derivation(const SymbolicModel& sm) : scope(*sm.angles), model(sm.model), eq(equations_of(sm)), data(sm.model) {
+    symbolic_state(sm, q, qd);
+  }
+  const AngleScope scope;
+  const SymModel& model;
+  Equations eq;
+  DataTpl<Sym> data;
+  VecX<Sym> q, qd;
+};
+
 void add_term(Equations& eq, const std::string& name, const std::string& description, ExMatrix value) {
   eq.order.push_back(name);
   eq.descriptions[name] = description;
@@ -228,13 +241,9 @@ SymbolicModel build_symbolic_model(const ModelSpec& spec, const KeepSymbolic& ke
 }
 
 Equations derive_equations(const SymbolicModel& sm, const std::set<std::string>& only) {
-  const AngleScope scope(*sm.angles);
-  const SymModel& model = sm.model;
+  Derivation d(sm);
+  auto& [scope, model, eq, data, q, qd] = d;
   const auto wanted = [&](const std::string& t) { return only.empty() || only.count(t) != 0; };
-  Equations eq = equations_of(sm);
-  DataTpl<Sym> data(model);
-  VecX<Sym> q, qd;
-  symbolic_state(sm, q, qd);
   const auto add = [&](const std::string& name, const std::string& description, ExMatrix value) {
     add_term(eq, name, description, std::move(value));
   };
@@ -250,16 +259,12 @@ Equations derive_equations(const SymbolicModel& sm, const std::set<std::string>&
   if (wanted("Cqd")) add("Cqd", "C(q, qd) qd", to_ex(compute_coriolis_vector(model, data, q, qd)));
   if (wanted("G")) add("G", "gravity vector dU/dq", to_ex(compute_gravity(model, data, q)));
   if (wanted("B")) add("B", "input matrix (d q_act / d q)^T", to_ex(model.input_matrix));
-  return eq;
+  return std::move(eq);  // eq names d.eq
 }
 
 Equations derive_craig(const SymbolicModel& sm, bool partials) {
-  const AngleScope scope(*sm.angles);
-  const SymModel& model = sm.model;
-  Equations eq = equations_of(sm);
-  DataTpl<Sym> data(model);
-  VecX<Sym> q, qd;
-  symbolic_state(sm, q, qd);
+  Derivation d(sm);
+  auto& [scope, model, eq, data, q, qd] = d;
   const MatX<Sym> M = compute_mass_matrix(model, data, q);
   const int n = model.nv;
   // m_ijk = dM_ij / dq_k, exact (TrigPoly differentiates its canonical form)
@@ -293,16 +298,13 @@ Equations derive_craig(const SymbolicModel& sm, bool partials) {
                to_ex(dM[static_cast<std::size_t>(k)]));
     }
   }
-  return eq;
+  return std::move(eq);
 }
 
 Equations derive_regressor(const SymbolicModel& sm) {
-  const AngleScope scope(*sm.angles);
-  const SymModel& model = sm.model;
-  Equations eq = equations_of(sm);
-  DataTpl<Sym> data(model);
-  VecX<Sym> q, qd, qdd(model.nv);
-  symbolic_state(sm, q, qd);
+  Derivation d(sm);
+  auto& [scope, model, eq, data, q, qd] = d;
+  VecX<Sym> qdd(model.nv);
   for (int k = 0; k < model.nq; ++k) {
     eq.qdd.push_back(GiNaC::symbol(model.coordinate_name[static_cast<std::size_t>(k)] + "ddot"));
     qdd[k] = Sym(eq.qdd.back());
@@ -320,16 +322,12 @@ Equations derive_regressor(const SymbolicModel& sm) {
   add_term(eq, "Y", "regressor: tau = Y(q, qd, qdd) pi", to_ex(Y));
   add_term(eq, "pi", "inertial parameters of each body (about the link origin, link frame)", pi);
   add_term(eq, "pi_value", "their values in this model", to_ex(pi_value));
-  return eq;
+  return std::move(eq);
 }
 
 Equations derive_poses(const SymbolicModel& sm, const std::vector<FrameRequest>& frames) {
-  const AngleScope scope(*sm.angles);
-  const SymModel& model = sm.model;
-  Equations eq = equations_of(sm);
-  DataTpl<Sym> data(model);
-  VecX<Sym> q, qd;
-  symbolic_state(sm, q, qd);
+  Derivation d(sm);
+  auto& [scope, model, eq, data, q, qd] = d;
   compute_forward_kinematics(model, data, q);
   for (const FrameRequest& f : frames) {
     const auto at = std::find(model.link_name.begin(), model.link_name.end(), f.link);
@@ -343,10 +341,9 @@ Equations derive_poses(const SymbolicModel& sm, const std::vector<FrameRequest>&
       T(r, 3) = (f.at_com ? data.link_com_W[i][r] : data.link_p_WL[i][r]).to_ex();
     }
     T(3, 3) = 1;
-    add_term(eq, f.term(), std::string("pose of ") + (f.at_com ? "the centre-of-mass frame of '" : "the frame of '") +
-                               f.link + "' in the world: [R p; 0 1]", T);
+    add_term(eq, f.term(), f.description(), T);
   }
-  return eq;
+  return std::move(eq);
 }
 
 }  // namespace eom

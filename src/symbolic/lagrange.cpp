@@ -1,6 +1,5 @@
 #include "eom/symbolic/lagrange.hpp"
 
-#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -136,11 +135,7 @@ EnergySpec read_energy_yaml_string(const std::string& text, const std::string& f
 }
 
 bool is_energy_file(const std::string& path) {
-  const auto ends_with = [&](const char* suffix) {
-    const std::size_t n = std::strlen(suffix);
-    return path.size() >= n && path.compare(path.size() - n, n, suffix) == 0;
-  };
-  if (!ends_with(".yaml") && !ends_with(".yml")) return false;
+  if (!has_extension(path, ".yaml") && !has_extension(path, ".yml")) return false;
   try {
     // bounded read: a device or a huge file is the model reader's to refuse
     const YAML::Node root = YAML::Load(read_text_file(path));

@@ -22,6 +22,9 @@ std::string read_text_file(const std::string& path, const std::string& what = "m
 /// UTF-8 or is a NUL byte.
 void check_text(std::string_view text, const std::string& file);
 
+/// Whether `path` ends with `extension` (".urdf").
+bool has_extension(std::string_view path, std::string_view extension);
+
 /// Whether `text` is valid UTF-8 (for names that reach JSON output).
 bool is_valid_utf8(std::string_view text);
 

@@ -61,6 +61,11 @@ struct FrameRequest {
   bool at_com = false;
   /// "link1" or "link1@com": the name of the term ("T_link1", "T_link1_com").
   std::string term() const { return "T_" + link + (at_com ? "_com" : ""); }
+  /// What the term is, for printouts.
+  std::string description() const {
+    return std::string("pose of ") + (at_com ? "the centre-of-mass frame of '" : "the frame of '") + link +
+           "' in the world: [R p; 0 1]";
+  }
 };
 
 /// The homogeneous transforms 0_T_F = [R p; 0 1] of the frames in the world,
