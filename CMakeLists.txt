@@ -37,6 +37,7 @@ add_library(eom_dynamics
   src/model/data.cpp
   src/model/inertia_check.cpp
   src/model/lump_fixed_links.cpp
+  src/model/add_contact.cpp
   src/algorithm/kinematics.cpp
   src/algorithm/jacobian.cpp
   src/algorithm/energy.cpp
@@ -48,6 +49,9 @@ add_library(eom_dynamics
   src/algorithm/regressor.cpp
   src/algorithm/configuration.cpp
   src/algorithm/frames.cpp
+  src/algorithm/contact.cpp
+  src/algorithm/constrained_dynamics.cpp
+  src/algorithm/impact.cpp
   src/io/error.cpp
   src/io/text_file.cpp
   src/io/model_description.cpp

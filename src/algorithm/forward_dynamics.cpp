@@ -1,6 +1,7 @@
 #include "eom/algorithm/forward_dynamics.hpp"
 
 #include "eom/algorithm/check.hpp"
+#include "eom/algorithm/detail/mass_matrix_factor_impl.hpp"
 #include "eom/algorithm/detail/rnea_impl.hpp"
 #include "eom/algorithm/mass_matrix.hpp"
 #include "eom/spatial/spatial.hpp"
@@ -8,57 +9,13 @@
 #include <Eigen/Cholesky>
 
 namespace eom {
-namespace {
+using detail::throw_singular;
 
-// Why D is singular, in the user's names: the joint whose subtree carries no
-// mass or inertia along it (built only on the error path).
-[[noreturn]] void throw_singular(const char* function, const Model& model, int link) {
-  const bool free = model.joint_type[link] == JointType::kFree;
-  throw ArgumentError(std::string(function) + ": the mass matrix is singular: " +
-                      (free ? "the free joint" : "coordinate '" + model.coordinate_name[model.joint_q_index[link]] + "'") + " of link '" +
-                      model.link_name[link] + "' moves no mass or inertia" + (free ? " in some direction" : "") +
-                      "; give link '" + model.link_name[link] + "' or a link below it a mass and inertia");
-}
-
-int link_of_velocity(const Model& model, int v) {
-  for (int i = 0; i < model.nlink; ++i) {
-    const int v0 = model.joint_v_index[i];
-    if (v0 >= 0 && v >= v0 && v < v0 + joint_nv(model.joint_type[i])) return i;
-  }
-  return 0;
-}
-
-}  // namespace
-
-void factor_mass_matrix(const Model& model, Data& data) {
-  MatX<double>& H = data.D_factor;
-  H = data.D;
-  const std::vector<int>& parent = data.velocity_parent;
-  // leaves first; every update touches only (descendant, ancestor) entries
-  for (auto t = data.velocity_tree_order.rbegin(); t != data.velocity_tree_order.rend(); ++t) {
-    const int k = *t;
-    if (!(H(k, k) > 0)) throw_singular("factor_mass_matrix", model, link_of_velocity(model, k));
-    for (int i = parent[k]; i >= 0; i = parent[i]) {
-      const double a = H(k, i) / H(k, k);
-      for (int j = i; j >= 0; j = parent[j]) H(i, j) -= a * H(k, j);
-      H(k, i) = a;
-    }
-  }
-}
+void factor_mass_matrix(const Model& model, Data& data) { detail::factor_mass_matrix("factor_mass_matrix", model, data); }
 
 void solve_mass_matrix(const Model& model, const Data& data, VecX<double>& b) {
   (void)model;
-  const MatX<double>& H = data.D_factor;
-  const std::vector<int>& parent = data.velocity_parent;
-  const std::vector<int>& order = data.velocity_tree_order;
-  // L^T y = b, leaves first; then diag; then L x = y, root first
-  for (auto t = order.rbegin(); t != order.rend(); ++t) {
-    for (int i = parent[*t]; i >= 0; i = parent[i]) b[i] -= H(*t, i) * b[*t];
-  }
-  for (int k = 0; k < b.size(); ++k) b[k] /= H(k, k);
-  for (const int k : order) {
-    for (int i = parent[k]; i >= 0; i = parent[i]) b[k] -= H(k, i) * b[i];
-  }
+  detail::solve_mass_matrix(data, b);
 }
 
 const VecX<double>& compute_forward_dynamics_tau(const Model& model, Data& data,

@@ -118,18 +118,41 @@ ModelDescription describe_model(const ModelSpec& spec, const ParameterValues& ov
     }
     return found;
   };
+  // an affine expression of the coordinates: its coefficients, or nothing
+  using Coefficients = std::vector<std::pair<std::string, double>>;
+  const auto affine = [&](const GiNaC::ex& e, const SourceLocation& where, const std::string& what,
+                          Coefficients& out) {
+    for (const auto& [name, qk] : coordinates_in(e)) {
+      const GiNaC::ex derivative = e.diff(qk);
+      if (!coordinates_in(derivative).empty()) return false;
+      out.emplace_back(name, eval.value(derivative, where, what));
+    }
+    return true;
+  };
   for (const InputSpec& input : spec.inputs) {
     InputDescription in{input.name, {}, input.where};
-    for (const auto& [name, qk] : coordinates_in(input.value)) {
-      const GiNaC::ex derivative = input.value.diff(qk);
-      if (!coordinates_in(derivative).empty()) {
-        throw InputError(input.where, "actuated coordinate '" + input.name +
-                                          "' is not affine in the coordinates, so B would "
-                                          "depend on q; eom needs a constant B");
-      }
-      in.coefficients.emplace_back(name, eval.value(derivative, input.where, "actuated coordinate '" + input.name + "'"));
+    if (!affine(input.value, input.where, "actuated coordinate '" + input.name + "'", in.coefficients)) {
+      throw InputError(input.where, "actuated coordinate '" + input.name +
+                                        "' is not affine in the coordinates, so B would "
+                                        "depend on q; eom needs a constant B");
     }
     d.inputs.push_back(in);
+  }
+  for (const ContactSpec& c : spec.contacts) {
+    d.contacts.push_back({c.name, c.where, c.link, eval.vector(c.point, c.where, "contact '" + c.name + "' point"), c.type});
+  }
+  for (const RelabelSpec& r : spec.relabel) {
+    RelabelDescription out;
+    out.entry.coordinate = r.coordinate;
+    out.where = r.where;
+    const std::string what = "relabel of '" + r.coordinate + "'";
+    if (!affine(r.value, r.where, what, out.entry.coefficients)) {
+      throw InputError(r.where, what + " is not affine in the coordinates (write it like 'q1: q2' or 'q3: q3 + pi')");
+    }
+    GiNaC::lst zero;
+    for (const auto& [name, symbol] : spec.coordinate_symbols) zero.append(symbol == 0);
+    out.entry.offset = eval.value(r.value.subs(zero), r.where, what);
+    d.relabel.push_back(out);
   }
   return d;
 }
@@ -191,6 +214,16 @@ ModelSpec spec_of(const ModelDescription& d) {
       value += num(coefficient) * symbol->second;
     }
     spec.inputs.push_back({in.name, value, in.where});
+  }
+  for (const ContactDescription& c : d.contacts) spec.contacts.push_back({c.name, c.where, c.link, vec(c.point), c.type});
+  for (const RelabelDescription& r : d.relabel) {
+    GiNaC::ex value = num(r.entry.offset);
+    for (const auto& [name, coefficient] : r.entry.coefficients) {
+      const auto symbol = spec.coordinate_symbols.find(name);
+      if (symbol == spec.coordinate_symbols.end()) throw InputError(r.where, "relabel: '" + name + "' is no coordinate");
+      value += num(coefficient) * symbol->second;
+    }
+    spec.relabel.push_back({r.entry.coordinate, value, r.where});
   }
   return spec;
 }

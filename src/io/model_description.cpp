@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 
+#include "eom/algorithm/check.hpp"
 #include "eom/model/inertia_check.hpp"
 #include "floating_base.hpp"
 
@@ -264,6 +265,32 @@ Model build_model(const ModelDescription& spec, std::vector<std::string>* warnin
       }
       if (!std::isfinite(coefficient)) throw InputError(input.where, "input '" + input.name + "' has a coefficient that is not finite");
       model.input_matrix(column->second, j) = coefficient;
+    }
+  }
+
+  // contacts and the relabel map, each error at its line
+  for (const ContactDescription& c : spec.contacts) {
+    try {
+      add_contact(model, c.name, c.link, c.point, c.type);
+    } catch (const ArgumentError& e) {
+      throw InputError(c.where, e.what());
+    }
+  }
+  if (!spec.relabel.empty()) {
+    std::vector<RelabelEntry> entries;
+    for (const RelabelDescription& r : spec.relabel) entries.push_back(r.entry);
+    try {
+      set_relabel(model, entries);
+    } catch (const ArgumentError& e) {
+      // the entry the message is about, else the first
+      SourceLocation where = spec.relabel.front().where;
+      for (const RelabelDescription& r : spec.relabel) {
+        if (std::string(e.what()).find("'" + r.entry.coordinate + "'") != std::string::npos) {
+          where = r.where;
+          break;
+        }
+      }
+      throw InputError(where, e.what());
     }
   }
   return model;

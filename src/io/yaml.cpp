@@ -16,7 +16,10 @@ namespace eom {
 namespace {
 
 const std::vector<std::string> kTopKeys = {"name",        "gravity",  "parameters",
-                                           "coordinates", "actuated", "links", "dh", "symbolic"};
+                                           "coordinates", "actuated", "links", "dh", "symbolic",
+                                           "contacts", "relabel"};
+const std::vector<std::string> kContactFileKeys = {"contacts", "relabel"};
+const std::vector<std::string> kContactKeys = {"name", "link", "point", "type"};
 const std::vector<std::string> kDhKeys = {"convention", "rows"};
 const std::vector<std::string> kDhRowKeys = {"name", "joint", "coordinate", "mass", "com", "inertia"};
 const std::vector<std::string> kLinkKeys = {"name", "parent", "joint", "mass", "com", "inertia"};
@@ -186,6 +189,9 @@ void read_dh(const Reader& r, const YAML::Node& dh, const SymbolTable& params, M
   }
 }
 
+void read_contacts(const Reader& r, const YAML::Node& node, const SymbolTable& params, ModelSpec& spec);
+void read_relabel(const Reader& r, const YAML::Node& node, const SymbolTable& params, ModelSpec& spec);
+
 ModelSpec read(const YAML::Node& root, const std::string& file) {
   const Reader r(file, root);
   ModelSpec spec;
@@ -262,10 +268,79 @@ ModelSpec read(const YAML::Node& root, const std::string& file) {
       spec.inputs.push_back(input);
     }
   }
+  if (root["contacts"]) read_contacts(r, root["contacts"], params, spec);
+  if (root["relabel"]) read_relabel(r, root["relabel"], params, spec);
   return spec;
 }
 
+// `contacts:` — a list of {name, link, point, type}
+void read_contacts(const Reader& r, const YAML::Node& node, const SymbolTable& params, ModelSpec& spec) {
+  if (!node.IsSequence()) {
+    r.fail(node, "'contacts' must be a list, like [{name: foot, link: leg, point: [0, 0, -0.5], type: point}]");
+  }
+  for (const auto& item : node) {
+    r.expect_map(item, "a contact", kContactKeys);
+    ContactSpec c;
+    c.where = r.at(item);
+    if (!item["name"]) r.fail(item, "contact has no 'name'");
+    c.name = r.text(item["name"], "contact name");
+    const std::string what = "contact '" + c.name + "'";
+    if (!item["link"]) r.fail(item, what + " has no 'link'");
+    c.link = r.text(item["link"], what + " link");
+    if (item["point"]) c.point = r.vector3(item["point"], what + " point", params);
+    if (item["type"]) {
+      const std::string type = r.text(item["type"], what + " type");
+      if (type == "point") {
+        c.type = ContactType::kPoint;
+      } else if (type == "planar_point") {
+        c.type = ContactType::kPlanarPoint;
+      } else {
+        r.fail(item["type"], "unknown contact type '" + type + "'" + did_you_mean(type, {"point", "planar_point"}) +
+                                 "; the types are point (x, y, z held) and planar_point (x, y held, planar models)");
+      }
+    }
+    spec.contacts.push_back(c);
+  }
+}
+
+// `relabel:` — new value of each coordinate, an expression of the old ones
+void read_relabel(const Reader& r, const YAML::Node& node, const SymbolTable& params, ModelSpec& spec) {
+  if (!node.IsMap()) r.fail(node, "'relabel' must map coordinates to their new values, like {q1: q2, q2: q1}");
+  SymbolTable symbols = params;
+  for (const auto& [name, symbol] : spec.coordinate_symbols) symbols[name] = symbol;
+  std::set<std::string> seen;
+  for (const auto& item : node) {
+    RelabelSpec e;
+    e.coordinate = r.text(item.first, "relabelled coordinate");
+    e.where = r.at(item.first);
+    if (spec.coordinate_symbols.count(e.coordinate) == 0) {
+      std::vector<std::string> names;
+      for (const auto& [n, s] : spec.coordinate_symbols) names.push_back(n);
+      r.fail(item.first, "relabel: '" + e.coordinate + "' is no coordinate" + did_you_mean(e.coordinate, names));
+    }
+    if (!seen.insert(e.coordinate).second) r.fail(item.first, "relabel: coordinate '" + e.coordinate + "' is given twice");
+    e.value = r.expression(item.second, "relabel of '" + e.coordinate + "'", symbols);
+    spec.relabel.push_back(e);
+  }
+}
+
 }  // namespace
+
+void read_contacts_yaml(const std::string& path, ModelSpec& spec) {
+  const std::string text = read_text_file(path, "contact file");
+  const YAML::Node root = load_yaml(text, path);
+  try {
+    const Reader r(path, root);
+    if (!root.IsDefined() || root.IsNull()) throw InputError({path, 1}, "the contact file is empty");
+    r.expect_map(root, "the contact file", kContactFileKeys);
+    SymbolTable params;
+    for (const ParameterSpec& p : spec.parameters) params[p.name] = p.symbol;
+    if (root["contacts"]) read_contacts(r, root["contacts"], params, spec);
+    if (root["relabel"]) read_relabel(r, root["relabel"], params, spec);
+  } catch (const YAML::Exception& e) {
+    throw InputError({path, e.mark.line >= 0 ? e.mark.line + 1 : 0}, e.msg);
+  }
+}
 
 ModelSpec read_model_yaml_string(const std::string& text, const std::string& file) {
   const YAML::Node root = load_yaml(text, file);

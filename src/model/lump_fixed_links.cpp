@@ -1,5 +1,6 @@
 #include "eom/model/lump_fixed_links.hpp"
 
+#include "eom/algorithm/check.hpp"
 #include "eom/spatial/body_inertia.hpp"
 
 namespace eom {
@@ -64,6 +65,22 @@ Model lump_fixed_links(const Model& model) {
     out.link_com.push_back(c);
     out.link_inertia.push_back(I.rotational - I.mass * (c.squaredNorm() * Mat3<double>::Identity() - c * c.transpose()));
   }
+  // contacts ride on their link's owner; the relabel map is about coordinates
+  for (int c = 0; c < model.ncontact; ++c) {
+    const int link = model.contact_link[c];
+    if (owner[link] < 0) {
+      throw ArgumentError("contact '" + model.contact_name[c] + "' is on link '" + model.link_name[link] +
+                          "', which is welded to the world, so it never moves");
+    }
+    out.contact_name.push_back(model.contact_name[c]);
+    out.contact_link.push_back(owner[link]);
+    out.contact_point.push_back(X_owner[link].act(model.contact_point[c]));
+    out.contact_type.push_back(model.contact_type[c]);
+    out.contact_row.push_back(model.contact_row[c]);
+  }
+  out.ncontact = model.ncontact;
+  out.ncontact_row = model.ncontact_row;
+  out.relabel = model.relabel;
   // bodies in the original's order (the columns of P stay where they were)
   std::vector<bool> listed(out.nlink, false);
   for (const int b : model.body_link) {

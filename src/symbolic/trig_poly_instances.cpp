@@ -1,6 +1,7 @@
 // The model, its data and every algorithm, instantiated for the symbolic
 // scalar TrigPoly. Here, not beside the double instantiations, so that the
 // numeric library (eom::dynamics) needs neither GiNaC nor CLN.
+#include "eom/algorithm/detail/contact_impl.hpp"
 #include "eom/algorithm/detail/coriolis_impl.hpp"
 #include "eom/algorithm/detail/energy_impl.hpp"
 #include "eom/algorithm/detail/gravity_impl.hpp"
@@ -16,6 +17,7 @@
 namespace eom {
 template struct ModelTpl<TrigPoly>;
 template struct DataTpl<TrigPoly>;
+EOM_INSTANTIATE_CONTACT(TrigPoly)
 EOM_INSTANTIATE_CORIOLIS(TrigPoly)
 EOM_INSTANTIATE_ENERGY(TrigPoly)
 EOM_INSTANTIATE_GRAVITY(TrigPoly)

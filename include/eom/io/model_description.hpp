@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "eom/io/error.hpp"
+#include "eom/model/add_contact.hpp"
 #include "eom/model/joint.hpp"
 #include "eom/model/model.hpp"
 #include "eom/spatial/rotation.hpp"
@@ -53,6 +54,21 @@ struct InputDescription {
   SourceLocation where;
 };
 
+/// A contact point (model files' `contacts:`, --contact): a point of a link.
+struct ContactDescription {
+  std::string name;
+  SourceLocation where;
+  std::string link;  // a link, or a frame of one
+  Vec3<double> point = Vec3<double>::Zero();  // in the link frame
+  ContactType type = ContactType::kPoint;
+};
+
+/// One line of `relabel:`: a coordinate's new value, affine in the old ones.
+struct RelabelDescription {
+  RelabelEntry entry;
+  SourceLocation where;
+};
+
 /// A whole model, in numbers.
 struct ModelDescription {
   std::string file;
@@ -63,6 +79,8 @@ struct ModelDescription {
   SourceLocation coordinates_where;
   std::vector<InputDescription> inputs;
   std::vector<LinkDescription> links;  // in file order
+  std::vector<ContactDescription> contacts;
+  std::vector<RelabelDescription> relabel;  // empty: no relabel map
   // published URDFs carry placeholder tensors (rank one, point masses): accept
   // those with a warning instead of an error (strict reading turns this off)
   bool degenerate_inertia_is_warning = false;

@@ -64,6 +64,23 @@ struct InputSpec {
   SourceLocation where;
 };
 
+/// A contact point: `{name: foot1, link: leg1, point: [0, l_leg, 0], type: planar_point}`.
+struct ContactSpec {
+  std::string name;
+  SourceLocation where;
+  std::string link;
+  Expr3 point = {GiNaC::ex(0), GiNaC::ex(0), GiNaC::ex(0)};  // in the link frame
+  ContactType type = ContactType::kPoint;
+};
+
+/// One line of `relabel:` (`q1: q2`): the coordinate's new value as an
+/// expression of the old coordinates, affine.
+struct RelabelSpec {
+  std::string coordinate;
+  GiNaC::ex value;
+  SourceLocation where;
+};
+
 /// A whole model file.
 struct ModelSpec {
   std::string file;
@@ -79,6 +96,8 @@ struct ModelSpec {
   std::map<std::string, GiNaC::symbol> coordinate_symbols;  // for `inputs` expressions
   std::vector<InputSpec> inputs;
   std::vector<LinkSpec> links;  // in file order
+  std::vector<ContactSpec> contacts;
+  std::vector<RelabelSpec> relabel;
   // published URDFs carry placeholder tensors (rank one, point masses): accept
   // those with a warning instead of an error (--strict turns this off)
   bool degenerate_inertia_is_warning = false;

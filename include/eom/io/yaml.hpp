@@ -16,4 +16,8 @@ ModelSpec read_model_yaml(const std::string& path);
 /// The same, from text in memory; `file` names it in messages.
 ModelSpec read_model_yaml_string(const std::string& text, const std::string& file);
 
+/// Reads a contact file (`contacts:` and optionally `relabel:`, as in model
+/// files) into `spec`: how URDF robots get named contacts.
+void read_contacts_yaml(const std::string& path, ModelSpec& spec);
+
 }  // namespace eom

@@ -58,6 +58,20 @@ struct DataTpl {
   VecX<Scalar> qdd;  // forward dynamics                          (nv)
   Mat6X<Scalar> J;   // last Jacobian computed, [linear; angular] (6 x nv)
 
+  // contacts (compute_contact_kinematics): every contact of the model, rows
+  // stacked as model.contact_row says
+  Mat3X<Scalar> contact_p_W;  // position of each contact point, m        (3 x ncontact)
+  Mat3X<Scalar> contact_v_W;  // its velocity, m/s                        (3 x ncontact)
+  MatX<Scalar> contact_J;     // Jacobian of the constrained rows         (ncontact_row x nv)
+  VecX<Scalar> contact_Jdqd;  // dJ/dt qd: the rows' acceleration at qdd = 0 (ncontact_row)
+  // constrained dynamics and impacts: rows of contacts that are not active are 0
+  VecX<Scalar> contact_force;    // lambda, N: D qdd + C qd + G = B u + J^T lambda (ncontact_row)
+  VecX<Scalar> contact_impulse;  // Lambda, N s: D (qd+ - qd-) = J^T Lambda (ncontact_row)
+  VecX<Scalar> qd_plus;          // velocity just after the impact (compute_impact)  (nv)
+  VecX<Scalar> contact_v_plus;   // J qd+: every contact row's velocity after it     (ncontact_row)
+  VecX<Scalar> reset_q, reset_qd;  // state after impact and relabel (compute_reset) (nq, nv)
+  Mat3X<Scalar> contact_anchor_W;  // where Baumgarte stabilisation holds each point; NaN until anchor_contacts (3 x ncontact)
+
   // the tree among velocities, from the model: velocity_parent[k] is the
   // velocity next above k on the way to the world (-1 at the top);
   // velocity_tree_order lists the velocities parents first
@@ -67,6 +81,12 @@ struct DataTpl {
   // scratch
   VecX<Scalar> rhs;       // B u - C qd - G (nv)
   MatX<Scalar> D_factor;  // D = L^T diag L, factored in place along the tree (forward dynamics)
+  // contact solves: the active rows, D^-1 J^T and J D^-1 J^T for them (first m used)
+  std::vector<int> active_row;     // (ncontact_row)
+  MatX<Scalar> contact_DinvJt;     // (nv x ncontact_row)
+  MatX<Scalar> contact_inverse_inertia;  // J D^-1 J^T, factored in place (ncontact_row x ncontact_row)
+  VecX<Scalar> contact_rhs;        // (ncontact_row)
+  VecX<Scalar> scratch_v;          // (nv)
 };
 
 using Data = DataTpl<double>;

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "eom/model/contact.hpp"
 #include "eom/model/joint.hpp"
 #include "eom/spatial/rotation.hpp"
 #include "eom/spatial/types.hpp"
@@ -62,6 +63,22 @@ struct ModelTpl {
   std::vector<int> frame_link;                      // link carrying it, -1 for the world (nframe)
   std::vector<Transform<Scalar>> frame_placement;   // X_LF: frame in that link      (nframe)
 
+  // contact points (model files' `contacts:`, URDF `--contact`): points fixed
+  // on links that a constraint can hold. Stacked contact quantities (Data's
+  // contact_J, contact_force, ...) give contact c the rows contact_row[c] ..
+  // contact_row[c] + contact_dim(contact_type[c]) - 1: world x, y (, z).
+  int ncontact = 0;      // number of contacts
+  int ncontact_row = 0;  // their rows, stacked
+  std::vector<std::string> contact_name;  // unique names                   (ncontact)
+  std::vector<int> contact_link;          // link carrying the point        (ncontact)
+  std::vector<Vec3<Scalar>> contact_point; // the point in the link frame, m (ncontact)
+  std::vector<ContactType> contact_type;  //                                (ncontact)
+  std::vector<int> contact_row;           // first row of each contact      (ncontact)
+
+  // how the coordinates change when the stance leg does (model files'
+  // `relabel:`); empty when the model has none
+  RelabelMap relabel;
+
   // joint limits (from URDF), +-infinity where there are none; not part of the dynamics
   VecX<double> position_lower, position_upper;  // rad or m                  (nq)
   VecX<double> velocity_limit, effort_limit;    // rad/s or m/s; N m or N    (nv)
@@ -79,6 +96,11 @@ struct ModelTpl {
   int link_index(const std::string& name) const;
   /// Index of the frame called `name`, or -1.
   int frame_index(const std::string& name) const;
+  /// Index of the contact called `name`, or -1.
+  int contact_index(const std::string& name) const;
+  /// The contacts called `names`. Throws ArgumentError, naming the nearest
+  /// contact, for a name that is none.
+  ContactSet contacts(const std::vector<std::string>& names) const;
   /// Index of the coordinate called `name`, or -1.
   int coordinate_index(const std::string& name) const;
   /// Index of the velocity called `name`, or -1.

@@ -5,10 +5,11 @@
 
 namespace eom {
 
+namespace detail {
+
+// The composite-rigid-body pass, on kinematics already computed.
 template <typename Scalar>
-const MatX<Scalar>& compute_mass_matrix(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
-                                        const VecRef<Scalar>& q) {
-  compute_forward_kinematics(model, data, q);
+void composite_rigid_body(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data) {
   // backward pass: accumulate composite inertia into parent
   for (int i = model.nlink - 1; i >= 0; --i) {
     data.composite_I_W[i] = data.link_I_W[i];
@@ -32,6 +33,15 @@ const MatX<Scalar>& compute_mass_matrix(const ModelTpl<Scalar>& model, DataTpl<S
       }
     }
   }
+}
+
+}  // namespace detail
+
+template <typename Scalar>
+const MatX<Scalar>& compute_mass_matrix(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
+                                        const VecRef<Scalar>& q) {
+  compute_forward_kinematics(model, data, q);
+  detail::composite_rigid_body(model, data);
   return data.D;
 }
 

@@ -9,13 +9,14 @@ namespace eom {
 namespace detail {
 
 // One Newton-Euler sweep. qdd == nullptr means zero acceleration; gravity
-// false drops G. Writes the generalized forces into out (nv).
+// false drops G. Writes the generalized forces into out (nv). With
+// velocities_done, compute_velocities has run for this q, qd already.
 template <typename Scalar>
 void rnea_pass(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const VecRef<Scalar>& q,
                const VecRef<Scalar>& qd, const VecRef<Scalar>* qdd, bool gravity,
-               VecX<Scalar>& out) {
+               VecX<Scalar>& out, bool velocities_done = false) {
   if (qdd != nullptr) check_size("compute_inverse_dynamics", "qdd", qdd->size(), "nv", model.nv);
-  compute_velocities(model, data, q, qd);
+  if (!velocities_done) compute_velocities(model, data, q, qd);
   // gravity enters as an upward acceleration of the world: a_0 = (-g, 0)
   Vec6<Scalar> a_world = Vec6<Scalar>::Zero();
   if (gravity) a_world.template head<3>() = -model.gravity;

@@ -2,6 +2,8 @@
 // (double in src/model, the symbolic scalar in src/symbolic).
 #pragma once
 
+#include <limits>
+
 #include "eom/model/data.hpp"
 
 namespace eom {
@@ -37,9 +39,25 @@ DataTpl<Scalar>::DataTpl(const ModelTpl<Scalar>& model)
       tau(VecX<Scalar>::Zero(model.nv)),
       qdd(VecX<Scalar>::Zero(model.nv)),
       J(Mat6X<Scalar>::Zero(6, model.nv)),
+      contact_p_W(Mat3X<Scalar>::Zero(3, model.ncontact)),
+      contact_v_W(Mat3X<Scalar>::Zero(3, model.ncontact)),
+      contact_J(MatX<Scalar>::Zero(model.ncontact_row, model.nv)),
+      contact_Jdqd(VecX<Scalar>::Zero(model.ncontact_row)),
+      contact_force(VecX<Scalar>::Zero(model.ncontact_row)),
+      contact_impulse(VecX<Scalar>::Zero(model.ncontact_row)),
+      qd_plus(VecX<Scalar>::Zero(model.nv)),
+      contact_v_plus(VecX<Scalar>::Zero(model.ncontact_row)),
+      reset_q(VecX<Scalar>::Zero(model.nq)),
+      reset_qd(VecX<Scalar>::Zero(model.nv)),
+      contact_anchor_W(Mat3X<Scalar>::Constant(3, model.ncontact, std::numeric_limits<Scalar>::quiet_NaN())),
       velocity_parent(model.nv, -1),
       rhs(VecX<Scalar>::Zero(model.nv)),
-      D_factor(MatX<Scalar>::Zero(model.nv, model.nv)) {
+      D_factor(MatX<Scalar>::Zero(model.nv, model.nv)),
+      active_row(static_cast<std::size_t>(model.ncontact_row), 0),
+      contact_DinvJt(MatX<Scalar>::Zero(model.nv, model.ncontact_row)),
+      contact_inverse_inertia(MatX<Scalar>::Zero(model.ncontact_row, model.ncontact_row)),
+      contact_rhs(VecX<Scalar>::Zero(model.ncontact_row)),
+      scratch_v(VecX<Scalar>::Zero(model.nv)) {
   // within a joint its velocities form a chain; a joint's first one hangs
   // from the last velocity of the nearest moving ancestor
   std::vector<int> last_velocity(model.nlink, -1);

@@ -36,6 +36,28 @@ int ModelTpl<Scalar>::coordinate_index(const std::string& n) const {
 }
 
 template <typename Scalar>
+int ModelTpl<Scalar>::contact_index(const std::string& n) const {
+  for (int c = 0; c < ncontact; ++c) {
+    if (contact_name[c] == n) return c;
+  }
+  return -1;
+}
+
+template <typename Scalar>
+ContactSet ModelTpl<Scalar>::contacts(const std::vector<std::string>& names) const {
+  ContactSet set;
+  for (const std::string& n : names) {
+    const int c = contact_index(n);
+    if (c < 0) {
+      throw ArgumentError("no contact '" + n + "' in model '" + name + "'" +
+                          (ncontact == 0 ? std::string(" (it has no contacts)") : did_you_mean(n, contact_name)));
+    }
+    set.insert(c);
+  }
+  return set;
+}
+
+template <typename Scalar>
 int ModelTpl<Scalar>::frame_index(const std::string& n) const {
   for (std::size_t k = 0; k < frame_name.size(); ++k) {
     if (frame_name[k] == n) return static_cast<int>(k);

@@ -1,0 +1,50 @@
+// Forward dynamics with contacts held: the accelerations and contact forces of
+//   D qdd + C qd + G = tau + J^T lambda,   J qdd + dJ/dt qd = a_c
+// (a_c = 0, or Baumgarte's -kd J qd - kp (p - p_anchor)).
+#pragma once
+
+#include "eom/algorithm/contact.hpp"
+
+namespace eom {
+
+/// Baumgarte stabilisation of the held contacts: the constraint rows
+/// accelerate by -kd v - kp (p - anchor) instead of 0, so drift of a
+/// simulation decays (kd = 2 w, kp = w^2 for a critically damped rate w).
+/// The anchors are data.contact_anchor_W (anchor_contacts sets them).
+struct ConstraintOptions {
+  double baumgarte_kp = 0;  // 1/s^2
+  double baumgarte_kd = 0;  // 1/s
+};
+
+/// Constrained forward dynamics with the contacts in `active` held, from the
+/// KKT system [D -J^T; J 0] [qdd; lambda] = [tau - C qd - G; a_c - dJ/dt qd],
+/// solved through the tree-sparse factor of D and the contact-space inverse
+/// inertia J D^-1 J^T (Featherstone 2008, sec. 8.1): CRBA, one LTDL, m
+/// sparse solves and an m x m Cholesky, for m held rows. No allocation.
+///
+/// \param[in] tau generalized forces (dim model.nv)
+/// \return data.qdd (nv); data.contact_force holds lambda (N) on the active
+/// rows, 0 elsewhere; data.contact_J, contact_Jdqd as compute_contact_kinematics.
+/// Throws ArgumentError when D is singular or the active contacts' Jacobian
+/// loses rank (naming the redundant contact).
+template <typename Scalar>
+const VecX<Scalar>& compute_constrained_dynamics_tau(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
+                                                     const VecRef<Scalar>& q, const VecRef<Scalar>& qd,
+                                                     const VecRef<Scalar>& tau, ContactSet active,
+                                                     const ConstraintOptions& options = {});
+
+/// The same with inputs u (dim model.nu), tau = B u.
+template <typename Scalar>
+const VecX<Scalar>& compute_constrained_dynamics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
+                                                 const VecRef<Scalar>& q, const VecRef<Scalar>& qd,
+                                                 const VecRef<Scalar>& u, ContactSet active,
+                                                 const ConstraintOptions& options = {});
+
+extern template const VecX<double>& compute_constrained_dynamics_tau(const Model&, Data&, const VecRef<double>&,
+                                                                     const VecRef<double>&, const VecRef<double>&,
+                                                                     ContactSet, const ConstraintOptions&);
+extern template const VecX<double>& compute_constrained_dynamics(const Model&, Data&, const VecRef<double>&,
+                                                                 const VecRef<double>&, const VecRef<double>&,
+                                                                 ContactSet, const ConstraintOptions&);
+
+}  // namespace eom

@@ -1,0 +1,94 @@
+// The linear algebra shared by constrained dynamics and impacts: with D and J
+// computed, factor D along the tree, form D^-1 J^T and the contact-space
+// inverse inertia J D^-1 J^T for the active rows, and Cholesky-factor the
+// latter in place (no allocation). Included only by src/algorithm/*.cpp.
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
+#include "eom/algorithm/contact.hpp"
+#include "eom/algorithm/detail/mass_matrix_factor_impl.hpp"
+#include "eom/model/add_contact.hpp"
+
+namespace eom {
+namespace detail {
+
+// Which contact makes the active set lose rank, in the user's names (error
+// path only: allocates).
+template <typename Scalar>
+[[noreturn]] void throw_redundant(const char* function, const ModelTpl<Scalar>& model, const DataTpl<Scalar>& data,
+                                  ContactSet active) {
+  std::vector<int> rows;
+  std::string before;
+  Eigen::Index rank = 0;
+  for (int c = 0; c < model.ncontact; ++c) {
+    if (!active.contains(c)) continue;
+    const int dim = contact_dim(model.contact_type[c]);
+    for (int r = 0; r < dim; ++r) rows.push_back(model.contact_row[c] + r);
+    MatX<Scalar> J(static_cast<Eigen::Index>(rows.size()), model.nv);
+    for (std::size_t k = 0; k < rows.size(); ++k) J.row(static_cast<Eigen::Index>(k)) = data.contact_J.row(rows[k]);
+    Eigen::FullPivLU<MatX<Scalar>> lu(J);
+    lu.setThreshold(1e-9);
+    const Eigen::Index now = lu.rank();
+    if (now < rank + dim) {
+      std::string why = "contact '" + model.contact_name[c] + "' holds " + std::to_string(rank + dim - now) + " of its " +
+                        std::to_string(dim) + " directions already held";
+      why += before.empty() ? std::string(" by the robot's joints (it cannot move that way)") : " by " + before;
+      if (model.contact_type[c] == ContactType::kPoint && planar_problem(model).empty()) {
+        why += "; in a planar model use type planar_point";
+      }
+      throw ArgumentError(std::string(function) + ": the active contacts' Jacobian loses rank here: " + why +
+                          "; leave a redundant contact out");
+    }
+    rank = now;
+    before += (before.empty() ? "'" : ", '") + model.contact_name[c] + "'";
+  }
+  throw ArgumentError(std::string(function) + ": the active contacts' inverse inertia J D^-1 J^T is singular");
+}
+
+// Steps above; returns m, the number of active rows (data.active_row[0..m)).
+template <typename Scalar>
+int factor_contact_system(const char* function, const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
+                          ContactSet active) {
+  factor_mass_matrix(function, model, data);
+  int m = 0;
+  for (int c = 0; c < model.ncontact; ++c) {
+    if (!active.contains(c)) continue;
+    for (int r = 0; r < contact_dim(model.contact_type[c]); ++r) data.active_row[static_cast<std::size_t>(m++)] = model.contact_row[c] + r;
+  }
+  for (int a = 0; a < m; ++a) {
+    auto column = data.contact_DinvJt.col(a);
+    column = data.contact_J.row(data.active_row[static_cast<std::size_t>(a)]).transpose();
+    solve_mass_matrix(data, column);
+  }
+  auto M = data.contact_inverse_inertia.topLeftCorner(m, m);
+  Scalar largest = Scalar(0);
+  for (int a = 0; a < m; ++a) {
+    for (int b = 0; b <= a; ++b) {
+      M(a, b) = data.contact_J.row(data.active_row[static_cast<std::size_t>(a)]).dot(data.contact_DinvJt.col(b));
+    }
+    largest = std::max(largest, M(a, a));
+  }
+  if (m == 0) return 0;
+  Eigen::Ref<MatX<Scalar>> in_place(M);
+  Eigen::LLT<Eigen::Ref<MatX<Scalar>>, Eigen::Lower> llt(in_place);
+  // a pivot at round-off level is a lost rank, not a stiff contact
+  bool singular = llt.info() != Eigen::Success || !(largest > 0);
+  for (int a = 0; a < m && !singular; ++a) singular = !(M(a, a) * M(a, a) > Scalar(1e-11) * largest);
+  if (singular) throw_redundant(function, model, data, active);
+  return m;
+}
+
+// x = (J D^-1 J^T)^-1 x for the first m entries of data.contact_rhs.
+template <typename Scalar>
+void solve_contact_system(DataTpl<Scalar>& data, int m) {
+  if (m == 0) return;
+  const auto L = data.contact_inverse_inertia.topLeftCorner(m, m).template triangularView<Eigen::Lower>();
+  auto x = data.contact_rhs.head(m);
+  L.solveInPlace(x);
+  L.transpose().solveInPlace(x);
+}
+
+}  // namespace detail
+}  // namespace eom

@@ -1,0 +1,67 @@
+// Template bodies of factor_mass_matrix / solve_mass_matrix (forward_dynamics.hpp),
+// shared with the constrained algorithms; included only by src/algorithm/*.cpp.
+#pragma once
+
+#include "eom/algorithm/check.hpp"
+#include "eom/model/data.hpp"
+#include "eom/model/model.hpp"
+
+namespace eom {
+namespace detail {
+
+// Why D is singular, in the user's names: the joint whose subtree carries no
+// mass or inertia along it (built only on the error path).
+template <typename Scalar>
+[[noreturn]] void throw_singular(const char* function, const ModelTpl<Scalar>& model, int link) {
+  const bool free = model.joint_type[link] == JointType::kFree;
+  throw ArgumentError(std::string(function) + ": the mass matrix is singular: " +
+                      (free ? "the free joint" : "coordinate '" + model.coordinate_name[model.joint_q_index[link]] + "'") + " of link '" +
+                      model.link_name[link] + "' moves no mass or inertia" + (free ? " in some direction" : "") +
+                      "; give link '" + model.link_name[link] + "' or a link below it a mass and inertia");
+}
+
+template <typename Scalar>
+int link_of_velocity(const ModelTpl<Scalar>& model, int v) {
+  for (int i = 0; i < model.nlink; ++i) {
+    const int v0 = model.joint_v_index[i];
+    if (v0 >= 0 && v >= v0 && v < v0 + joint_nv(model.joint_type[i])) return i;
+  }
+  return 0;
+}
+
+// D = L^T diag L along the tree (Featherstone's LTDL, RBDA sec. 6.5), in data.D_factor.
+template <typename Scalar>
+void factor_mass_matrix(const char* function, const ModelTpl<Scalar>& model, DataTpl<Scalar>& data) {
+  MatX<Scalar>& H = data.D_factor;
+  H = data.D;
+  const std::vector<int>& parent = data.velocity_parent;
+  // leaves first; every update touches only (descendant, ancestor) entries
+  for (auto t = data.velocity_tree_order.rbegin(); t != data.velocity_tree_order.rend(); ++t) {
+    const int k = *t;
+    if (!(H(k, k) > 0)) throw_singular(function, model, link_of_velocity(model, k));
+    for (int i = parent[k]; i >= 0; i = parent[i]) {
+      const Scalar a = H(k, i) / H(k, k);
+      for (int j = i; j >= 0; j = parent[j]) H(i, j) -= a * H(k, j);
+      H(k, i) = a;
+    }
+  }
+}
+
+// D x = b in place, with the factor above.
+template <typename Scalar, typename Vector>
+void solve_mass_matrix(const DataTpl<Scalar>& data, Vector&& b) {
+  const MatX<Scalar>& H = data.D_factor;
+  const std::vector<int>& parent = data.velocity_parent;
+  const std::vector<int>& order = data.velocity_tree_order;
+  // L^T y = b, leaves first; then diag; then L x = y, root first
+  for (auto t = order.rbegin(); t != order.rend(); ++t) {
+    for (int i = parent[*t]; i >= 0; i = parent[i]) b[i] -= H(*t, i) * b[*t];
+  }
+  for (Eigen::Index k = 0; k < b.size(); ++k) b[k] /= H(k, k);
+  for (const int k : order) {
+    for (int i = parent[k]; i >= 0; i = parent[i]) b[k] -= H(k, i) * b[i];
+  }
+}
+
+}  // namespace detail
+}  // namespace eom
