@@ -9,6 +9,7 @@ add_executable(eom_cli
   inertia.cpp
   jacobian.cpp
   pose.cpp
+  impact.cpp
   transform.cpp
   trajectory.cpp
   info.cpp

@@ -29,6 +29,8 @@ Run add_transform(CLI::App& app);
 Run add_trajectory(CLI::App& app);
 /// `eom pose`: poses of link and centre-of-mass frames.
 Run add_pose(CLI::App& app);
+/// `eom impact`: the rigid impact map at a state.
+Run add_impact(CLI::App& app);
 /// `eom info`: a model's summary.
 Run add_info(CLI::App& app);
 /// `eom codegen`: a robot's dynamics as generated C++.

@@ -9,6 +9,7 @@
 #include "eom/io/error.hpp"
 #include "eom/io/build_model.hpp"
 #include "eom/io/expression.hpp"
+#include "eom/io/yaml.hpp"
 #include <iostream>
 
 namespace eom::cli {
@@ -136,6 +137,8 @@ Model read_and_build(const std::string& path, const ModelOptions& options, const
   std::vector<std::string> warnings;
   spec = read_model_spec(path, &warnings);
   if (options.strict) spec.degenerate_inertia_is_warning = false;
+  if (!options.contacts_file.empty()) read_contacts_yaml(options.contacts_file, spec);
+  spec.contacts.insert(spec.contacts.end(), options.contact_definitions.begin(), options.contact_definitions.end());
   if (options.floating_base) add_floating_base(spec);
   const Model model = build_model(spec, overrides, &warnings);  // errors first, then warnings
   if (warnings_out != nullptr) {
@@ -147,6 +150,51 @@ Model read_and_build(const std::string& path, const ModelOptions& options, const
 }
 
 }  // namespace
+
+std::vector<std::string> contact_names(const std::string& option, const std::vector<std::string>& words,
+                                       ModelOptions& options) {
+  std::vector<std::string> names;
+  for (const std::string& list : words) {
+    for (const std::string& w : split_list(list)) {
+      const std::size_t eq = w.find('=');
+      if (eq == std::string::npos) {
+        names.push_back(w);
+        continue;
+      }
+      ContactSpec c;
+      c.where = {option, 0};
+      c.name = trim(w.substr(0, eq));
+      const std::size_t at = w.find('@', eq);
+      c.link = trim(w.substr(eq + 1, at == std::string::npos ? std::string::npos : at - eq - 1));
+      if (c.name.empty() || c.link.empty()) {
+        throw InputError({option, 0}, "'" + w + "' should be NAME=LINK or NAME=LINK@x,y,z, like FL=FL_FOOT@0,0,-0.02");
+      }
+      if (at != std::string::npos) {
+        const Eigen::VectorXd p = parse_vector(option, w.substr(at + 1), {"x", "y", "z"});
+        for (int k = 0; k < 3; ++k) c.point[static_cast<std::size_t>(k)] = GiNaC::numeric(p[k]);
+      }
+      const bool known = std::any_of(options.contact_definitions.begin(), options.contact_definitions.end(),
+                                     [&](const ContactSpec& d) { return d.name == c.name; });
+      if (!known) options.contact_definitions.push_back(c);
+      names.push_back(c.name);
+    }
+  }
+  return names;
+}
+
+void add_contacts_file_option(CLI::App* sub, ModelOptions& options) {
+  sub->add_option("--contacts", options.contacts_file,
+                  "A YAML file with 'contacts:' (and 'relabel:') to add to the model, as in model files");
+}
+
+ContactSet contact_set(const Model& model, const std::string& option, const std::vector<std::string>& names) {
+  try {
+    return model.contacts(names);
+  } catch (const ArgumentError& e) {
+    throw InputError({option, 0}, std::string(e.what()) +
+                                      (model.ncontact == 0 ? "; define one with " + option + " NAME=LINK@x,y,z or --contacts FILE" : ""));
+  }
+}
 
 void add_model_options(CLI::App* sub, ModelOptions& options) {
   sub->add_flag("--strict", options.strict, "Refuse degenerate inertias (URDF placeholders) instead of warning");

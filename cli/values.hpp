@@ -38,11 +38,25 @@ void require_finite(const Eigen::Ref<const Eigen::MatrixXd>& value, const std::s
 /// own `symbolic:` default (spec may be null).
 KeepSymbolic parse_keep(const std::string& text, const ModelSpec* spec);
 
-/// How a command reads its model file (--strict, --floating-base).
+/// How a command reads its model file (--strict, --floating-base, and for
+/// commands about contacts --contacts FILE and --contact NAME=LINK@x,y,z).
 struct ModelOptions {
   bool strict = false;         // degenerate inertias are errors, not warnings
   bool floating_base = false;  // a free-flyer joint replaces the root's weld to the world
+  std::string contacts_file;   // contacts: and relabel: added to the model's
+  std::vector<ContactSpec> contact_definitions;  // from --contact NAME=LINK[@x,y,z]
 };
+
+/// The contact names of repeated --contact-like options (`option` names it in
+/// errors): "foot2" names a contact of the model; "FL=FL_FOOT" or
+/// "FL=FL_FOOT@0,0,-0.02" defines one on a link or frame (a point, at its
+/// origin unless given) and is added to options.contact_definitions.
+std::vector<std::string> contact_names(const std::string& option, const std::vector<std::string>& words,
+                                       ModelOptions& options);
+/// --contacts FILE, for commands about contacts.
+void add_contacts_file_option(CLI::App* sub, ModelOptions& options);
+/// The model's contacts by name, errors at `option`.
+ContactSet contact_set(const Model& model, const std::string& option, const std::vector<std::string>& names);
 /// The hints of parse_vector for a model's --q, --qd and --u.
 std::function<std::string(std::size_t)> coordinates_hint(const Model& model, const ModelOptions& options,
                                                          bool velocities);

@@ -20,6 +20,9 @@
 #include "eom/io/build_model.hpp"
 #include "support/matrix_near.hpp"
 #include "support/random_model.hpp"
+#include "support/robots.hpp"
+
+#include <filesystem>
 
 namespace eom {
 namespace {
@@ -220,6 +223,41 @@ TEST(Contact, RedundantContactsAreNamed) {
                ArgumentError);  // a floating model is not planar
   Data stale(test::random_floating_model(rng, 4));
   EXPECT_THROW(compute_impact(model, stale, q, qd, {0}), ArgumentError);
+}
+
+// ---- 3-D robots from ../shared/robots, floating, with several feet -----------
+
+Model robot_with_feet(const std::string& file, const std::vector<std::string>& feet) {
+  LoadOptions options;
+  options.floating_base = true;
+  Model model = load_urdf(test::robots_dir() + "/" + file, options);
+  for (const std::string& f : feet) add_contact(model, f, f, Eigen::Vector3d::Zero(), ContactType::kPoint);
+  return model;
+}
+
+TEST(Contact, Solo12LandsOnFourFeet) {
+  if (!std::filesystem::exists(test::robots_dir() + "/solo12.urdf")) GTEST_SKIP() << "no " << test::robots_dir() << "/solo12.urdf";
+  const Model model = robot_with_feet("solo12.urdf", {"FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"});
+  ASSERT_EQ(model.ncontact_row, 12);
+  std::mt19937 rng(12);
+  for (int trial = 0; trial < 5; ++trial) {
+    const Eigen::VectorXd q = test::random_configuration(rng, model, 1.0);
+    const Eigen::VectorXd qd = test::random_vector(rng, model.nv, 2.0);
+    EXPECT_TRUE(check_identities(model, q, qd, model.contacts({"FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"}), rng));
+    EXPECT_TRUE(check_identities(model, q, qd, model.contacts({"FL_FOOT", "HR_FOOT"}), rng));
+  }
+}
+
+TEST(Contact, ICubOnOneAndTwoFeet) {
+  if (!std::filesystem::exists(test::robots_dir() + "/icub.urdf")) GTEST_SKIP() << "no " << test::robots_dir() << "/icub.urdf";
+  const Model model = robot_with_feet("icub.urdf", {"l_sole", "r_sole"});
+  std::mt19937 rng(29);
+  for (int trial = 0; trial < 3; ++trial) {
+    const Eigen::VectorXd q = test::random_configuration(rng, model, 0.5);
+    const Eigen::VectorXd qd = test::random_vector(rng, model.nv, 1.0);
+    EXPECT_TRUE(check_identities(model, q, qd, model.contacts({"l_sole"}), rng));
+    EXPECT_TRUE(check_identities(model, q, qd, model.contacts({"l_sole", "r_sole"}), rng));
+  }
 }
 
 // ---- the seed's biped -------------------------------------------------------
