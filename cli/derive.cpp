@@ -6,11 +6,17 @@
 #include "eom/symbolic/derive.hpp"
 #include "eom/symbolic/lagrange.hpp"
 #include "eom/symbolic/output.hpp"
+#include <fmt/format.h>
+
 #include "output_file.hpp"
 #include "values.hpp"
 
 namespace eom::cli {
 namespace {
+
+// derive --contact prints the impact map Delta(q) when nv + 3 m stays within
+// this (the seed's biped: 5 + 3 = 8); beyond, GiNaC's rational solve grows fast
+constexpr int kImpactMapBudget = 10;
 
 
 struct DeriveOptions {
@@ -24,6 +30,7 @@ struct DeriveOptions {
   std::vector<std::string> set;
   std::string output;
   std::string name;
+  std::vector<std::string> contacts;
   ModelOptions model_options;
 };
 
@@ -44,7 +51,7 @@ std::set<std::string> parse_only(const std::string& text) {
 
 namespace {
 
-void run_derive(const DeriveOptions& o) {
+void run_derive(DeriveOptions& o) {
   const ParameterValues overrides = parse_overrides(o.set);
   const std::set<std::string> only = parse_only(o.only);
   if (is_energy_file(o.model)) {  // the energy route, as `eom lagrange`
@@ -55,8 +62,37 @@ void run_derive(const DeriveOptions& o) {
     write_output(o.output, write_equations(eq, o.format, o.model, o.name));
     return;
   }
-  const ModelSpec spec = read_spec_for_cli(o.model, o.model_options, overrides);
+  ModelOptions model_options = o.model_options;
+  const std::vector<std::string> contacts = contact_names("--contact", o.contacts, model_options);
+  const ModelSpec spec = read_spec_for_cli(o.model, model_options, overrides);
   const SymbolicModel model = build_symbolic_model(spec, parse_keep(o.keep, &spec), overrides);
+  if (!contacts.empty()) {
+    if (o.regressor || o.form == "craig") throw InputError({"--contact", 0}, "goes with the Lagrange form, not with --regressor or --form craig");
+    // the impact map's symbolic solve stays small only for small models
+    const bool impact = model.model.nv + 3 * static_cast<int>(contacts.size()) <= kImpactMapBudget;
+    Equations eq = derive_contacts(model, contacts, impact);
+    if (!impact) {
+      report_after_commit(fmt::format("eom derive: note: the impact map Delta is not printed: its symbolic solve is for "
+                                      "models with nv + 3 * contacts <= {}; eom impact evaluates it at any state",
+                                      kImpactMapBudget));
+    }
+    if (!only.empty()) {
+      std::set<std::string> needed = only;
+      if (only.count("tau") != 0) needed.insert({"D", "Cqd", "G"});
+      Equations body = derive_equations(model, needed);
+      if (only.count("tau") != 0) add_inverse_dynamics(body);
+      select_terms(body, only);
+      for (const std::string& t : eq.order) {
+        body.order.push_back(t);
+        body.terms[t] = eq.terms.at(t);
+        body.descriptions[t] = eq.descriptions.at(t);
+      }
+      eq = std::move(body);
+    }
+    const AngleScope scope(*model.angles);
+    write_output(o.output, write_equations(eq, o.format, o.model, o.name));
+    return;
+  }
   if (o.partials && o.form != "craig") throw InputError({"--partials", 0}, "goes with --form craig");
   if ((o.regressor || o.form == "craig") && !only.empty()) {
     throw InputError({"--only", 0}, "goes with the Lagrange form, not with --regressor or --form craig");
@@ -110,6 +146,10 @@ Run add_derive(CLI::App& app) {
   sub->add_flag("--partials", o->partials, "With --form craig: also the partial derivatives m_ijk = dM_ij/dq_k");
   sub->add_flag("--regressor", o->regressor, "Instead: the regressor Y(q, qd, qdd) and parameters pi with tau = Y pi");
   sub->add_option("--set", o->set, "Override parameter values: m_leg=6,l_leg=0.9");
+  sub->add_option("--contact", o->contacts,
+                  "Contacts: their position p, Jacobian J and dJ/dt qd, and for small models the plastic impact map "
+                  "Delta (qd+ = Delta qd-) when they strike; foot2, or NAME=LINK[@x,y,z]");
+  add_contacts_file_option(sub, o->model_options);
   add_model_options(sub, o->model_options);
   sub->footer("Velocities are named after their coordinates with 'dot' (q1dot, xdot).\nExit status 2 on bad input.");
   return [o, sub] {

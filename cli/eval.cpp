@@ -27,6 +27,7 @@ struct EvalOptions {
   std::string format = "text";
   int precision = -1;  // -1: 4 decimals in text, full precision in JSON
   std::vector<std::string> set;
+  std::vector<std::string> contacts;
   ModelOptions model_options;
 };
 
@@ -94,6 +95,11 @@ struct EvalResult {
   Eigen::MatrixXd P, Pdot, D, C, B;
   double T = 0, U = 0;
   Eigen::VectorXd Cqd, G, tau, qdd;
+  // with --contact: the held contacts' rows, their Jacobian and bias, and the
+  // constrained dynamics at u (zero unless given)
+  std::vector<std::string> contacts, contact_rows;
+  Eigen::MatrixXd contact_J;
+  Eigen::VectorXd contact_Jdqd, constrained_qdd, contact_force;
 };
 
 void print_result(const EvalOptions& o, const EvalResult& r) {
@@ -130,6 +136,14 @@ void print_result(const EvalOptions& o, const EvalResult& r) {
     matrix("B", r.B);
     if (r.tau.size() > 0) vector("tau", r.tau);
     if (r.qdd.size() > 0) vector("qdd", r.qdd);
+    if (!r.contacts.empty()) {
+      text("contacts", r.contacts);
+      text("contact_rows", r.contact_rows);
+      matrix("contact_J", r.contact_J);
+      vector("contact_Jdqd", r.contact_Jdqd);
+      vector("constrained_qdd", r.constrained_qdd);
+      vector("contact_force", r.contact_force);
+    }
     std::ostream& os = std::cout;
     os << "{";
     bool first = true;
@@ -159,6 +173,13 @@ void print_result(const EvalOptions& o, const EvalResult& r) {
   write_labelled(out, "B", "input matrix; columns " + joined(r.inputs), r.B, p);
   if (r.tau.size() > 0) write_labelled(out, "tau", "inverse dynamics D qdd + C qd + G", r.tau, p);
   if (r.qdd.size() > 0) write_labelled(out, "qdd", "forward dynamics D^-1 (B u - C qd - G)", r.qdd, p);
+  if (!r.contacts.empty()) {
+    const std::string rows = "rows " + joined(r.contact_rows);
+    write_labelled(out, "contact_J", "Jacobian of the held contacts; " + rows, r.contact_J, p);
+    write_labelled(out, "contact_Jdqd", "dJ/dt qd; " + rows, r.contact_Jdqd, p);
+    write_labelled(out, "constrained_qdd", "forward dynamics with " + joined(r.contacts) + " held (D qdd + C qd + G = B u + J^T lambda, J qdd + dJ/dt qd = 0)", r.constrained_qdd, p);
+    write_labelled(out, "contact_force", "lambda, N; " + rows, r.contact_force, p);
+  }
 }
 
 std::vector<std::string> suffixed(const std::vector<std::string>& names, const std::string& suffix) {
@@ -199,7 +220,8 @@ EvalResult eval_energy(const EvalOptions& o, const ParameterValues& overrides) {
 }
 
 // A model file: the numeric algorithms.
-EvalResult eval_model(const EvalOptions& o, const ParameterValues& overrides) {
+EvalResult eval_model(EvalOptions& o, const ParameterValues& overrides) {
+  const std::vector<std::string> contacts = contact_names("--contact", o.contacts, o.model_options);
   const Model model = load_model_for_cli(o.model, o.model_options, overrides);
   EvalResult r;
   r.model = model.name;
@@ -238,7 +260,35 @@ EvalResult eval_model(const EvalOptions& o, const ParameterValues& overrides) {
   if (!o.qdd.empty()) {
     r.tau = compute_inverse_dynamics(model, data, r.q, r.qd, parse_vector("--qdd", o.qdd, accelerations));
   }
-  if (!o.u.empty()) r.qdd = compute_forward_dynamics(model, data, r.q, r.qd, parse_vector("--u", o.u, r.inputs, inputs_hint(model)));
+  const Eigen::VectorXd u = o.u.empty() ? Eigen::VectorXd::Zero(model.nu) : parse_vector("--u", o.u, r.inputs, inputs_hint(model));
+  if (!o.u.empty()) r.qdd = compute_forward_dynamics(model, data, r.q, r.qd, u);
+  if (!contacts.empty()) {
+    const ContactSet held = contact_set(model, "--contact", contacts);
+    try {
+      compute_constrained_dynamics(model, data, r.q, r.qd, u, held);
+    } catch (const ArgumentError& e) {
+      throw InputError({"--contact", 0}, e.what());
+    }
+    r.contacts = contacts;
+    std::vector<int> rows;
+    for (int c = 0; c < model.ncontact; ++c) {
+      if (!held.contains(c)) continue;
+      for (int k = 0; k < contact_dim(model.contact_type[c]); ++k) {
+        rows.push_back(model.contact_row[c] + k);
+        r.contact_rows.push_back(model.contact_name[c] + "_" + "xyz"[k]);
+      }
+    }
+    const auto m = static_cast<Eigen::Index>(rows.size());
+    r.contact_J.resize(m, model.nv);
+    r.contact_Jdqd.resize(m);
+    r.contact_force.resize(m);
+    for (Eigen::Index k = 0; k < m; ++k) {
+      r.contact_J.row(k) = data.contact_J.row(rows[static_cast<std::size_t>(k)]);
+      r.contact_Jdqd[k] = data.contact_Jdqd[rows[static_cast<std::size_t>(k)]];
+      r.contact_force[k] = data.contact_force[rows[static_cast<std::size_t>(k)]];
+    }
+    r.constrained_qdd = data.qdd;
+  }
   return r;
 }
 
@@ -249,13 +299,14 @@ void check_finite(const EvalResult& r) {
     require_finite(*value, name);
   }
   for (const auto& [name, value] : std::initializer_list<std::pair<const char*, const Eigen::VectorXd*>>{
-           {"C qd", &r.Cqd}, {"G", &r.G}, {"tau", &r.tau}, {"qdd", &r.qdd}}) {
+           {"C qd", &r.Cqd}, {"G", &r.G}, {"tau", &r.tau}, {"qdd", &r.qdd}, {"constrained qdd", &r.constrained_qdd},
+           {"contact forces", &r.contact_force}}) {
     require_finite(*value, name);
   }
   require_finite(Eigen::Vector2d(r.T, r.U), "the energy T, U");
 }
 
-void run_eval(const EvalOptions& o) {
+void run_eval(EvalOptions& o) {
   const ParameterValues overrides = parse_overrides(o.set);
   const EvalResult r = is_energy_file(o.model) ? eval_energy(o, overrides) : eval_model(o, overrides);
   check_finite(r);
@@ -281,6 +332,10 @@ Run add_eval(CLI::App& app) {
                   "Decimals (text default 4; JSON default full precision)")
       ->check(CLI::Range(0, 17));
   sub->add_option("--set", options->set, "Override parameters for this run: m_leg=6,l_leg=0.9");
+  sub->add_option("--contact", options->contacts,
+                  "Contacts held: also print their Jacobian, dJ/dt qd, the constrained qdd and the contact forces "
+                  "(at --u, else u = 0); foot1, or NAME=LINK[@x,y,z]");
+  add_contacts_file_option(sub, options->model_options);
   add_model_options(sub, options->model_options);
   sub->footer(
       "Values are separated by spaces or commas and may be expressions: numbers, pi, "

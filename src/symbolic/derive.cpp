@@ -2,6 +2,7 @@
 // symbols as TrigPolys, then the same algorithms as the numeric path.
 #include "eom/symbolic/derive.hpp"
 
+#include "eom/algorithm/contact.hpp"
 #include "eom/algorithm/coriolis.hpp"
 #include "eom/algorithm/energy.hpp"
 #include "eom/algorithm/gravity.hpp"
@@ -231,6 +232,18 @@ SymbolicModel build_symbolic_model(const ModelSpec& spec, const KeepSymbolic& ke
       m.link_inertia.push_back(Mat3<Sym>::Zero());
     }
   }
+  // contacts: the numeric model's, with the file's exact points
+  for (int c = 0; c < numeric.ncontact; ++c) {
+    const auto spec_contact = std::find_if(spec.contacts.begin(), spec.contacts.end(),
+                                           [&](const ContactSpec& s) { return s.name == numeric.contact_name[c]; });
+    m.contact_name.push_back(numeric.contact_name[c]);
+    m.contact_link.push_back(numeric.contact_link[c]);
+    m.contact_type.push_back(numeric.contact_type[c]);
+    m.contact_row.push_back(numeric.contact_row[c]);
+    m.contact_point.push_back(spec_contact != spec.contacts.end() ? vec3(spec_contact->point, values) : Vec3<Sym>::Zero());
+  }
+  m.ncontact = numeric.ncontact;
+  m.ncontact_row = numeric.ncontact_row;
   m.input_matrix = MatX<Sym>::Zero(m.nv, m.nu);
   for (int j = 0; j < m.nu; ++j) {
     for (int k = 0; k < m.nq; ++k) {
@@ -342,6 +355,97 @@ Equations derive_poses(const SymbolicModel& sm, const std::vector<FrameRequest>&
     }
     T(3, 3) = 1;
     add_term(eq, f.term(), f.description(), T);
+  }
+  return std::move(eq);
+}
+
+namespace {
+
+// Delta(q), with qd+ = Delta qd- for the plastic impact that holds `rows`:
+// [D -J^T; J 0] [qd+; Lambda] = [D qd-; 0] solved by GiNaC as rational
+// functions of the sines and cosines, then each numerator and denominator
+// put back into TrigPoly's canonical form (sin^2 + cos^2 = 1 and angle sums
+// recombine), so the result reads like the textbook's.
+struct ImpactMap {
+  ExMatrix delta;   // (nv x nv)
+  ExMatrix impulse; // Lambda = impulse qd- (m x nv)
+};
+
+GiNaC::ex canonical_ratio(const GiNaC::ex& e) {
+  const GiNaC::ex nd = GiNaC::normal(e).numer_denom();
+  const GiNaC::ex n = TrigPoly::from_ex(nd.op(0).expand()).to_ex(), d = TrigPoly::from_ex(nd.op(1).expand()).to_ex();
+  if (n.is_zero()) return 0;
+  return GiNaC::normal(n / d);
+}
+
+ImpactMap impact_map(const MatX<Sym>& D, const MatX<Sym>& J) {
+  const auto n = static_cast<unsigned>(D.rows()), m = static_cast<unsigned>(J.rows());
+  GiNaC::matrix K(n + m, n + m), rhs(n + m, n), vars(n + m, n);
+  for (unsigned i = 0; i < n; ++i) {
+    for (unsigned j = 0; j < n; ++j) {
+      K(i, j) = D(i, j).to_ex();
+      rhs(i, j) = K(i, j);
+    }
+  }
+  for (unsigned a = 0; a < m; ++a) {
+    for (unsigned j = 0; j < n; ++j) {
+      K(n + a, j) = J(a, j).to_ex();
+      K(j, n + a) = -K(n + a, j);
+    }
+  }
+  for (unsigned i = 0; i < n + m; ++i)
+    for (unsigned j = 0; j < n; ++j) vars(i, j) = GiNaC::symbol();
+  const GiNaC::matrix X = K.solve(vars, rhs, GiNaC::solve_algo::gauss);
+  ImpactMap out{ExMatrix(static_cast<int>(n), static_cast<int>(n)), ExMatrix(static_cast<int>(m), static_cast<int>(n))};
+  for (unsigned i = 0; i < n; ++i)
+    for (unsigned j = 0; j < n; ++j) out.delta(static_cast<int>(i), static_cast<int>(j)) = canonical_ratio(X(i, j));
+  for (unsigned a = 0; a < m; ++a)
+    for (unsigned j = 0; j < n; ++j) out.impulse(static_cast<int>(a), static_cast<int>(j)) = canonical_ratio(X(n + a, j));
+  return out;
+}
+
+}  // namespace
+
+Equations derive_contacts(const SymbolicModel& sm, const std::vector<std::string>& contacts, bool impact) {
+  Derivation d(sm);
+  auto& [scope, model, eq, data, q, qd] = d;
+  ContactSet held;
+  for (const std::string& name : contacts) {
+    const auto at = std::find(model.contact_name.begin(), model.contact_name.end(), name);
+    if (at == model.contact_name.end()) {
+      throw InputError({"--contact", 0}, "no contact '" + name + "' in model '" + model.name + "'" +
+                                             (model.ncontact == 0 ? std::string(" (it has no contacts)") : did_you_mean(name, model.contact_name)));
+    }
+    held.insert(static_cast<int>(at - model.contact_name.begin()));
+  }
+  compute_contact_kinematics(model, data, q, qd);
+  std::vector<int> rows;
+  for (int c = 0; c < model.ncontact; ++c) {
+    if (!held.contains(c)) continue;
+    const int dim = contact_dim(model.contact_type[c]);
+    const int row = model.contact_row[c];
+    const std::string& name = model.contact_name[c];
+    const std::string axes = dim == 2 ? "x, y" : "x, y, z";
+    ExMatrix p(dim, 1), J(dim, model.nv), Jdqd(dim, 1);
+    for (int r = 0; r < dim; ++r) {
+      p(r, 0) = data.contact_p_W(r, c).to_ex();
+      Jdqd(r, 0) = data.contact_Jdqd[row + r].to_ex();
+      for (int k = 0; k < model.nv; ++k) J(r, k) = data.contact_J(row + r, k).to_ex();
+      rows.push_back(row + r);
+    }
+    add_term(eq, "p_" + name, "position of contact '" + name + "' in the world (" + axes + ")", p);
+    add_term(eq, "J_" + name, "Jacobian of contact '" + name + "': its velocity (" + axes + ") = J qd", J);
+    add_term(eq, "Jdqd_" + name, "dJ/dt qd of contact '" + name + "': its acceleration = J qdd + dJ/dt qd", Jdqd);
+  }
+  if (impact && !rows.empty()) {
+    const MatX<Sym> D = compute_mass_matrix(model, data, q);
+    MatX<Sym> J(static_cast<Eigen::Index>(rows.size()), model.nv);
+    for (std::size_t r = 0; r < rows.size(); ++r) J.row(static_cast<Eigen::Index>(r)) = data.contact_J.row(rows[r]);
+    const ImpactMap map = impact_map(D, J);
+    std::string names;
+    for (const std::string& c : contacts) names += (names.empty() ? "" : ", ") + c;
+    add_term(eq, "Delta", "impact map: qd+ = Delta(q) qd- when " + names + (contacts.size() == 1 ? " strikes" : " strike") + " (plastic impact)", map.delta);
+    add_term(eq, "Lambda", "impulse map: the contact impulse (N s) = Lambda(q) qd-", map.impulse);
   }
   return std::move(eq);
 }

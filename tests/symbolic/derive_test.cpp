@@ -202,3 +202,64 @@ TEST(Derive, UnknownKeptParameterIsAnError) {
 
 }  // namespace
 }  // namespace eom
+
+namespace eom {
+namespace {
+
+// derive_contacts: p, J, dJ/dt qd and the impact maps Delta, Lambda equal the
+// numeric contact kinematics and compute_impact at random states, for the
+// seed's biped striking with foot 2 (planar) and with both feet.
+void expect_contacts_symbolic_equals_numeric(const std::vector<std::string>& names, unsigned seed) {
+  const ModelSpec spec = read_model_spec(EOM_SOURCE_DIR "/examples/three_link.yaml");
+  const SymbolicModel sm = build_symbolic_model(spec, {});
+  const Equations eq = derive_contacts(sm, names, true);
+  const Model model = build_model(spec);
+  const ContactSet set = model.contacts(names);
+  Data data(model);
+  std::mt19937 rng(seed);
+  for (int s = 0; s < 20; ++s) {
+    const Eigen::VectorXd q = test::random_vector(rng, model.nq, 3.0);
+    const Eigen::VectorXd qd = test::random_vector(rng, model.nv, 2.0);
+    const GiNaC::lst at = eq.point(std_vector(q), std_vector(qd));
+    compute_contact_kinematics(model, data, q, qd);
+    Eigen::MatrixXd J(0, model.nv);
+    for (const std::string& name : names) {
+      const int c = model.contact_index(name);
+      const Eigen::VectorXd p = data.contact_p_W.col(c).head(2);
+      const Eigen::MatrixXd Jc = data.contact_J.middleRows(model.contact_row[c], 2);
+      const Eigen::VectorXd b = data.contact_Jdqd.segment(model.contact_row[c], 2);
+      EXPECT_MATRIX_NEAR(test::value_of(eq.terms.at("p_" + name), at), p, relative_tolerance(p));
+      EXPECT_MATRIX_NEAR(test::value_of(eq.terms.at("J_" + name), at), Jc, relative_tolerance(Jc));
+      EXPECT_MATRIX_NEAR(test::value_of(eq.terms.at("Jdqd_" + name), at), b, relative_tolerance(b));
+    }
+    compute_impact(model, data, q, qd, set);
+    const Eigen::MatrixXd Delta = test::value_of(eq.terms.at("Delta"), at);
+    const Eigen::MatrixXd Lambda = test::value_of(eq.terms.at("Lambda"), at);
+    EXPECT_MATRIX_NEAR(Delta * qd, data.qd_plus, 1e-10 * (1 + data.qd_plus.cwiseAbs().maxCoeff()));
+    Eigen::VectorXd impulse(Lambda.rows());
+    int k = 0;
+    for (int c = 0; c < model.ncontact; ++c) {
+      if (set.contains(c)) impulse.segment(k++ * 2, 2) = data.contact_impulse.segment(model.contact_row[c], 2);
+    }
+    EXPECT_MATRIX_NEAR(Lambda * qd, impulse, 1e-10 * (1 + impulse.cwiseAbs().maxCoeff()));
+  }
+}
+
+TEST(Derive, BipedContactsAndImpactMapEqualNumeric) { expect_contacts_symbolic_equals_numeric({"foot2"}, 21); }
+
+TEST(Derive, BipedDoubleImpactMapEqualsNumeric) { expect_contacts_symbolic_equals_numeric({"foot1", "foot2"}, 22); }
+
+TEST(Derive, BipedImpactMapHasOneReadableDenominator) {
+  const SymbolicModel sm = build_symbolic_model(read_model_spec(EOM_SOURCE_DIR "/examples/three_link.yaml"), {});
+  const Equations eq = derive_contacts(sm, {"foot2"}, true);
+  const ExMatrix& Delta = eq.terms.at("Delta");
+  // the angular rows keep the stance-independent structure: Delta[3,3] = 1
+  EXPECT_EQ(Delta(2, 2), GiNaC::ex(1));
+  // one short denominator, as a textbook prints it (not a page of sines)
+  const GiNaC::ex q1 = sm.q[2], q2 = sm.q[3];
+  const GiNaC::ex expected = 420 * cos(q2) / (-4747 + 650 * cos(2 * q1 - 2 * q2) + 700 * cos(2 * q2));
+  EXPECT_TRUE((Delta(4, 3) - expected).normal().is_zero()) << Delta(4, 3);
+}
+
+}  // namespace
+}  // namespace eom

@@ -73,4 +73,11 @@ struct FrameRequest {
 /// an unknown link.
 Equations derive_poses(const SymbolicModel& model, const std::vector<FrameRequest>& frames);
 
+/// The closed forms of the named contacts: position p_NAME, Jacobian J_NAME
+/// and bias Jdqd_NAME (= dJ/dt qd) of each; with `impact`, also the plastic
+/// impact map Delta (qd+ = Delta(q) qd-) and impulse map Lambda for the
+/// contacts striking together, as rational functions of sines and cosines.
+/// Throws InputError for an unknown contact.
+Equations derive_contacts(const SymbolicModel& model, const std::vector<std::string>& contacts, bool impact);
+
 }  // namespace eom
