@@ -77,3 +77,7 @@ if(MUJOCO_LIBRARY AND MUJOCO_INCLUDE_DIR)
 else()
   target_compile_definitions(eom_bench_load PRIVATE EOM_BENCH_HAS_MUJOCO=0)
 endif()
+
+add_executable(eom_bench_contact contact_bench.cpp)
+target_link_libraries(eom_bench_contact PRIVATE eom::eom benchmark::benchmark)
+target_compile_definitions(eom_bench_contact PRIVATE EOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EOM_ROBOTS_DIR="${EOM_ROBOTS_DIR}")

@@ -81,9 +81,10 @@ struct DataTpl {
   // scratch
   VecX<Scalar> rhs;       // B u - C qd - G (nv)
   MatX<Scalar> D_factor;  // D = L^T diag L, factored in place along the tree (forward dynamics)
-  // contact solves: the active rows, D^-1 J^T and J D^-1 J^T for them (first m used)
+  // contact solves: the active rows, diag^-1/2 L^-T J^T (D = L^T diag L) and
+  // J D^-1 J^T for them (first m used)
   std::vector<int> active_row;     // (ncontact_row)
-  MatX<Scalar> contact_DinvJt;     // (nv x ncontact_row)
+  MatX<Scalar> contact_Y;          // (nv x ncontact_row)
   MatX<Scalar> contact_inverse_inertia;  // J D^-1 J^T, factored in place (ncontact_row x ncontact_row)
   VecX<Scalar> contact_rhs;        // (ncontact_row)
   VecX<Scalar> scratch_v;          // (nv)

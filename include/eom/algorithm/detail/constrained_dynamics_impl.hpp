@@ -25,9 +25,12 @@ const VecX<Scalar>& compute_constrained_dynamics_tau(const ModelTpl<Scalar>& mod
   detail::rnea_pass<Scalar>(model, data, q, qd, nullptr, true, data.rhs, true);
   data.rhs = tau - data.rhs;  // tau - C qd - G
   const int m = detail::factor_contact_system(kFunction, model, data, active);
-  // unconstrained accelerations, then the forces that keep the rows still
-  data.qdd = data.rhs;
-  detail::solve_mass_matrix(data, data.qdd);
+  // the rows' acceleration without contact forces, J D^-1 (tau - C qd - G) + dJ/dt qd,
+  // and the forces that bring it to the target
+  if (m > 0) {
+    data.qdd = data.rhs;
+    detail::project_on_contacts(data, m, data.qdd);
+  }
   const bool position = options.baumgarte_kp != 0, velocity = options.baumgarte_kd != 0;
   for (int a = 0; a < m; ++a) {
     const int row = data.active_row[static_cast<std::size_t>(a)];
@@ -46,14 +49,18 @@ const VecX<Scalar>& compute_constrained_dynamics_tau(const ModelTpl<Scalar>& mod
         target -= Scalar(options.baumgarte_kp) * (data.contact_p_W(axis, c) - anchor);
       }
     }
-    data.contact_rhs[a] = target - data.contact_Jdqd[row] - data.contact_J.row(row).dot(data.qdd);
+    data.contact_rhs[a] = target - data.contact_Jdqd[row] - data.contact_rhs[a];
   }
   detail::solve_contact_system(data, m);
+  // qdd = D^-1 (tau - C qd - G + J^T lambda): one more solve
   data.contact_force.setZero();
+  data.qdd = data.rhs;
   for (int a = 0; a < m; ++a) {
-    data.qdd.noalias() += data.contact_DinvJt.col(a) * data.contact_rhs[a];
-    data.contact_force[data.active_row[static_cast<std::size_t>(a)]] = data.contact_rhs[a];
+    const int row = data.active_row[static_cast<std::size_t>(a)];
+    data.qdd.noalias() += data.contact_J.row(row).transpose() * data.contact_rhs[a];
+    data.contact_force[row] = data.contact_rhs[a];
   }
+  detail::solve_mass_matrix(data, data.qdd);
   return data.qdd;
 }
 

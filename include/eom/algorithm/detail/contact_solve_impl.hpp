@@ -48,6 +48,8 @@ template <typename Scalar>
 }
 
 // Steps above; returns m, the number of active rows (data.active_row[0..m)).
+// With D = L^T diag L: Y = L^-T J^T (half a solve per row, on one branch of
+// the tree), J D^-1 J^T = Y^T diag^-1 Y.
 template <typename Scalar>
 int factor_contact_system(const char* function, const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
                           ContactSet active) {
@@ -58,19 +60,18 @@ int factor_contact_system(const char* function, const ModelTpl<Scalar>& model, D
     for (int r = 0; r < contact_dim(model.contact_type[c]); ++r) data.active_row[static_cast<std::size_t>(m++)] = model.contact_row[c] + r;
   }
   for (int a = 0; a < m; ++a) {
-    auto column = data.contact_DinvJt.col(a);
+    auto column = data.contact_Y.col(a);
     column = data.contact_J.row(data.active_row[static_cast<std::size_t>(a)]).transpose();
-    solve_mass_matrix(data, column);
-  }
-  auto M = data.contact_inverse_inertia.topLeftCorner(m, m);
-  Scalar largest = Scalar(0);
-  for (int a = 0; a < m; ++a) {
-    for (int b = 0; b <= a; ++b) {
-      M(a, b) = data.contact_J.row(data.active_row[static_cast<std::size_t>(a)]).dot(data.contact_DinvJt.col(b));
-    }
-    largest = std::max(largest, M(a, a));
+    solve_factor_transposed(data, column);
   }
   if (m == 0) return 0;
+  // scaled by diag^-1/2 so that the product is symmetric by construction
+  data.scratch_v = data.D_factor.diagonal().cwiseSqrt().cwiseInverse();
+  for (int a = 0; a < m; ++a) data.contact_Y.col(a).array() *= data.scratch_v.array();
+  auto M = data.contact_inverse_inertia.topLeftCorner(m, m);
+  M.template triangularView<Eigen::Lower>() = data.contact_Y.leftCols(m).transpose() * data.contact_Y.leftCols(m);
+  Scalar largest = Scalar(0);
+  for (int a = 0; a < m; ++a) largest = std::max(largest, M(a, a));
   Eigen::Ref<MatX<Scalar>> in_place(M);
   Eigen::LLT<Eigen::Ref<MatX<Scalar>>, Eigen::Lower> llt(in_place);
   // a pivot at round-off level is a lost rank, not a stiff contact
@@ -78,6 +79,15 @@ int factor_contact_system(const char* function, const ModelTpl<Scalar>& model, D
   for (int a = 0; a < m && !singular; ++a) singular = !(M(a, a) * M(a, a) > Scalar(1e-11) * largest);
   if (singular) throw_redundant(function, model, data, active);
   return m;
+}
+
+// J_a D^-1 b for the active rows, into data.contact_rhs: b is overwritten by
+// diag^-1/2 L^-T b.
+template <typename Scalar, typename Vector>
+void project_on_contacts(DataTpl<Scalar>& data, int m, Vector&& b) {
+  solve_factor_transposed(data, b);
+  b.array() *= data.scratch_v.array();
+  data.contact_rhs.head(m).noalias() = data.contact_Y.leftCols(m).transpose() * b;
 }
 
 // x = (J D^-1 J^T)^-1 x for the first m entries of data.contact_rhs.

@@ -47,16 +47,27 @@ void factor_mass_matrix(const char* function, const ModelTpl<Scalar>& model, Dat
   }
 }
 
-// D x = b in place, with the factor above.
+// y = L^-T b in place (leaves first). Entries that are zero are skipped: a
+// contact Jacobian's column lives on one branch, and stays there.
+template <typename Scalar, typename Vector>
+void solve_factor_transposed(const DataTpl<Scalar>& data, Vector&& b) {
+  const MatX<Scalar>& H = data.D_factor;
+  const std::vector<int>& parent = data.velocity_parent;
+  const std::vector<int>& order = data.velocity_tree_order;
+  for (auto t = order.rbegin(); t != order.rend(); ++t) {
+    const Scalar bk = b[*t];
+    if (bk == Scalar(0)) continue;
+    for (int i = parent[*t]; i >= 0; i = parent[i]) b[i] -= H(*t, i) * bk;
+  }
+}
+
+// D x = b in place, with the factor above: L^T y = b, then diag, then L x = y.
 template <typename Scalar, typename Vector>
 void solve_mass_matrix(const DataTpl<Scalar>& data, Vector&& b) {
   const MatX<Scalar>& H = data.D_factor;
   const std::vector<int>& parent = data.velocity_parent;
   const std::vector<int>& order = data.velocity_tree_order;
-  // L^T y = b, leaves first; then diag; then L x = y, root first
-  for (auto t = order.rbegin(); t != order.rend(); ++t) {
-    for (int i = parent[*t]; i >= 0; i = parent[i]) b[i] -= H(*t, i) * b[*t];
-  }
+  solve_factor_transposed(data, b);
   for (Eigen::Index k = 0; k < b.size(); ++k) b[k] /= H(k, k);
   for (const int k : order) {
     for (int i = parent[k]; i >= 0; i = parent[i]) b[k] -= H(k, i) * b[i];

@@ -54,7 +54,7 @@ DataTpl<Scalar>::DataTpl(const ModelTpl<Scalar>& model)
       rhs(VecX<Scalar>::Zero(model.nv)),
       D_factor(MatX<Scalar>::Zero(model.nv, model.nv)),
       active_row(static_cast<std::size_t>(model.ncontact_row), 0),
-      contact_DinvJt(MatX<Scalar>::Zero(model.nv, model.ncontact_row)),
+      contact_Y(MatX<Scalar>::Zero(model.nv, model.ncontact_row)),
       contact_inverse_inertia(MatX<Scalar>::Zero(model.ncontact_row, model.ncontact_row)),
       contact_rhs(VecX<Scalar>::Zero(model.ncontact_row)),
       scratch_v(VecX<Scalar>::Zero(model.nv)) {
