@@ -155,7 +155,18 @@ std::vector<std::string> contact_names(const std::string& option, const std::vec
                                        ModelOptions& options) {
   std::vector<std::string> names;
   for (const std::string& list : words) {
-    for (const std::string& w : split_list(list)) {
+    // "a=L@0,0,1,b=M": commas separate contacts, except inside a point
+    std::vector<std::string> items;
+    for (const std::string& item : split_list(list)) {
+      const bool coordinate = !item.empty() && (std::isdigit(static_cast<unsigned char>(item[0])) != 0 ||
+                                                std::string("+-.(").find(item[0]) != std::string::npos);
+      if (coordinate && !items.empty() && items.back().find('@') != std::string::npos) {
+        items.back() += "," + item;
+      } else {
+        items.push_back(item);
+      }
+    }
+    for (const std::string& w : items) {
       const std::size_t eq = w.find('=');
       if (eq == std::string::npos) {
         names.push_back(w);

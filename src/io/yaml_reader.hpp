@@ -26,7 +26,8 @@ class Reader {
   Reader(std::string file, const YAML::Node& root) : file_(std::move(file)) { index(root, 0); }
 
   SourceLocation at(const YAML::Node& node) const {
-    const auto key = key_line_.find(node.Mark().pos);
+    // only collections: a block's first key starts where the block does
+    const auto key = node.IsScalar() ? key_line_.end() : key_line_.find(node.Mark().pos);
     if (key != key_line_.end()) return {file_, key->second};
     return {file_, node.Mark().line >= 0 ? node.Mark().line + 1 : 0};
   }

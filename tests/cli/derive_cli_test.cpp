@@ -153,7 +153,8 @@ INSTANTIATE_TEST_SUITE_P(
                       LatexCase{"regressor", "derive " + kRpArmModel + " --regressor"},
                       LatexCase{"lagrange", "lagrange " + std::string(EOM_SOURCE_DIR) + "/examples/three_link_absolute_energy.yaml"},
                       LatexCase{"transform", "transform " + kBiped + " --to \"x, y, th1 = q1 + q3 - pi, th2 = pi - q2 - q3, th3 = q3\""},
-                      LatexCase{"pose", "pose " + kRpArmModel + " --frame link1@com,link2@com"}),
+                      LatexCase{"pose", "pose " + kRpArmModel + " --frame link1@com,link2@com"},
+                      LatexCase{"impact_map", "derive " + kBiped + " --contact foot2"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(DeriveCli, MatlabIsAFunctionFile) {
