@@ -22,6 +22,7 @@ Run add_info(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("info", "Summarise a model: coordinates, velocities, bodies, total mass, warnings");
   sub->add_option("MODEL", o->model, "Model file (.yaml or .urdf)")->required();
   sub->add_option("--format", o->format, "text or json")->check(CLI::IsMember({"text", "json"}));
+  add_contacts_file_option(sub, o->model_options);
   add_model_options(sub, o->model_options);
   return [o, sub] {
     if (!sub->parsed()) return;
@@ -30,6 +31,23 @@ Run add_info(CLI::App& app) {
     const std::vector<std::string>& velocities = model.velocity_name;
     std::vector<std::string> bodies;
     for (int i : model.body_link) bodies.push_back(model.link_name[static_cast<std::size_t>(i)]);
+    // each relabelled coordinate's new value, as the file would write it
+    std::vector<std::pair<std::string, std::string>> relabel;
+    if (!model.relabel.empty()) {
+      for (int r = 0; r < model.nq; ++r) {
+        const auto row = model.relabel.A.row(r);
+        if (row.isApprox(Eigen::RowVectorXd::Unit(model.nq, r), 0) && model.relabel.b[r] == 0) continue;
+        std::string value;
+        for (int c = 0; c < model.nq; ++c) {
+          const double a = row[c];
+          if (a == 0) continue;
+          const std::string sign = a < 0 ? (value.empty() ? "-" : " - ") : (value.empty() ? "" : " + ");
+          value += sign + (std::abs(a) == 1 ? "" : fmt::format("{:g}*", std::abs(a))) + model.coordinate_name[c];
+        }
+        if (model.relabel.b[r] != 0) value += fmt::format(" {} {:g}", model.relabel.b[r] < 0 ? "-" : "+", std::abs(model.relabel.b[r]));
+        relabel.emplace_back(model.coordinate_name[r], value.empty() ? "0" : value);
+      }
+    }
     if (o->format == "json") {
       nlohmann::ordered_json j;
       j["model"] = model.name;
@@ -53,6 +71,27 @@ Run add_info(CLI::App& app) {
                                             {"velocity", finite(model.velocity_limit[v])}, {"effort", finite(model.effort_limit[v])}};
       }
       j["limits"] = limits;
+      nlohmann::ordered_json contacts = nlohmann::json::array();
+      for (int c = 0; c < model.ncontact; ++c) {
+        const Eigen::Vector3d& p = model.contact_point[c];
+        contacts.push_back({{"name", model.contact_name[c]}, {"link", model.link_name[model.contact_link[c]]},
+                            {"type", contact_type_name(model.contact_type[c])}, {"point", {p.x(), p.y(), p.z()}}});
+      }
+      j["contacts"] = contacts;
+      if (model.relabel.empty()) {
+        j["relabel"] = nullptr;
+      } else {
+        nlohmann::ordered_json map;
+        for (const auto& [name, value] : relabel) map[name] = value;
+        nlohmann::json A = nlohmann::json::array();
+        for (int r = 0; r < model.nq; ++r) {
+          std::vector<double> row;
+          for (int c = 0; c < model.nq; ++c) row.push_back(model.relabel.A(r, c));
+          A.push_back(row);
+        }
+        j["relabel"] = {{"map", map}, {"A", A},
+                        {"b", std::vector<double>(model.relabel.b.data(), model.relabel.b.data() + model.relabel.b.size())}};
+      }
       j["warnings"] = warnings;
       write_output("", j.dump(2) + "\n");
       return;
@@ -67,6 +106,19 @@ Run add_info(CLI::App& app) {
     int limited = 0;
     for (int k = 0; k < model.nq; ++k) limited += std::isfinite(model.position_lower[k]) || std::isfinite(model.position_upper[k]);
     text += fmt::format("  {} coordinates with position limits (--format json lists them)\n", limited);
+    if (model.ncontact > 0) {
+      std::vector<std::string> contacts;
+      for (int c = 0; c < model.ncontact; ++c) {
+        contacts.push_back(fmt::format("{} ({} on {})", model.contact_name[c], contact_type_name(model.contact_type[c]),
+                                       model.link_name[model.contact_link[c]]));
+      }
+      text += fmt::format("  {} contacts: {}\n", model.ncontact, fmt::join(contacts, ", "));
+    }
+    if (!relabel.empty()) {
+      std::vector<std::string> items;
+      for (const auto& [name, value] : relabel) items.push_back(name + " <- " + value);
+      text += fmt::format("  relabel: {}\n", fmt::join(items, ", "));
+    }
     if (!warnings.empty()) text += fmt::format("  {} warnings (on stderr)\n", warnings.size());
     write_output("", text);
   };
