@@ -14,10 +14,6 @@
 namespace eom::cli {
 namespace {
 
-// derive --contact prints the impact map Delta(q) when nv + 3 m stays within
-// this (the seed's biped: 5 + 3 = 8); beyond, GiNaC's rational solve grows fast
-constexpr int kImpactMapBudget = 10;
-
 
 struct DeriveOptions {
   std::string model;
@@ -68,13 +64,11 @@ void run_derive(DeriveOptions& o) {
   const SymbolicModel model = build_symbolic_model(spec, parse_keep(o.keep, &spec), overrides);
   if (!contacts.empty()) {
     if (o.regressor || o.form == "craig") throw InputError({"--contact", 0}, "goes with the Lagrange form, not with --regressor or --form craig");
-    // the impact map's symbolic solve stays small only for small models
-    const bool impact = model.model.nv + 3 * static_cast<int>(contacts.size()) <= kImpactMapBudget;
-    Equations eq = derive_contacts(model, contacts, impact);
-    if (!impact) {
-      report_after_commit(fmt::format("eom derive: note: the impact map Delta is not printed: its symbolic solve is for "
-                                      "models with nv + 3 * contacts <= {}; eom impact evaluates it at any state",
-                                      kImpactMapBudget));
+    std::string why_not;
+    Equations eq = derive_contacts(model, contacts, true, &why_not);
+    if (!why_not.empty()) {
+      report_after_commit("eom derive: note: the impact map Delta is not printed: " + why_not +
+                          "; eom impact evaluates it at any state");
     }
     if (!only.empty()) {
       std::set<std::string> needed = only;

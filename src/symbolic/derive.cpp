@@ -12,6 +12,8 @@
 #include "eom/io/build_model.hpp"
 #include "eom/model/data.hpp"
 
+#include <Eigen/LU>
+
 namespace eom {
 
 const std::vector<std::string>& standard_term_order() {
@@ -361,6 +363,10 @@ Equations derive_poses(const SymbolicModel& sm, const std::vector<FrameRequest>&
 
 namespace {
 
+// the impact map's symbolic solve stays small up to this many unknowns
+// (the seed's biped striking with one foot: 5 + 2)
+constexpr int kImpactMapMaxSize = 10;
+
 // Delta(q), with qd+ = Delta qd- for the plastic impact that holds `rows`:
 // [D -J^T; J 0] [qd+; Lambda] = [D qd-; 0] solved by GiNaC as rational
 // functions of the sines and cosines, then each numerator and denominator
@@ -406,7 +412,8 @@ ImpactMap impact_map(const MatX<Sym>& D, const MatX<Sym>& J) {
 
 }  // namespace
 
-Equations derive_contacts(const SymbolicModel& sm, const std::vector<std::string>& contacts, bool impact) {
+Equations derive_contacts(const SymbolicModel& sm, const std::vector<std::string>& contacts, bool impact,
+                          std::string* why_no_impact_map) {
   Derivation d(sm);
   auto& [scope, model, eq, data, q, qd] = d;
   ContactSet held;
@@ -437,7 +444,30 @@ Equations derive_contacts(const SymbolicModel& sm, const std::vector<std::string
     add_term(eq, "J_" + name, "Jacobian of contact '" + name + "': its velocity (" + axes + ") = J qd", J);
     add_term(eq, "Jdqd_" + name, "dJ/dt qd of contact '" + name + "': its acceleration = J qdd + dJ/dt qd", Jdqd);
   }
-  if (impact && !rows.empty()) {
+  // the impact map only where its symbolic solve stays small and exists
+  const auto m = static_cast<int>(rows.size());
+  std::string why;
+  bool planar_contacts = true;
+  for (int c = 0; c < model.ncontact; ++c) planar_contacts = planar_contacts && (!held.contains(c) || model.contact_type[c] == ContactType::kPlanarPoint);
+  if (!planar_contacts) {
+    why = "it is printed for planar_point contacts of planar models";
+  } else if (model.nv + m > kImpactMapMaxSize) {
+    why = "its system has nv + rows = " + std::to_string(model.nv + m) + " > " + std::to_string(kImpactMapMaxSize) + " unknowns";
+  } else {
+    // independent rows, checked at a generic configuration
+    GiNaC::lst at;
+    for (int k = 0; k < model.nq; ++k) at.append(sm.q[static_cast<std::size_t>(k)] == 0.3 + 0.7 * k);
+    for (const SymbolicParameter& p : sm.parameters) at.append(p.symbol == p.value);
+    Eigen::MatrixXd Jn(m, model.nv);
+    for (int r = 0; r < m; ++r)
+      for (int k = 0; k < model.nv; ++k)
+        Jn(r, k) = GiNaC::ex_to<GiNaC::numeric>(data.contact_J(rows[static_cast<std::size_t>(r)], k).to_ex().subs(at).evalf()).to_double();
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(Jn);
+    lu.setThreshold(1e-9);
+    if (lu.rank() < m) why = "the contacts' rows are not independent (they hold " + std::to_string(lu.rank()) + " of their " + std::to_string(m) + " directions)";
+  }
+  if (why_no_impact_map != nullptr) *why_no_impact_map = impact ? why : "";
+  if (impact && why.empty() && !rows.empty()) {
     const MatX<Sym> D = compute_mass_matrix(model, data, q);
     MatX<Sym> J(static_cast<Eigen::Index>(rows.size()), model.nv);
     for (std::size_t r = 0; r < rows.size(); ++r) J.row(static_cast<Eigen::Index>(r)) = data.contact_J.row(rows[r]);

@@ -117,6 +117,26 @@ TEST(DeriveContactCli, PythonClosedFormsMatchEvalAndImpact) {
   for (int k = 0; k < 5; ++k) EXPECT_NEAR(py["qd_plus"][k].get<double>(), impact["qd_plus"][k].get<double>(), 1e-12);
 }
 
+std::string biped_model_with(const std::string& name, const std::string& extra);
+
+TEST(DeriveContactCli, ImpactMapOnlyWhereItExists) {
+  // two planar points at one place: J, but no impact map (the rows are dependent)
+  const test::CommandResult twice = test::run_eom(
+      "derive " + biped_model_with("heel.yaml", "contacts:\n  - {name: foot1, link: leg1, point: [0, l_leg, 0], type: planar_point}\n"
+                                                "  - {name: heel, link: leg1, point: [0, l_leg, 0], type: planar_point}\n") +
+      " --contact foot1,heel");
+  ASSERT_EQ(twice.status, 0) << twice.err;
+  EXPECT_NE(twice.out.find("J_heel[1,1] = 1"), std::string::npos) << twice.out;
+  EXPECT_EQ(twice.out.find("Delta"), std::string::npos) << twice.out;
+  EXPECT_NE(twice.err.find("eom derive: note: the impact map Delta is not printed: the contacts' rows are not independent"),
+            std::string::npos) << twice.err;
+  // a 3-D point: only the contact's kinematics, and a note
+  const test::CommandResult point = test::run_eom("derive " + kFeetBiped + " --contact toe=leg1@0,1,0");
+  ASSERT_EQ(point.status, 0) << point.err;
+  EXPECT_NE(point.out.find("p_toe[3] = 0") == std::string::npos ? point.out.find("J_toe") : 0, std::string::npos);
+  EXPECT_NE(point.err.find("it is printed for planar_point contacts of planar models"), std::string::npos) << point.err;
+}
+
 TEST(EvalContactCli, HeldFootDoesNotAccelerate) {
   const nlohmann::json j = parsed_json(test::run_eom("eval " + kFeetBiped + " " + kStrikeState + " --contact foot1 --u \"1 2\" --format json"));
   ASSERT_EQ(j["contact_rows"].size(), 2u);

@@ -74,10 +74,14 @@ struct FrameRequest {
 Equations derive_poses(const SymbolicModel& model, const std::vector<FrameRequest>& frames);
 
 /// The closed forms of the named contacts: position p_NAME, Jacobian J_NAME
-/// and bias Jdqd_NAME (= dJ/dt qd) of each; with `impact`, also the plastic
-/// impact map Delta (qd+ = Delta(q) qd-) and impulse map Lambda for the
-/// contacts striking together, as rational functions of sines and cosines.
+/// and bias Jdqd_NAME (= dJ/dt qd) of each; with `impact_map`, also the
+/// plastic impact map Delta (qd+ = Delta(q) qd-) and impulse map Lambda for
+/// the contacts striking together, as rational functions of sines and
+/// cosines with one denominator. The impact map is derived only where its
+/// solve stays small: planar_point contacts of a planar model, nv + rows <= 10,
+/// independent rows; otherwise `why_no_impact_map` says why.
 /// Throws InputError for an unknown contact.
-Equations derive_contacts(const SymbolicModel& model, const std::vector<std::string>& contacts, bool impact);
+Equations derive_contacts(const SymbolicModel& model, const std::vector<std::string>& contacts, bool impact_map = true,
+                          std::string* why_no_impact_map = nullptr);
 
 }  // namespace eom
