@@ -18,6 +18,10 @@ demo: build
 	@$(BUILD)/eom eval examples/three_link.yaml \
 	  --q "0.5 sqrt(3)/2 150deg 120deg 30deg" \
 	  --qd "-0.8049 -0.4430 0.0938 0.9150 0.9298"
+	@echo
+	@echo "== eom impact: its swing foot strikes, the stance foot lifts off, the legs swap =="
+	@$(BUILD)/eom impact examples/three_link.yaml --contact foot2 --release foot1 \
+	  --q "0.2955 0.9553 3.3416 2.7416 0.1" --qd "0.7643 -0.2364 0.7 -0.4 0.1" --relabel
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

@@ -9,7 +9,16 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     const eom::Model model = eom::build_model(eom::read_model_yaml_string(text, "fuzz.yaml"));
     eom::Data d(model);
-    eom::compute_mass_matrix(model, d, Eigen::VectorXd::Zero(model.nq));
+    const Eigen::VectorXd q = Eigen::VectorXd::Constant(model.nq, 0.3), qd = Eigen::VectorXd::Constant(model.nv, 0.2);
+    eom::compute_mass_matrix(model, d, q);
+    if (model.ncontact > 0) {
+      eom::ContactSet all;
+      for (int c = 0; c < model.ncontact; ++c) all.insert(c);
+      try {
+        eom::compute_reset(model, d, q, qd, all);
+      } catch (const eom::ArgumentError&) {  // a singular D or redundant contacts: said so, not a crash
+      }
+    }
   }
   EOM_FUZZ_ALLOWED_ERRORS
   return 0;

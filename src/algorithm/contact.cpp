@@ -10,7 +10,7 @@ void check_contacts(const char* function, const Model& model, const Data& data, 
                         " contact rows, the model " + std::to_string(model.ncontact_row) +
                         ": make Data again after adding contacts");
   }
-  if ((set.bits() >> model.ncontact) != 0 && model.ncontact < ContactSet::kMaxContacts) {
+  if (model.ncontact < ContactSet::kMaxContacts && (set.bits() >> model.ncontact) != 0) {
     throw ArgumentError(std::string(function) + ": the contact set names a contact beyond model.ncontact = " +
                         std::to_string(model.ncontact));
   }

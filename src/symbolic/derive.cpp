@@ -259,8 +259,9 @@ Equations derive_equations(const SymbolicModel& sm, const std::set<std::string>&
   Derivation d(sm);
   auto& [scope, model, eq, data, q, qd] = d;
   const auto wanted = [&](const std::string& t) { return only.empty() || only.count(t) != 0; };
-  const auto add = [&](const std::string& name, const std::string& description, ExMatrix value) {
-    add_term(eq, name, description, std::move(value));
+  // d.eq, not the binding: clang before 16 cannot capture structured bindings
+  const auto add = [&d](const std::string& name, const std::string& description, ExMatrix value) {
+    add_term(d.eq, name, description, std::move(value));
   };
   if (wanted("P") || wanted("Pdot")) {
     compute_velocities(model, data, q, qd);

@@ -18,6 +18,7 @@
 
 #include "eom/eom.hpp"
 #include "eom/io/build_model.hpp"
+#include "eom/io/yaml.hpp"
 #include "support/matrix_near.hpp"
 #include "support/random_model.hpp"
 #include "support/robots.hpp"
@@ -223,6 +224,31 @@ TEST(Contact, RedundantContactsAreNamed) {
                ArgumentError);  // a floating model is not planar
   Data stale(test::random_floating_model(rng, 4));
   EXPECT_THROW(compute_impact(model, stale, q, qd, {0}), ArgumentError);
+}
+
+TEST(Contact, LumpingFixedLinksCarriesTheContacts) {
+  // a foot welded under a shin: lumped into the shin, its contact moves with it
+  const char* text = R"(
+name: leg
+links:
+  - {name: thigh, parent: world, joint: {type: revolute, axis: [0, 1, 0]}, mass: 2, inertia: {ixx: 0.1, iyy: 0.1, izz: 0.1}}
+  - {name: shin, parent: thigh, joint: {type: revolute, axis: [0, 1, 0], origin: {xyz: [0, 0, -0.4]}}, mass: 1, com: [0, 0, -0.2], inertia: {ixx: 0.05, iyy: 0.05, izz: 0.01}}
+  - {name: foot, parent: shin, joint: {type: fixed, origin: {xyz: [0.05, 0, -0.4], rpy: [0, 0.3, 0]}}, mass: 0.2, inertia: {ixx: 0.001, iyy: 0.001, izz: 0.001}}
+contacts:
+  - {name: toe, link: foot, point: [0.1, 0, -0.02]}
+)";
+  const ModelDescription description = describe_model(read_model_yaml_string(text, "leg.yaml"));
+  const Model plain = build_model(description);
+  const Model lumped = load_description(description);
+  ASSERT_LT(lumped.nlink, plain.nlink);
+  EXPECT_EQ(lumped.link_name[lumped.contact_link[0]], "shin");
+  const Eigen::Vector2d q(0.4, -0.9), qd(1.0, -2.0);
+  Data a(plain), b(lumped);
+  compute_contact_kinematics(plain, a, q, qd);
+  compute_contact_kinematics(lumped, b, q, qd);
+  EXPECT_TRUE(matrix_near(a.contact_p_W, b.contact_p_W, 1e-14));
+  EXPECT_TRUE(matrix_near(a.contact_J, b.contact_J, 1e-14));
+  EXPECT_TRUE(matrix_near(a.contact_Jdqd, b.contact_Jdqd, 1e-13));
 }
 
 // ---- 3-D robots from ../shared/robots, floating, with several feet -----------

@@ -86,6 +86,24 @@ TEST(ImpactCli, Solo12LandsOnFourFeet) {
   EXPECT_EQ(k["qd_plus"], j["qd_plus"]);
 }
 
+TEST(ImpactCli, ICubLandsOnOneFootThenTwo) {
+  if (!std::filesystem::exists(test::robots_dir() + "/icub.urdf")) GTEST_SKIP() << "no shared robots at " << test::robots_dir();
+  std::string q = "0 0 0.6 0 0 0 1", qd = "0 0 -0.5 0 0 0";
+  for (int k = 0; k < 29; ++k) {
+    q += " 0.1";
+    qd += " 0";
+  }
+  for (const std::string feet : {"l=l_sole", "l=l_sole,r=r_sole"}) {
+    const nlohmann::json j = parsed_json(test::run_eom("impact " + test::robots_dir() + "/icub.urdf --floating-base --contact " + feet +
+                                                       " --q \"" + q + "\" --qd \"" + qd + "\" --format json"));
+    for (const auto& c : j["contacts"]) {
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(c["velocity_after"][k].get<double>(), 0, 1e-10) << feet;
+      EXPECT_GT(c["normal_impulse"].get<double>(), 0) << feet;
+    }
+    EXPECT_GT(j["kinetic_energy"]["lost"].get<double>(), 0) << feet;
+  }
+}
+
 TEST(DeriveContactCli, MatlabFunctionGivesTheContactJacobian) {
   const test::CommandResult r = test::run_eom("derive " + kFeetBiped + " --contact foot2 --format matlab");
   ASSERT_EQ(r.status, 0) << r.err;

@@ -59,3 +59,14 @@ links:
     mass: m_torso
     com: [0, l_torso/2, 0]
     inertia: {ixx: I_torso, iyy: I_torso, izz: I_torso}
+
+# the feet: the far ends of the legs, held in the x-y plane when on the ground
+contacts:
+  - {name: foot1, link: leg1, point: [0, l_leg, 0], type: planar_point}
+  - {name: foot2, link: leg2, point: [0, l_leg, 0], type: planar_point}
+
+# when the swing leg lands the legs swap roles: new q1 = old q2 and back;
+# the hip (x, y) and the torso angle q3 stay
+relabel:
+  q1: q2
+  q2: q1
