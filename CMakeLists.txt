@@ -27,6 +27,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(urdfdom REQUIRED)
+find_package(SUNDIALS 6 REQUIRED CONFIG)  # CVODE: hybrid simulation
 
 # eom::dynamics, the numeric library: model, algorithms, URDF reading. No
 # computer algebra (GiNaC, CLN) and C++17 public headers, so that it fits into
@@ -86,13 +87,14 @@ add_library(eom
   src/plot/svg_plot.cpp
   src/codegen/traced.cpp
   src/codegen/codegen.cpp
+  src/simulation/ode_integrator.cpp
 )
 add_library(eom::eom ALIAS eom)
 target_compile_features(eom PUBLIC cxx_std_20)
 target_include_directories(eom PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(eom PUBLIC eom_dynamics Eigen3::Eigen PkgConfig::GINAC PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(eom PUBLIC eom_dynamics Eigen3::Eigen PkgConfig::GINAC PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json SUNDIALS::cvode_shared)
 set_target_properties(eom PROPERTIES POSITION_INDEPENDENT_CODE ON)
 eom_set_warnings(eom)
 

@@ -11,6 +11,7 @@ packages=(
   liburdfdom-dev libtinyxml-dev  # URDF robot descriptions (and the XML reader behind them)
   libcli11-dev           # command line
   libfmt-dev             # formatting
+  libsundials-dev        # CVODE: hybrid simulation (integration with event location)
   nlohmann-json3-dev     # JSON output
   libgtest-dev           # tests
   libbenchmark-dev       # benchmarks

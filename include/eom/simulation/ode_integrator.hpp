@@ -1,0 +1,75 @@
+// Integration of x' = f(t, x) with event location, by SUNDIALS CVODE (the
+// field's variable-order, variable-step integrator with root finding): the
+// continuous half of a hybrid simulation. A thin owner of CVODE's objects.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace eom {
+
+/// The integrator failed (too much work, step size underflow, a NaN from the
+/// right-hand side): the message says at what time and state.
+class IntegrationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct IntegratorOptions {
+  double rtol = 1e-8;    // relative tolerance
+  double atol = 1e-10;   // absolute tolerance, every component
+  double max_step = 0;   // largest step, s (0: no limit)
+  long max_steps = 500000;  // steps per call to advance() before giving up
+  /// Adams-Moulton with fixed-point iteration (non-stiff mechanics, no
+  /// Jacobian), or BDF with a dense Newton solve (stiff: high gains).
+  enum class Method { kAdams, kBdf } method = Method::kAdams;
+};
+
+class OdeIntegrator {
+ public:
+  using Vector = Eigen::VectorXd;
+  using ConstRef = Eigen::Ref<const Eigen::VectorXd>;
+  using Ref = Eigen::Ref<Eigen::VectorXd>;
+  /// x' = f(t, x): writes xdot. May throw; the exception reaches advance()'s caller.
+  using Rhs = std::function<void(double t, ConstRef x, Ref xdot)>;
+  /// Event functions g(t, x) (nroots of them): an event is a zero crossing.
+  using Roots = std::function<void(double t, ConstRef x, Ref g)>;
+
+  /// `direction[i]`: +1 only rising crossings of g_i, -1 only falling, 0 both.
+  OdeIntegrator(int n, Rhs f, int nroots, Roots g, std::vector<int> direction, const IntegratorOptions& options = {});
+  ~OdeIntegrator();
+  OdeIntegrator(const OdeIntegrator&) = delete;
+  OdeIntegrator& operator=(const OdeIntegrator&) = delete;
+
+  /// Starts (or restarts after a reset) at (t0, x0).
+  void reset(double t0, const ConstRef& x0);
+
+  struct Stop {
+    double t = 0;            // where it stopped
+    bool event = false;      // an event function crossed zero at t
+    std::vector<int> fired;  // per event function: +1 rising, -1 falling, 0 not
+  };
+  /// Integrates towards t_out; stops at t_out or at the first event (located
+  /// by CVODE's root finding to within ~1e-14 |t| of its time).
+  Stop advance(double t_out);
+
+  /// The state where the integrator is (after advance()).
+  const Vector& state() const { return x_; }
+  /// The state at any t within the last step (CVODE's interpolant).
+  void interpolate(double t, Ref x) const;
+
+  long steps() const;
+  long rhs_evaluations() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  Vector x_;
+};
+
+}  // namespace eom
