@@ -302,6 +302,7 @@ std::string ExpressionPrinter::power(const GiNaC::ex& base, const GiNaC::ex& exp
       }
     }
     if (n.is_negative()) return (latex ? "\\frac{1}{" : "1/") + power(base, -exponent) + (latex ? "}" : "");
+    if (n.is_equal(1)) return latex ? print(base, 0) : b;  // 1/x, not 1/x^1
     if (n.is_integer()) {
       const std::string k = number(n, false);
       switch (syntax_) {
