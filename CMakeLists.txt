@@ -88,6 +88,7 @@ add_library(eom
   src/codegen/traced.cpp
   src/codegen/codegen.cpp
   src/simulation/ode_integrator.cpp
+  src/simulation/hybrid_system.cpp
 )
 add_library(eom::eom ALIAS eom)
 target_compile_features(eom PUBLIC cxx_std_20)

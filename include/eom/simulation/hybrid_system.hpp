@@ -1,0 +1,107 @@
+// A legged robot as a hybrid system (Drake's vocabulary): domains of
+// continuous motion with some contacts held, guards (a swing foot reaching
+// the ground) and resets (the impact map, then the relabelling of the legs).
+// Plain data; simulate() runs it with CVODE and its event location.
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "eom/algorithm/constrained_dynamics.hpp"
+#include "eom/algorithm/impact.hpp"
+#include "eom/model/model.hpp"
+#include "eom/simulation/ode_integrator.hpp"
+
+namespace eom {
+
+/// The ground: a plane through `point` with unit normal `normal` (up).
+struct Ground {
+  Vec3<double> point = Vec3<double>::Zero();
+  Vec3<double> normal = Vec3<double>::UnitZ();
+  /// Level ground at `height` along the model's up (against gravity).
+  static Ground level(const Model& model, double height = 0);
+  /// Ground through the origin descending along world x by `angle` (rad):
+  /// the normal is up turned towards +x.
+  static Ground sloped(const Model& model, double angle);
+  /// Height of p above the plane.
+  double height_of(const Vec3<double>& p) const { return normal.dot(p - point); }
+};
+
+/// What drives the inputs u in a domain.
+struct Controller {
+  enum class Kind {
+    kPassive,  // u = 0
+    kPd,       // u = -kp (B^T q - reference) - kd B^T qd: PD on the actuated quantities
+  } kind = Kind::kPassive;
+  Eigen::VectorXd kp, kd, reference;  // (nu) for kPd
+};
+
+/// Continuous motion with `contacts` held on the ground.
+struct Domain {
+  std::string name;
+  ContactSet contacts;
+  Controller controller;
+};
+
+/// From domain `from` to domain `to` when contact `guard_contact` comes down
+/// to the ground (its height crosses zero falling). Kneeless walkers scuff:
+/// their swing foot passes through the ground at mid-stance, so a crossing
+/// counts only `ignore_before` s or more into the domain and with the
+/// striking point at least `min_step` ahead (along the ground, towards +x)
+/// of the first contact it releases. The reset: the impact with `arriving`
+/// closing (the held contacts not `releasing` stay), then the relabel map.
+struct Transition {
+  int from = 0, to = 0;
+  int guard_contact = -1;
+  double ignore_before = 0;
+  double min_step = -std::numeric_limits<double>::infinity();  // m
+  ContactSet arriving, releasing;
+  bool relabel = false;
+  double restitution = 0;
+};
+
+struct HybridSystem {
+  Model model;
+  Ground ground;
+  std::vector<Domain> domains;
+  std::vector<Transition> transitions;
+  ConstraintOptions stabilisation{100, 20};  // Baumgarte on the held contacts
+};
+
+/// An impact: when, from where to where, the state before and after.
+struct HybridEvent {
+  double t = 0;
+  int transition = -1, from = -1, to = -1;
+  Eigen::VectorXd q, qd_minus, qd_plus;  // q before the relabelling; qd+ after the impact, before it
+  Eigen::VectorXd q_after, qd_after;     // the state the next domain starts from
+  Eigen::VectorXd impulse;               // stacked contact rows (Data::contact_impulse)
+  double guard_height = 0;               // the striking point's height at the event
+};
+
+struct HybridTrajectory {
+  std::vector<double> t;
+  std::vector<Eigen::VectorXd> q, qd, u;
+  std::vector<int> domain;
+  std::vector<HybridEvent> events;
+  double t_final = 0;
+};
+
+struct SimulationOptions {
+  double t_final = 10;        // s
+  int max_events = -1;        // stop after this many impacts (-1: no limit)
+  double sample_dt = 0.01;    // s between samples (events are always sampled)
+  IntegratorOptions integrator;
+};
+
+/// Runs the hybrid system from (q0, qd0) in domain `domain0` until t_final
+/// or max_events. Throws ArgumentError for a system that does not fit its
+/// model (nq != nv, indices out of range), IntegrationError when CVODE fails.
+HybridTrajectory simulate(const HybridSystem& system, int domain0, const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0,
+                          const SimulationOptions& options = {});
+
+/// The inputs a domain's controller gives at (q, qd).
+void controller_inputs(const Model& model, const Controller& controller, const VecRef<double>& q, const VecRef<double>& qd,
+                       VecX<double>& u);
+
+}  // namespace eom

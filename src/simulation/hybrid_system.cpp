@@ -1,0 +1,207 @@
+#include "eom/simulation/hybrid_system.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "eom/algorithm/check.hpp"
+#include "eom/algorithm/energy.hpp"
+
+namespace eom {
+
+Ground Ground::level(const Model& model, double height) {
+  Ground g;
+  g.normal = ground_normal(model);
+  g.point = height * g.normal;
+  return g;
+}
+
+Ground Ground::sloped(const Model& model, double angle) {
+  Ground g;
+  const Vec3<double> up = ground_normal(model);
+  Vec3<double> forward = Vec3<double>::UnitX() - up.x() * up;
+  if (forward.norm() < 1e-12) forward = Vec3<double>::UnitY() - up.y() * up;
+  forward.normalize();
+  g.normal = std::cos(angle) * up + std::sin(angle) * forward;
+  return g;
+}
+
+void controller_inputs(const Model& model, const Controller& controller, const VecRef<double>& q, const VecRef<double>& qd,
+                       VecX<double>& u) {
+  u.setZero();
+  if (controller.kind == Controller::Kind::kPd) {
+    // the actuated quantities B^T q (exactly them for affine inputs, up to a constant in the reference)
+    u.noalias() -= controller.kd.asDiagonal() * (model.input_matrix.transpose() * qd);
+    u.noalias() -= controller.kp.asDiagonal() * (model.input_matrix.transpose() * q);
+    u += controller.kp.cwiseProduct(controller.reference);
+  }
+}
+
+namespace {
+
+void check_system(const HybridSystem& s, int domain0, const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0) {
+  const Model& m = s.model;
+  if (m.nq != m.nv) throw ArgumentError("simulate: models with free joints (nq != nv) are not simulated yet");
+  detail::check_size("simulate", "q0", q0.size(), "nq", m.nq);
+  detail::check_size("simulate", "qd0", qd0.size(), "nv", m.nv);
+  const int nd = static_cast<int>(s.domains.size());
+  if (domain0 < 0 || domain0 >= nd) throw ArgumentError(fmt::format("simulate: the first domain {} is not one of the {}", domain0, nd));
+  for (const Domain& d : s.domains) {
+    if (d.controller.kind == Controller::Kind::kPd &&
+        (d.controller.kp.size() != m.nu || d.controller.kd.size() != m.nu || d.controller.reference.size() != m.nu)) {
+      throw ArgumentError("simulate: domain '" + d.name + "': PD gains and reference need nu = " + std::to_string(m.nu) + " entries");
+    }
+  }
+  for (const Transition& t : s.transitions) {
+    if (t.from < 0 || t.from >= nd || t.to < 0 || t.to >= nd) throw ArgumentError("simulate: a transition names a domain that is not there");
+    if (t.guard_contact < 0 || t.guard_contact >= m.ncontact) throw ArgumentError("simulate: a transition's guard names no contact");
+    if (t.relabel && m.relabel.empty()) throw ArgumentError("simulate: a transition relabels, but the model has no relabel map");
+  }
+}
+
+}  // namespace
+
+HybridTrajectory simulate(const HybridSystem& system, int domain0, const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0,
+                          const SimulationOptions& options) {
+  check_system(system, domain0, q0, qd0);
+  const Model& model = system.model;
+  const int n = model.nv;
+  Data data(model);
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(model.nu);
+  int domain = domain0;
+  double t_enter = 0;
+
+  const auto contact_height = [&](int contact) {
+    const int link = model.contact_link[contact];
+    return system.ground.height_of(data.link_p_WL[link] + data.link_R_WL[link] * model.contact_point[contact]);
+  };
+  // how far contact a is ahead of contact b along the ground (after forward kinematics)
+  Vec3<double> forward = Vec3<double>::UnitX() - system.ground.normal.x() * system.ground.normal;
+  if (forward.norm() < 1e-12) forward = Vec3<double>::UnitY() - system.ground.normal.y() * system.ground.normal;
+  forward.normalize();
+  const auto step_length = [&](int a, int b) {
+    const auto point = [&](int c) {
+      const int link = model.contact_link[c];
+      return Vec3<double>(data.link_p_WL[link] + data.link_R_WL[link] * model.contact_point[c]);
+    };
+    return forward.dot(point(a) - point(b));
+  };
+  const auto rhs = [&](double, OdeIntegrator::ConstRef x, OdeIntegrator::Ref xd) {
+    const Domain& d = system.domains[static_cast<std::size_t>(domain)];
+    controller_inputs(model, d.controller, x.head(n), x.tail(n), u);
+    compute_constrained_dynamics(model, data, x.head(n), x.tail(n), u, d.contacts, system.stabilisation);
+    xd.head(n) = x.tail(n);
+    xd.tail(n) = data.qdd;
+  };
+  const int ntransition = static_cast<int>(system.transitions.size());
+  const auto guards = [&](double, OdeIntegrator::ConstRef x, OdeIntegrator::Ref g) {
+    compute_forward_kinematics(model, data, x.head(n));
+    for (int k = 0; k < ntransition; ++k) {
+      const Transition& tr = system.transitions[static_cast<std::size_t>(k)];
+      g[k] = tr.from == domain ? contact_height(tr.guard_contact) : 1.0;  // inactive: never crosses
+    }
+  };
+  OdeIntegrator ode(2 * n, rhs, ntransition, guards, std::vector<int>(static_cast<std::size_t>(ntransition), -1), options.integrator);
+
+  HybridTrajectory out;
+  const auto sample = [&](double t, const Eigen::VectorXd& x) {
+    const Domain& d = system.domains[static_cast<std::size_t>(domain)];
+    controller_inputs(model, d.controller, x.head(n), x.tail(n), u);
+    out.t.push_back(t);
+    out.q.push_back(x.head(n));
+    out.qd.push_back(x.tail(n));
+    out.u.push_back(u);
+    out.domain.push_back(domain);
+  };
+  const auto enter = [&](double t, const Eigen::VectorXd& x) {
+    compute_contact_kinematics(model, data, x.head(n), x.tail(n));
+    // a guard that would fire at once: the state starts on the wrong side of it
+    for (const Transition& tr : system.transitions) {
+      if (tr.from != domain || tr.ignore_before > 0) continue;
+      const int c = tr.guard_contact;
+      const double height = system.ground.height_of(data.contact_p_W.col(c)),
+                   rate = system.ground.normal.dot(data.contact_v_W.col(c));
+      int behind = -1;
+      for (int r = 0; r < model.ncontact && behind < 0; ++r) behind = tr.releasing.contains(r) ? r : -1;
+      const bool counts = !std::isfinite(tr.min_step) || behind < 0 ||
+                          forward.dot(data.contact_p_W.col(c) - data.contact_p_W.col(behind)) >= tr.min_step;
+      if (counts && (height < -1e-9 || (height <= 1e-9 && rate < -1e-9))) {
+        throw ArgumentError(fmt::format("simulate: at t = {:.9g}, entering domain '{}', contact '{}' is {} the ground ({} {:.3g} m, "
+                                        "{:.3g} m/s): the state maps off the guard",
+                                        t, system.domains[static_cast<std::size_t>(domain)].name, model.contact_name[static_cast<std::size_t>(c)],
+                                        height < -1e-9 ? "below" : "at and moving into", "height", height, rate));
+      }
+    }
+    anchor_contacts(model, data);  // Baumgarte holds the feet where they landed
+    ode.reset(t, x);
+    t_enter = t;
+  };
+
+  Eigen::VectorXd x(2 * n);
+  x << q0, qd0;
+  enter(0, x);
+  sample(0, x);
+  double t = 0, next_sample = options.sample_dt > 0 ? options.sample_dt : options.t_final;
+  while (t < options.t_final) {
+    const OdeIntegrator::Stop stop = ode.advance(std::min(next_sample, options.t_final));
+    t = stop.t;
+    x = ode.state();
+    if (!stop.event) {
+      sample(t, x);
+      next_sample += options.sample_dt > 0 ? options.sample_dt : options.t_final;
+      continue;
+    }
+    // the transition whose guard fired, out of its blind time and a step ahead
+    int k = -1;
+    compute_forward_kinematics(model, data, x.head(n));
+    for (int i = 0; i < ntransition && k < 0; ++i) {
+      const Transition& tr = system.transitions[static_cast<std::size_t>(i)];
+      if (stop.fired[static_cast<std::size_t>(i)] == 0 || tr.from != domain || t - t_enter < tr.ignore_before) continue;
+      if (std::isfinite(tr.min_step)) {
+        int behind = -1;
+        for (int c = 0; c < model.ncontact && behind < 0; ++c) behind = tr.releasing.contains(c) ? c : -1;
+        if (behind >= 0 && step_length(tr.guard_contact, behind) < tr.min_step) continue;
+      }
+      k = i;
+    }
+    if (k < 0) continue;
+    const Transition& tr = system.transitions[static_cast<std::size_t>(k)];
+    if (t - t_enter < 1e-6) {
+      throw ArgumentError(fmt::format("simulate: contact '{}' strikes {:.3g} s after entering domain '{}' at t = {:.9g}: the reset "
+                                      "leaves it at or moving into the ground (a reset that maps off the guard)",
+                                      model.contact_name[static_cast<std::size_t>(tr.guard_contact)], t - t_enter,
+                                      system.domains[static_cast<std::size_t>(domain)].name, t));
+    }
+    sample(t, x);
+    HybridEvent e;
+    e.t = t;
+    e.transition = k;
+    e.from = domain;
+    e.to = tr.to;
+    e.q = x.head(n);
+    e.qd_minus = x.tail(n);
+    compute_forward_kinematics(model, data, e.q);
+    e.guard_height = contact_height(tr.guard_contact);
+    const ContactSet held = system.domains[static_cast<std::size_t>(domain)].contacts;
+    const ContactSet closed = ContactSet::from_bits(held.bits() & ~tr.releasing.bits()) | tr.arriving;
+    compute_impact(model, data, e.q, e.qd_minus, closed, {tr.restitution});
+    e.qd_plus = data.qd_plus;
+    e.impulse = data.contact_impulse;
+    if (tr.relabel) {
+      apply_relabel(model, e.q, e.qd_plus, e.q_after, e.qd_after);
+    } else {
+      e.q_after = e.q;
+      e.qd_after = e.qd_plus;
+    }
+    out.events.push_back(e);
+    domain = tr.to;
+    x << e.q_after, e.qd_after;
+    enter(t, x);
+    sample(t, x);
+    if (options.max_events >= 0 && static_cast<int>(out.events.size()) >= options.max_events) break;
+  }
+  out.t_final = t;
+  return out;
+}
+
+}  // namespace eom
