@@ -76,6 +76,7 @@ add_library(eom
   src/io/expression.cpp
   src/io/yaml.cpp
   src/io/build_model.cpp
+  src/io/hybrid_file.cpp
   src/symbolic/trig_poly.cpp
   src/symbolic/trig_poly_instances.cpp
   src/symbolic/derive.cpp

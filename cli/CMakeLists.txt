@@ -10,6 +10,7 @@ add_executable(eom_cli
   jacobian.cpp
   pose.cpp
   impact.cpp
+  simulate.cpp
   transform.cpp
   trajectory.cpp
   info.cpp

@@ -31,6 +31,8 @@ Run add_trajectory(CLI::App& app);
 Run add_pose(CLI::App& app);
 /// `eom impact`: the rigid impact map at a state.
 Run add_impact(CLI::App& app);
+/// `eom simulate`: a hybrid system run.
+Run add_simulate(CLI::App& app);
 /// `eom info`: a model's summary.
 Run add_info(CLI::App& app);
 /// `eom codegen`: a robot's dynamics as generated C++.

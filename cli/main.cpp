@@ -76,6 +76,7 @@ int main(int argc, char** argv) {
   runs.push_back(eom::cli::add_transform(app));
   runs.push_back(eom::cli::add_trajectory(app));
   runs.push_back(eom::cli::add_impact(app));
+  runs.push_back(eom::cli::add_simulate(app));
   runs.push_back(eom::cli::add_info(app));
   runs.push_back(eom::cli::add_codegen(app));
 

@@ -164,7 +164,12 @@ HybridTrajectory simulate(const HybridSystem& system, int domain0, const Eigen::
       }
       k = i;
     }
-    if (k < 0) continue;
+    if (k < 0) {
+      // a crossing that does not count (a foot scuffing): restart here, so
+      // that CVODE does not find the same zero again right away
+      ode.reset(t, x);
+      continue;
+    }
     const Transition& tr = system.transitions[static_cast<std::size_t>(k)];
     if (t - t_enter < 1e-6) {
       throw ArgumentError(fmt::format("simulate: contact '{}' strikes {:.3g} s after entering domain '{}' at t = {:.9g}: the reset "

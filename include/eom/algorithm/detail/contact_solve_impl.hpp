@@ -44,7 +44,8 @@ template <typename Scalar>
     rank = now;
     before += (before.empty() ? "'" : ", '") + model.contact_name[c] + "'";
   }
-  throw ArgumentError(std::string(function) + ": the active contacts' inverse inertia J D^-1 J^T is singular");
+  throw ArgumentError(std::string(function) + ": the active contacts' inverse inertia J D^-1 J^T is nearly singular: their "
+                      "rows are nearly dependent at this configuration (say, two feet of coinciding legs)");
 }
 
 // Steps above; returns m, the number of active rows (data.active_row[0..m)).

@@ -1,0 +1,214 @@
+// eom simulate: runs a hybrid system file (domains, guards, resets) with
+// CVODE, prints every impact and each step's metrics, writes the samples.
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "eom/eom.hpp"
+#include "eom/io/hybrid_file.hpp"
+#include "eom/io/text_file.hpp"
+#include "output_file.hpp"
+#include "text_table.hpp"
+#include "values.hpp"
+
+namespace eom::cli {
+namespace {
+
+struct SimulateOptions {
+  std::string file;
+  int steps = -1;
+  double tf = -1;
+  double dt = -1;
+  std::string q0, qd0;
+  std::string format = "text";
+  std::string output;
+  std::vector<std::string> set;
+};
+
+std::vector<double> as_vector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+
+// What a step did: from the previous impact (or the start) to this impact.
+struct StepMetrics {
+  double duration = 0, length = 0, speed = 0, peak_torque = 0, cost_of_transport = 0, energy_lost = 0;
+};
+
+std::vector<StepMetrics> step_metrics(const HybridSystem& s, const HybridTrajectory& traj) {
+  const Model& model = s.model;
+  Data data(model);
+  std::vector<StepMetrics> out;
+  Vec3<double> forward = Vec3<double>::UnitX() - s.ground.normal.x() * s.ground.normal;
+  if (forward.norm() > 1e-12) forward.normalize();
+  const double weight = model.total_mass() * model.gravity.norm();
+  double t_start = 0;
+  std::size_t k = 0;  // sample index
+  for (const HybridEvent& e : traj.events) {
+    StepMetrics m;
+    m.duration = e.t - t_start;
+    // step length: the striking point ahead of the first released one, along the ground
+    const Transition& tr = s.transitions[static_cast<std::size_t>(e.transition)];
+    compute_contact_kinematics(model, data, e.q, e.qd_minus);
+    for (int c = 0; c < model.ncontact; ++c) {
+      if (tr.releasing.contains(c)) {
+        m.length = forward.dot(data.contact_p_W.col(tr.guard_contact) - data.contact_p_W.col(c));
+        break;
+      }
+    }
+    m.speed = m.duration > 0 ? m.length / m.duration : 0;
+    // actuator work (positive part) and peak torque over the step's samples
+    double work = 0;
+    for (; k + 1 < traj.t.size() && traj.t[k + 1] <= e.t; ++k) {
+      const double h = traj.t[k + 1] - traj.t[k];
+      if (h <= 0) continue;  // the jump at an impact
+      const auto power = [&](std::size_t i) {
+        return std::max(0.0, traj.u[i].dot(model.input_matrix.transpose() * traj.qd[i]));
+      };
+      work += 0.5 * h * (power(k) + power(k + 1));
+      if (traj.u[k].size() > 0) m.peak_torque = std::max(m.peak_torque, traj.u[k].cwiseAbs().maxCoeff());
+    }
+    m.cost_of_transport = weight > 0 && m.length > 0 ? work / (weight * m.length) : 0;
+    m.energy_lost = compute_kinetic_energy(model, data, e.q, e.qd_minus) - compute_kinetic_energy(model, data, e.q, e.qd_plus);
+    out.push_back(m);
+    t_start = e.t;
+  }
+  return out;
+}
+
+std::string csv(const Model& model, const HybridTrajectory& traj) {
+  std::ostringstream os;
+  os.precision(17);
+  os << "t";
+  for (const auto& c : model.coordinate_name) os << "," << c;
+  for (const auto& v : model.velocity_name) os << "," << v;
+  for (const auto& u : model.input_name) os << ",u_" << u;
+  os << ",domain\n";
+  for (std::size_t k = 0; k < traj.t.size(); ++k) {
+    os << traj.t[k];
+    for (Eigen::Index i = 0; i < traj.q[k].size(); ++i) os << "," << traj.q[k][i];
+    for (Eigen::Index i = 0; i < traj.qd[k].size(); ++i) os << "," << traj.qd[k][i];
+    for (Eigen::Index i = 0; i < traj.u[k].size(); ++i) os << "," << traj.u[k][i];
+    os << "," << traj.domain[k] << "\n";
+  }
+  return os.str();
+}
+
+void run_simulate(const SimulateOptions& o) {
+  HybridFile h = read_hybrid_yaml(o.file, parse_overrides(o.set));
+  const Model& model = h.system.model;
+  if (o.steps >= 0) h.options.max_events = o.steps;
+  if (o.tf > 0) h.options.t_final = o.tf;
+  if (o.steps >= 0 && o.tf <= 0) h.options.t_final = std::max(h.options.t_final, 1e6);  // until the steps are done
+  if (o.dt > 0) h.options.sample_dt = o.dt;
+  ModelOptions none;
+  if (!o.q0.empty()) h.q0 = parse_vector("--q0", o.q0, model.coordinate_name, coordinates_hint(model, none, false));
+  if (!o.qd0.empty()) h.qd0 = parse_vector("--qd0", o.qd0, model.velocity_name, coordinates_hint(model, none, true));
+  if (h.q0.size() == 0) throw InputError({o.file, 0}, "no initial state: give 'initial: {q: [...], qd: [...]}' in the file or --q0 and --qd0");
+  if (h.qd0.size() == 0) h.qd0 = Eigen::VectorXd::Zero(model.nv);
+  HybridTrajectory traj;
+  try {
+    traj = simulate(h.system, h.initial_domain, h.q0, h.qd0, h.options);
+  } catch (const ArgumentError& e) {
+    throw InputError({o.file, 0}, e.what());
+  } catch (const IntegrationError& e) {
+    throw InputError({o.file, 0}, e.what());
+  }
+  if (o.steps > 0 && static_cast<int>(traj.events.size()) < o.steps) {
+    throw InputError({o.file, 0}, fmt::format("only {} of {} steps: no guard fired after t = {:.6g} s (the walker fell or stopped, "
+                                              "or the guard never triggers)",
+                                              traj.events.size(), o.steps, traj.events.empty() ? 0.0 : traj.events.back().t));
+  }
+  const std::vector<StepMetrics> metrics = step_metrics(h.system, traj);
+  const auto contact = [&](int c) { return model.contact_name[static_cast<std::size_t>(c)]; };
+
+  if (!o.output.empty()) {
+    if (has_extension(o.output, ".csv")) {
+      write_output(o.output, csv(model, traj));
+    } else if (has_extension(o.output, ".json")) {
+      nlohmann::json j;
+      j["t"] = traj.t;
+      j["domain"] = traj.domain;
+      for (std::size_t k = 0; k < traj.t.size(); ++k) {
+        j["q"].push_back(as_vector(traj.q[k]));
+        j["qd"].push_back(as_vector(traj.qd[k]));
+        j["u"].push_back(as_vector(traj.u[k]));
+      }
+      write_output(o.output, j.dump() + "\n");
+    } else {
+      throw InputError({"-o", 0}, "the samples go to a .csv or a .json file");
+    }
+  }
+
+  nlohmann::ordered_json out;
+  out["model"] = model.name;
+  out["file"] = o.file;
+  out["coordinates"] = model.coordinate_name;
+  out["velocities"] = model.velocity_name;
+  out["t_final"] = traj.t_final;
+  out["samples"] = traj.t.size();
+  nlohmann::ordered_json steps = nlohmann::json::array();
+  std::ostringstream text;
+  text << fmt::format("simulated {} ({}): {} impact{} in {:.4f} s\n\n", model.name, o.file, traj.events.size(),
+                      traj.events.size() == 1 ? "" : "s", traj.t_final);
+  if (!traj.events.empty()) {
+    text << "step  impact at (s)  striking  duration (s)  length (m)  speed (m/s)  peak |u|  CoT      energy lost (J)\n";
+  }
+  for (std::size_t k = 0; k < traj.events.size(); ++k) {
+    const HybridEvent& e = traj.events[k];
+    const StepMetrics& m = metrics[k];
+    const Transition& tr = h.system.transitions[static_cast<std::size_t>(e.transition)];
+    text << fmt::format("{:>4}  {:>13.6f}  {:<8}  {:>12.4f}  {:>10.4f}  {:>11.4f}  {:>8.3f}  {:<7.4f}  {:.4f}\n", k + 1, e.t,
+                        contact(tr.guard_contact), m.duration, m.length, m.speed, m.peak_torque, m.cost_of_transport, m.energy_lost);
+    nlohmann::ordered_json s;
+    s["t"] = e.t;
+    s["from"] = h.system.domains[static_cast<std::size_t>(e.from)].name;
+    s["to"] = h.system.domains[static_cast<std::size_t>(e.to)].name;
+    s["striking"] = contact(tr.guard_contact);
+    s["guard_height"] = e.guard_height;
+    s["q"] = as_vector(e.q);
+    s["qd_minus"] = as_vector(e.qd_minus);
+    s["qd_plus"] = as_vector(e.qd_plus);
+    s["q_after"] = as_vector(e.q_after);
+    s["qd_after"] = as_vector(e.qd_after);
+    s["impulse"] = as_vector(e.impulse);
+    s["duration"] = m.duration;
+    s["step_length"] = m.length;
+    s["speed"] = m.speed;
+    s["peak_torque"] = m.peak_torque;
+    s["cost_of_transport"] = m.cost_of_transport;
+    s["energy_lost"] = m.energy_lost;
+    steps.push_back(s);
+  }
+  out["steps"] = steps;
+  if (!traj.events.empty()) {
+    const HybridEvent& last = traj.events.back();
+    write_labelled(text << "\n", "q_after", "configuration after the last impact and relabelling", last.q_after, 4);
+    write_labelled(text, "qd_after", "velocity after the last impact and relabelling", last.qd_after, 4);
+  }
+  if (!o.output.empty()) report_after_commit(fmt::format("samples ({}) written to {}", traj.t.size(), o.output));
+  write_output("", o.format == "json" ? out.dump(2) + "\n" : text.str());
+}
+
+}  // namespace
+
+Run add_simulate(CLI::App& app) {
+  auto o = std::make_shared<SimulateOptions>();
+  CLI::App* sub = app.add_subcommand("simulate", "Run a hybrid system (a walking robot): impacts, per-step metrics, samples");
+  sub->add_option("FILE", o->file, "Hybrid system file (.yaml), see docs/hybrid-format.md")->required();
+  sub->add_option("--steps", o->steps, "Stop after this many impacts")->check(CLI::NonNegativeNumber);
+  sub->add_option("--tf", o->tf, "Stop at this time, s (default: the file's, else 10)");
+  sub->add_option("--dt", o->dt, "Time between samples, s (default 0.01; impacts are always sampled)");
+  sub->add_option("--q0", o->q0, "Initial configuration (default: the file's 'initial:')");
+  sub->add_option("--qd0", o->qd0, "Initial velocity (default: the file's, else zero)");
+  sub->add_option("--format", o->format, "text or json")->check(CLI::IsMember({"text", "json"}));
+  sub->add_option("-o,--output", o->output, "Write the samples (t, q, qd, u, domain) to a .csv or .json file");
+  sub->add_option("--set", o->set, "Override model parameters: m_H=12");
+  sub->footer("Integration by SUNDIALS CVODE with event location. Exit status 2 on bad input or a failed simulation.");
+  return [o, sub] {
+    if (sub->parsed()) run_simulate(*o);
+  };
+}
+
+}  // namespace eom::cli

@@ -1,0 +1,29 @@
+// Hybrid system files (YAML, docs/hybrid-format.md): a model file, the
+// ground, the domains with their held contacts and controllers, the
+// transitions (guards and resets), a default initial state and integrator
+// settings. What `eom simulate` runs.
+#pragma once
+
+#include <string>
+
+#include "eom/io/model_description.hpp"
+#include "eom/simulation/hybrid_system.hpp"
+
+namespace eom {
+
+struct HybridFile {
+  std::string file;
+  std::string model_file;  // as resolved (relative to the hybrid file)
+  HybridSystem system;
+  int initial_domain = 0;
+  Eigen::VectorXd q0, qd0;  // empty when the file gives none
+  SimulationOptions options;
+};
+
+/// Reads a hybrid system file and the model file it names (YAML or URDF).
+/// Throws InputError at the offending line: unknown keys, domains or
+/// contacts, a controller whose gains do not fit the inputs, a relabelling
+/// transition on a model without a relabel map.
+HybridFile read_hybrid_yaml(const std::string& path, const ParameterValues& overrides = {});
+
+}  // namespace eom
