@@ -90,6 +90,7 @@ add_library(eom
   src/codegen/codegen.cpp
   src/simulation/ode_integrator.cpp
   src/simulation/hybrid_system.cpp
+  src/simulation/periodic_gait.cpp
 )
 add_library(eom::eom ALIAS eom)
 target_compile_features(eom PUBLIC cxx_std_20)

@@ -11,6 +11,7 @@ add_executable(eom_cli
   pose.cpp
   impact.cpp
   simulate.cpp
+  gait.cpp
   transform.cpp
   trajectory.cpp
   info.cpp

@@ -33,6 +33,8 @@ Run add_pose(CLI::App& app);
 Run add_impact(CLI::App& app);
 /// `eom simulate`: a hybrid system run.
 Run add_simulate(CLI::App& app);
+/// `eom gait`: a periodic gait and its stability.
+Run add_gait(CLI::App& app);
 /// `eom info`: a model's summary.
 Run add_info(CLI::App& app);
 /// `eom codegen`: a robot's dynamics as generated C++.

@@ -77,6 +77,7 @@ int main(int argc, char** argv) {
   runs.push_back(eom::cli::add_trajectory(app));
   runs.push_back(eom::cli::add_impact(app));
   runs.push_back(eom::cli::add_simulate(app));
+  runs.push_back(eom::cli::add_gait(app));
   runs.push_back(eom::cli::add_info(app));
   runs.push_back(eom::cli::add_codegen(app));
 

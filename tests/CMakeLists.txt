@@ -39,6 +39,7 @@ add_executable(eom_tests
   symbolic/change_of_coordinates_test.cpp
   simulation/ode_integrator_test.cpp
   simulation/hybrid_system_test.cpp
+  simulation/periodic_gait_test.cpp
 )
 target_link_libraries(eom_tests PRIVATE eom_test_support GTest::gtest_main)
 # test files repeat gtest's and Eigen's templates: batch them (CI time)

@@ -1,6 +1,7 @@
 #include "eom/simulation/ode_integrator.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <exception>
 
 #include <cvode/cvode.h>
@@ -60,8 +61,16 @@ struct OdeIntegrator::Impl {
 };
 
 namespace {
+// CVodeGetReturnFlagName returns a string it allocated for the caller to free
+std::string flag_name(int flag) {
+  char* name = CVodeGetReturnFlagName(flag);
+  std::string out = name != nullptr ? name : "unknown flag";
+  std::free(name);
+  return out;
+}
+
 void check(int flag, const char* what) {
-  if (flag < 0) throw IntegrationError(fmt::format("CVODE: {} failed ({})", what, CVodeGetReturnFlagName(flag)));
+  if (flag < 0) throw IntegrationError(fmt::format("CVODE: {} failed ({})", what, flag_name(flag)));
 }
 }  // namespace
 
@@ -143,7 +152,7 @@ OdeIntegrator::Stop OdeIntegrator::advance(double t_out) {
     for (int k = 0; k < m.n && k < 12; ++k) state += fmt::format("{}{:.6g}", k > 0 ? ", " : "", y[k]);
     if (m.n > 12) state += ", ...";
     throw IntegrationError(fmt::format("the integrator failed at t = {:.9g} s, state ({}): {} ({})", now, state,
-                                       m.cvode_message.empty() ? "CVODE gave up" : m.cvode_message, CVodeGetReturnFlagName(flag)));
+                                       m.cvode_message.empty() ? "CVODE gave up" : m.cvode_message, flag_name(flag)));
   }
   Stop stop;
   stop.t = t;

@@ -31,6 +31,19 @@ TEST(SimulateCli, CompassGaitWalksTwentySteps) {
   EXPECT_NEAR(a["step_length"].get<double>(), b["step_length"].get<double>(), 1e-3);
 }
 
+TEST(GaitCli, CompassGaitIsStable) {
+  const test::CommandResult r = test::run_eom("gait " + kWalk + " --format json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["section"], (std::vector<std::string>{"th1", "th2", "th1dot", "th2dot"}));
+  EXPECT_TRUE(j["stable"].get<bool>());
+  EXPECT_LT(j["spectral_radius"].get<double>(), 1);
+  EXPECT_LT(j["residuals"].back().get<double>(), 1e-10);
+  EXPECT_NEAR(j["period"].get<double>(), 0.7343, 1e-3);
+  const test::CommandResult text = test::run_eom("gait " + kWalk);
+  EXPECT_NE(text.out.find("stable: spectral radius"), std::string::npos) << text.out;
+}
+
 TEST(SimulateCli, SamplesAsCsv) {
   const std::string csv = test::write_temp_file("walk.csv", "");
   const test::CommandResult r = test::run_eom("simulate " + kWalk + " --steps 3 --dt 0.05 -o " + csv);

@@ -1,0 +1,67 @@
+// Periodic gaits: fixed points of the Poincaré map on the section just after
+// an impact, by Newton's method, and their stability from the eigenvalues of
+// the map's Jacobian (Westervelt et al. 2007, ch. 4; Garcia et al. 1998).
+#pragma once
+
+#include <complex>
+#include <vector>
+
+#include "eom/simulation/hybrid_system.hpp"
+
+namespace eom {
+
+struct GaitOptions {
+  double tolerance = 1e-10;  // |P(z) - z| at the fixed point
+  int max_iterations = 30;
+  double fd_step = 1e-6;     // central differences for the Jacobian of P
+  double max_step_time = 10; // s a step may take before the guess is called a fall
+};
+
+/// The section's coordinates: just after a reset into `domain`, the held
+/// contacts fix some coordinates (`dependent`, e.g. a planar hip's x, y)
+/// given the others (`independent`): z = (q_ind, qd_ind), with the stance
+/// contact at the ground's origin and at rest.
+struct PoincareSection {
+  int domain = 0;
+  std::vector<int> independent, dependent;  // coordinate indices
+};
+
+struct PeriodicGait {
+  PoincareSection section;
+  Eigen::VectorXd z;          // the fixed point (q_ind, qd_ind)
+  Eigen::VectorXd q, qd;      // the full state there
+  double period = 0, step_length = 0, speed = 0;
+  Eigen::MatrixXd jacobian;   // dP/dz at the fixed point
+  Eigen::VectorXcd eigenvalues;
+  double spectral_radius = 0;
+  bool stable = false;        // all |eigenvalues| < 1
+  int iterations = 0;
+  std::vector<double> residuals;  // |P(z) - z| per Newton iteration
+};
+
+/// Chooses the section for `domain`: the coordinates the held contacts'
+/// Jacobian columns can solve for (column-pivoted QR at q), the rest free.
+PoincareSection poincare_section(const HybridSystem& system, int domain, const Eigen::VectorXd& q);
+
+/// The full state on the section from z (Newton on the contact positions for
+/// the dependent coordinates, the velocity constraint for their rates).
+void section_state(const HybridSystem& system, const PoincareSection& section, const Eigen::VectorXd& z,
+                   const Eigen::VectorXd& q_guess, Eigen::VectorXd& q, Eigen::VectorXd& qd);
+
+/// One step of the Poincaré map: from z through one impact back to the
+/// section. Returns P(z); `period` and `step_length` when given.
+Eigen::VectorXd poincare_map(const HybridSystem& system, const PoincareSection& section, const Eigen::VectorXd& z,
+                             const Eigen::VectorXd& q_guess, const GaitOptions& options, double* period = nullptr,
+                             double* step_length = nullptr);
+
+/// Newton's method for P(z) = z from the state (q0, qd0) in `domain` (taken
+/// onto the section first), then the Jacobian's eigenvalues. Throws
+/// ArgumentError when Newton does not converge (saying the last residual).
+PeriodicGait find_periodic_gait(const HybridSystem& system, int domain, const Eigen::VectorXd& q0,
+                                const Eigen::VectorXd& qd0, const GaitOptions& options = {});
+
+/// dP/dz by central differences with step h.
+Eigen::MatrixXd poincare_jacobian(const HybridSystem& system, const PoincareSection& section, const Eigen::VectorXd& z,
+                                  const Eigen::VectorXd& q_guess, double h, const GaitOptions& options);
+
+}  // namespace eom

@@ -1,0 +1,224 @@
+#include "eom/simulation/periodic_gait.hpp"
+
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <Eigen/QR>
+#include <fmt/format.h>
+
+#include "eom/algorithm/check.hpp"
+
+namespace eom {
+namespace {
+
+// rows of the domain's held contacts in the stacked contact quantities
+std::vector<int> held_rows(const Model& model, ContactSet held) {
+  std::vector<int> rows;
+  for (int c = 0; c < model.ncontact; ++c) {
+    if (!held.contains(c)) continue;
+    for (int r = 0; r < contact_dim(model.contact_type[c]); ++r) rows.push_back(model.contact_row[c] + r);
+  }
+  return rows;
+}
+
+Eigen::MatrixXd columns(const Eigen::MatrixXd& J, const std::vector<int>& cols) {
+  Eigen::MatrixXd out(J.rows(), static_cast<Eigen::Index>(cols.size()));
+  for (std::size_t k = 0; k < cols.size(); ++k) out.col(static_cast<Eigen::Index>(k)) = J.col(cols[k]);
+  return out;
+}
+
+Vec3<double> forward_direction(const Ground& ground) {
+  Vec3<double> f = Vec3<double>::UnitX() - ground.normal.x() * ground.normal;
+  if (f.norm() < 1e-12) f = Vec3<double>::UnitY() - ground.normal.y() * ground.normal;
+  return f.normalized();
+}
+
+}  // namespace
+
+PoincareSection poincare_section(const HybridSystem& system, int domain, const Eigen::VectorXd& q) {
+  const Model& model = system.model;
+  PoincareSection s;
+  s.domain = domain;
+  Data data(model);
+  compute_contact_kinematics(model, data, q, Eigen::VectorXd::Zero(model.nv));
+  const std::vector<int> rows = held_rows(model, system.domains[static_cast<std::size_t>(domain)].contacts);
+  Eigen::MatrixXd J(static_cast<Eigen::Index>(rows.size()), model.nv);
+  for (std::size_t r = 0; r < rows.size(); ++r) J.row(static_cast<Eigen::Index>(r)) = data.contact_J.row(rows[r]);
+  // sliding coordinates first (a floating planar hip's x, y), then the rest:
+  // each joins the dependent ones when it adds to their rank
+  std::vector<int> order;
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int i = 0; i < model.nlink; ++i) {
+      const bool prismatic = model.joint_type[i] == JointType::kPrismatic;
+      if (model.joint_q_index[i] >= 0 && prismatic == (pass == 0)) order.push_back(model.joint_q_index[i]);
+    }
+  }
+  Eigen::Index rank = 0;
+  for (const int k : order) {
+    std::vector<int> trial = s.dependent;
+    trial.push_back(k);
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(columns(J, trial));
+    lu.setThreshold(1e-9);
+    if (static_cast<Eigen::Index>(s.dependent.size()) < J.rows() && lu.rank() > rank) {
+      s.dependent = trial;
+      rank = lu.rank();
+    } else {
+      s.independent.push_back(k);
+    }
+  }
+  std::sort(s.independent.begin(), s.independent.end());
+  if (rank < J.rows()) throw ArgumentError("poincare_section: the held contacts' rows are dependent at this state");
+  return s;
+}
+
+void section_state(const HybridSystem& system, const PoincareSection& section, const Eigen::VectorXd& z,
+                   const Eigen::VectorXd& q_guess, Eigen::VectorXd& q, Eigen::VectorXd& qd) {
+  const Model& model = system.model;
+  const auto ni = static_cast<Eigen::Index>(section.independent.size());
+  q = q_guess;
+  qd = Eigen::VectorXd::Zero(model.nv);
+  for (Eigen::Index k = 0; k < ni; ++k) {
+    q[section.independent[static_cast<std::size_t>(k)]] = z[k];
+    qd[section.independent[static_cast<std::size_t>(k)]] = z[ni + k];
+  }
+  const std::vector<int> rows = held_rows(model, system.domains[static_cast<std::size_t>(section.domain)].contacts);
+  const auto m = static_cast<Eigen::Index>(rows.size());
+  Data data(model);
+  // targets: where the held contacts are at the guess, moved so that the first sits at the ground's origin
+  compute_contact_kinematics(model, data, q_guess, Eigen::VectorXd::Zero(model.nv));
+  Eigen::VectorXd target(m);
+  int first = -1;
+  for (int c = 0; c < model.ncontact && first < 0; ++c) first = system.domains[static_cast<std::size_t>(section.domain)].contacts.contains(c) ? c : -1;
+  const Vec3<double> shift = system.ground.point - data.contact_p_W.col(first);
+  {
+    Eigen::Index r = 0;
+    for (int c = 0; c < model.ncontact; ++c) {
+      if (!system.domains[static_cast<std::size_t>(section.domain)].contacts.contains(c)) continue;
+      for (int a = 0; a < contact_dim(model.contact_type[c]); ++a) target[r++] = data.contact_p_W(a, c) + shift[a];
+    }
+  }
+  const auto position_residual = [&](const Eigen::VectorXd& qq, Eigen::VectorXd& res) {
+    compute_contact_kinematics(model, data, qq, Eigen::VectorXd::Zero(model.nv));
+    Eigen::Index r = 0;
+    for (int c = 0; c < model.ncontact; ++c) {
+      if (!system.domains[static_cast<std::size_t>(section.domain)].contacts.contains(c)) continue;
+      for (int a = 0; a < contact_dim(model.contact_type[c]); ++a, ++r) res[r] = data.contact_p_W(a, c) - target[r];
+    }
+  };
+  Eigen::VectorXd res(m);
+  for (int it = 0; it < 30; ++it) {
+    position_residual(q, res);
+    if (res.norm() < 1e-14) break;
+    Eigen::MatrixXd J(m, model.nv);
+    for (Eigen::Index r = 0; r < m; ++r) J.row(r) = data.contact_J.row(rows[static_cast<std::size_t>(r)]);
+    const Eigen::VectorXd step = columns(J, section.dependent).fullPivLu().solve(-res);
+    for (std::size_t k = 0; k < section.dependent.size(); ++k) q[section.dependent[k]] += step[static_cast<Eigen::Index>(k)];
+  }
+  // rates: the held contacts at rest
+  compute_contact_kinematics(model, data, q, Eigen::VectorXd::Zero(model.nv));
+  Eigen::MatrixXd J(m, model.nv);
+  for (Eigen::Index r = 0; r < m; ++r) J.row(r) = data.contact_J.row(rows[static_cast<std::size_t>(r)]);
+  Eigen::VectorXd qd_ind(ni);
+  for (Eigen::Index k = 0; k < ni; ++k) qd_ind[k] = z[ni + k];
+  const Eigen::VectorXd rates = columns(J, section.dependent).fullPivLu().solve(-columns(J, section.independent) * qd_ind);
+  for (std::size_t k = 0; k < section.dependent.size(); ++k) qd[section.dependent[k]] = rates[static_cast<Eigen::Index>(k)];
+}
+
+Eigen::VectorXd poincare_map(const HybridSystem& system, const PoincareSection& section, const Eigen::VectorXd& z,
+                             const Eigen::VectorXd& q_guess, const GaitOptions& options, double* period, double* step_length) {
+  Eigen::VectorXd q, qd;
+  section_state(system, section, z, q_guess, q, qd);
+  SimulationOptions sim;
+  sim.t_final = options.max_step_time;
+  sim.max_events = 1;
+  sim.sample_dt = options.max_step_time;  // no samples needed
+  sim.integrator.rtol = 1e-11;
+  sim.integrator.atol = 1e-12;
+  const HybridTrajectory traj = simulate(system, section.domain, q, qd, sim);
+  if (traj.events.empty()) {
+    throw ArgumentError(fmt::format("the step from this state never ends: no guard fired within {} s", options.max_step_time));
+  }
+  const HybridEvent& e = traj.events.front();
+  if (e.to != section.domain) throw ArgumentError("the step ends in another domain than it started: a multi-domain gait");
+  if (period != nullptr) *period = e.t;
+  if (step_length != nullptr) {
+    const Transition& tr = system.transitions[static_cast<std::size_t>(e.transition)];
+    Data data(system.model);
+    compute_contact_kinematics(system.model, data, e.q, e.qd_minus);
+    *step_length = 0;
+    for (int c = 0; c < system.model.ncontact; ++c) {
+      if (tr.releasing.contains(c)) {
+        *step_length = forward_direction(system.ground).dot(data.contact_p_W.col(tr.guard_contact) - data.contact_p_W.col(c));
+        break;
+      }
+    }
+  }
+  const auto ni = static_cast<Eigen::Index>(section.independent.size());
+  Eigen::VectorXd out(2 * ni);
+  for (Eigen::Index k = 0; k < ni; ++k) {
+    out[k] = e.q_after[section.independent[static_cast<std::size_t>(k)]];
+    out[ni + k] = e.qd_after[section.independent[static_cast<std::size_t>(k)]];
+  }
+  return out;
+}
+
+Eigen::MatrixXd poincare_jacobian(const HybridSystem& system, const PoincareSection& section, const Eigen::VectorXd& z,
+                                  const Eigen::VectorXd& q_guess, double h, const GaitOptions& options) {
+  Eigen::MatrixXd DP(z.size(), z.size());
+  for (Eigen::Index k = 0; k < z.size(); ++k) {
+    Eigen::VectorXd a = z, b = z;
+    a[k] += h;
+    b[k] -= h;
+    DP.col(k) = (poincare_map(system, section, a, q_guess, options) - poincare_map(system, section, b, q_guess, options)) / (2 * h);
+  }
+  return DP;
+}
+
+PeriodicGait find_periodic_gait(const HybridSystem& system, int domain, const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0,
+                                const GaitOptions& options) {
+  PeriodicGait g;
+  g.section = poincare_section(system, domain, q0);
+  const auto ni = static_cast<Eigen::Index>(g.section.independent.size());
+  Eigen::VectorXd z(2 * ni);
+  for (Eigen::Index k = 0; k < ni; ++k) {
+    z[k] = q0[g.section.independent[static_cast<std::size_t>(k)]];
+    z[ni + k] = qd0[g.section.independent[static_cast<std::size_t>(k)]];
+  }
+  double residual = INFINITY;
+  for (g.iterations = 0; g.iterations < options.max_iterations; ++g.iterations) {
+    const Eigen::VectorXd r = poincare_map(system, g.section, z, q0, options) - z;
+    residual = r.norm();
+    g.residuals.push_back(residual);
+    if (residual < options.tolerance) break;
+    const Eigen::MatrixXd A = poincare_jacobian(system, g.section, z, q0, options.fd_step, options) -
+                              Eigen::MatrixXd::Identity(z.size(), z.size());
+    Eigen::VectorXd step = A.completeOrthogonalDecomposition().solve(-r);
+    // damped: halve the step while it does not reduce the residual (or falls)
+    for (int halving = 0; halving < 12; ++halving) {
+      try {
+        const Eigen::VectorXd trial = z + step;
+        if ((poincare_map(system, g.section, trial, q0, options) - trial).norm() < residual) break;
+      } catch (const std::exception&) {
+      }
+      step /= 2;
+    }
+    z += step;
+  }
+  if (!(residual < options.tolerance)) {
+    throw ArgumentError(fmt::format("no periodic gait found: Newton's method stopped at |P(z) - z| = {:.3g} after {} iterations "
+                                    "(start nearer a gait)",
+                                    residual, g.iterations));
+  }
+  g.z = z;
+  section_state(system, g.section, z, q0, g.q, g.qd);
+  poincare_map(system, g.section, z, q0, options, &g.period, &g.step_length);
+  g.speed = g.period > 0 ? g.step_length / g.period : 0;
+  g.jacobian = poincare_jacobian(system, g.section, z, q0, options.fd_step, options);
+  g.eigenvalues = g.jacobian.eigenvalues();
+  g.spectral_radius = g.eigenvalues.cwiseAbs().maxCoeff();
+  g.stable = g.spectral_radius < 1;
+  return g;
+}
+
+}  // namespace eom

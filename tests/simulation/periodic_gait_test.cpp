@@ -1,0 +1,59 @@
+// Periodic gaits of the passive compass-gait walker on a 3-degree slope:
+// Newton's fixed point returns to itself after one step to 1e-9, the
+// Poincaré eigenvalues agree between two finite-difference steps, the gait
+// is stable, and the simulation from a nearby start converges to it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+
+#include "eom/io/hybrid_file.hpp"
+#include "eom/simulation/periodic_gait.hpp"
+#include "support/matrix_near.hpp"
+
+namespace eom {
+namespace {
+
+HybridFile compass_walk() { return read_hybrid_yaml(std::string(EOM_SOURCE_DIR) + "/examples/compass_walk.yaml"); }
+
+TEST(PeriodicGait, CompassGaitFixedPointIsStable) {
+  const HybridFile h = compass_walk();
+  const PeriodicGait g = find_periodic_gait(h.system, h.initial_domain, h.q0, h.qd0);
+  // the section: the hip's x, y follow from the stance foot; the leg angles and rates are free
+  ASSERT_EQ(g.section.independent, (std::vector<int>{2, 3}));
+  // a fixed point: one more step returns to it
+  double period = 0, length = 0;
+  const Eigen::VectorXd again = poincare_map(h.system, g.section, g.z, g.q, {}, &period, &length);
+  EXPECT_LT((again - g.z).norm(), 1e-9);
+  EXPECT_NEAR(period, g.period, 1e-9);
+  // symmetric about the slope's normal (at -slope from the downward vertical): th1 + th2 = -2 slope
+  const double slope = 3.0 * M_PI / 180;
+  EXPECT_NEAR(g.z[0] + g.z[1], -2 * slope, 1e-9) << g.z.transpose();
+  EXPECT_GT(g.step_length, 0.4);
+  EXPECT_GT(g.speed, 0.5);
+  // stable, and the eigenvalues do not depend on the difference step
+  EXPECT_TRUE(g.stable) << g.eigenvalues.transpose();
+  const Eigen::MatrixXd coarse = poincare_jacobian(h.system, g.section, g.z, g.q, 1e-4, {});
+  Eigen::VectorXd a = g.eigenvalues.cwiseAbs(), b = coarse.eigenvalues().cwiseAbs();
+  std::sort(a.data(), a.data() + a.size());
+  std::sort(b.data(), b.data() + b.size());
+  EXPECT_TRUE(test::matrix_near(a, b, 1e-5));
+}
+
+TEST(PeriodicGait, SimulationConvergesToTheFixedPoint) {
+  HybridFile h = compass_walk();
+  const PeriodicGait g = find_periodic_gait(h.system, h.initial_domain, h.q0, h.qd0);
+  h.options.max_events = 60;
+  h.options.t_final = 1e3;
+  const HybridTrajectory traj = simulate(h.system, h.initial_domain, h.q0, h.qd0, h.options);
+  ASSERT_EQ(traj.events.size(), 60u);
+  const HybridEvent& last = traj.events.back();
+  EXPECT_NEAR(last.q_after[2], g.q[2], 1e-6);
+  EXPECT_NEAR(last.q_after[3], g.q[3], 1e-6);
+  EXPECT_NEAR(last.qd_after[2], g.qd[2], 1e-6);
+  EXPECT_NEAR(last.qd_after[3], g.qd[3], 1e-6);
+}
+
+}  // namespace
+}  // namespace eom
