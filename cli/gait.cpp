@@ -28,11 +28,7 @@ struct GaitCliOptions {
 void run_gait(const GaitCliOptions& o) {
   HybridFile h = read_hybrid_yaml(o.file, parse_overrides(o.set));
   const Model& model = h.system.model;
-  ModelOptions none;
-  if (!o.q0.empty()) h.q0 = parse_vector("--q0", o.q0, model.coordinate_name, coordinates_hint(model, none, false));
-  if (!o.qd0.empty()) h.qd0 = parse_vector("--qd0", o.qd0, model.velocity_name, coordinates_hint(model, none, true));
-  if (h.q0.size() == 0) throw InputError({o.file, 0}, "no initial guess: give 'initial: {q: [...], qd: [...]}' in the file or --q0 and --qd0");
-  if (h.qd0.size() == 0) h.qd0 = Eigen::VectorXd::Zero(model.nv);
+  set_initial_state(h, o.q0, o.qd0, "initial guess");
   GaitOptions options;
   options.tolerance = o.tolerance;
   PeriodicGait g;

@@ -40,23 +40,13 @@ std::vector<StepMetrics> step_metrics(const HybridSystem& s, const HybridTraject
   const Model& model = s.model;
   Data data(model);
   std::vector<StepMetrics> out;
-  Vec3<double> forward = Vec3<double>::UnitX() - s.ground.normal.x() * s.ground.normal;
-  if (forward.norm() > 1e-12) forward.normalize();
   const double weight = model.total_mass() * model.gravity.norm();
   double t_start = 0;
   std::size_t k = 0;  // sample index
   for (const HybridEvent& e : traj.events) {
     StepMetrics m;
     m.duration = e.t - t_start;
-    // step length: the striking point ahead of the first released one, along the ground
-    const Transition& tr = s.transitions[static_cast<std::size_t>(e.transition)];
-    compute_contact_kinematics(model, data, e.q, e.qd_minus);
-    for (int c = 0; c < model.ncontact; ++c) {
-      if (tr.releasing.contains(c)) {
-        m.length = forward.dot(data.contact_p_W.col(tr.guard_contact) - data.contact_p_W.col(c));
-        break;
-      }
-    }
+    m.length = step_length(s, e);
     m.speed = m.duration > 0 ? m.length / m.duration : 0;
     // actuator work (positive part) and peak torque over the step's samples
     double work = 0;
@@ -102,11 +92,7 @@ void run_simulate(const SimulateOptions& o) {
   if (o.tf > 0) h.options.t_final = o.tf;
   if (o.steps >= 0 && o.tf <= 0) h.options.t_final = std::max(h.options.t_final, 1e6);  // until the steps are done
   if (o.dt > 0) h.options.sample_dt = o.dt;
-  ModelOptions none;
-  if (!o.q0.empty()) h.q0 = parse_vector("--q0", o.q0, model.coordinate_name, coordinates_hint(model, none, false));
-  if (!o.qd0.empty()) h.qd0 = parse_vector("--qd0", o.qd0, model.velocity_name, coordinates_hint(model, none, true));
-  if (h.q0.size() == 0) throw InputError({o.file, 0}, "no initial state: give 'initial: {q: [...], qd: [...]}' in the file or --q0 and --qd0");
-  if (h.qd0.size() == 0) h.qd0 = Eigen::VectorXd::Zero(model.nv);
+  set_initial_state(h, o.q0, o.qd0, "initial state");
   HybridTrajectory traj;
   try {
     traj = simulate(h.system, h.initial_domain, h.q0, h.qd0, h.options);

@@ -9,6 +9,7 @@
 #include "eom/io/error.hpp"
 #include "eom/io/build_model.hpp"
 #include "eom/io/expression.hpp"
+#include "eom/io/hybrid_file.hpp"
 #include "eom/io/yaml.hpp"
 #include <iostream>
 
@@ -239,6 +240,17 @@ KeepSymbolic parse_keep(const std::string& text, const ModelSpec* spec) {
     else if (name != "none") keep.names.insert(name);
   }
   return keep;
+}
+
+void set_initial_state(HybridFile& h, const std::string& q0, const std::string& qd0, const std::string& what) {
+  const Model& model = h.system.model;
+  const ModelOptions none;
+  if (!q0.empty()) h.q0 = parse_vector("--q0", q0, model.coordinate_name, coordinates_hint(model, none, false));
+  if (!qd0.empty()) h.qd0 = parse_vector("--qd0", qd0, model.velocity_name, coordinates_hint(model, none, true));
+  if (h.q0.size() == 0) {
+    throw InputError({h.file, 0}, "no " + what + ": give 'initial: {q: [...], qd: [...]}' in the file or --q0 and --qd0");
+  }
+  if (h.qd0.size() == 0) h.qd0 = Eigen::VectorXd::Zero(model.nv);
 }
 
 ParameterValues parse_overrides(const std::vector<std::string>& options) {

@@ -13,6 +13,10 @@
 #include "eom/model/model.hpp"
 #include "eom/symbolic/derive.hpp"
 
+namespace eom {
+struct HybridFile;
+}
+
 namespace eom::cli {
 
 /// Splits "D, C,G" at commas into trimmed, non-empty items.
@@ -72,6 +76,11 @@ ModelSpec read_spec_for_cli(const std::string& path, const ModelOptions& options
                             const ParameterValues& overrides = {}, std::vector<std::string>* warnings = nullptr);
 Model load_model_for_cli(const std::string& path, const ModelOptions& options,
                          const ParameterValues& overrides = {}, std::vector<std::string>* warnings = nullptr);
+
+/// A hybrid file's starting state: --q0/--qd0 when given, else the file's
+/// `initial:` (velocities default to zero). InputError when there is none;
+/// `what` says what the state is for ("initial state", "initial guess").
+void set_initial_state(HybridFile& file, const std::string& q0, const std::string& qd0, const std::string& what);
 
 /// Every repeated --set option merged: later assignments win.
 ParameterValues parse_overrides(const std::vector<std::string>& options);

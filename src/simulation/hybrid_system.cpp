@@ -16,14 +16,35 @@ Ground Ground::level(const Model& model, double height) {
   return g;
 }
 
+Vec3<double> Ground::forward() const {
+  Vec3<double> f = Vec3<double>::UnitX() - normal.x() * normal;
+  if (f.norm() < 1e-12) f = Vec3<double>::UnitY() - normal.y() * normal;  // gravity along x
+  return f.normalized();
+}
+
 Ground Ground::sloped(const Model& model, double angle) {
   Ground g;
   const Vec3<double> up = ground_normal(model);
-  Vec3<double> forward = Vec3<double>::UnitX() - up.x() * up;
-  if (forward.norm() < 1e-12) forward = Vec3<double>::UnitY() - up.y() * up;
-  forward.normalize();
-  g.normal = std::cos(angle) * up + std::sin(angle) * forward;
+  g.normal = up;
+  g.normal = std::cos(angle) * up + std::sin(angle) * g.forward();
   return g;
+}
+
+int first_contact(const Model& model, ContactSet set) {
+  for (int c = 0; c < model.ncontact; ++c) {
+    if (set.contains(c)) return c;
+  }
+  return -1;
+}
+
+double step_length(const HybridSystem& system, const HybridEvent& event) {
+  const Model& model = system.model;
+  const Transition& tr = system.transitions[static_cast<std::size_t>(event.transition)];
+  const int behind = first_contact(model, tr.releasing);
+  if (behind < 0) return 0;
+  Data data(model);
+  compute_contact_kinematics(model, data, event.q, event.qd_minus);
+  return system.ground.forward().dot(data.contact_p_W.col(tr.guard_contact) - data.contact_p_W.col(behind));
 }
 
 void controller_inputs(const Model& model, const Controller& controller, const VecRef<double>& q, const VecRef<double>& qd,
@@ -76,9 +97,7 @@ HybridTrajectory simulate(const HybridSystem& system, int domain0, const Eigen::
     return system.ground.height_of(data.link_p_WL[link] + data.link_R_WL[link] * model.contact_point[contact]);
   };
   // how far contact a is ahead of contact b along the ground (after forward kinematics)
-  Vec3<double> forward = Vec3<double>::UnitX() - system.ground.normal.x() * system.ground.normal;
-  if (forward.norm() < 1e-12) forward = Vec3<double>::UnitY() - system.ground.normal.y() * system.ground.normal;
-  forward.normalize();
+  const Vec3<double> forward = system.ground.forward();
   const auto step_length = [&](int a, int b) {
     const auto point = [&](int c) {
       const int link = model.contact_link[c];
@@ -121,8 +140,7 @@ HybridTrajectory simulate(const HybridSystem& system, int domain0, const Eigen::
       const int c = tr.guard_contact;
       const double height = system.ground.height_of(data.contact_p_W.col(c)),
                    rate = system.ground.normal.dot(data.contact_v_W.col(c));
-      int behind = -1;
-      for (int r = 0; r < model.ncontact && behind < 0; ++r) behind = tr.releasing.contains(r) ? r : -1;
+      const int behind = first_contact(model, tr.releasing);
       const bool counts = !std::isfinite(tr.min_step) || behind < 0 ||
                           forward.dot(data.contact_p_W.col(c) - data.contact_p_W.col(behind)) >= tr.min_step;
       if (counts && (height < -1e-9 || (height <= 1e-9 && rate < -1e-9))) {
@@ -158,8 +176,7 @@ HybridTrajectory simulate(const HybridSystem& system, int domain0, const Eigen::
       const Transition& tr = system.transitions[static_cast<std::size_t>(i)];
       if (stop.fired[static_cast<std::size_t>(i)] == 0 || tr.from != domain || t - t_enter < tr.ignore_before) continue;
       if (std::isfinite(tr.min_step)) {
-        int behind = -1;
-        for (int c = 0; c < model.ncontact && behind < 0; ++c) behind = tr.releasing.contains(c) ? c : -1;
+        const int behind = first_contact(model, tr.releasing);
         if (behind >= 0 && step_length(tr.guard_contact, behind) < tr.min_step) continue;
       }
       k = i;

@@ -28,12 +28,6 @@ Eigen::MatrixXd columns(const Eigen::MatrixXd& J, const std::vector<int>& cols) 
   return out;
 }
 
-Vec3<double> forward_direction(const Ground& ground) {
-  Vec3<double> f = Vec3<double>::UnitX() - ground.normal.x() * ground.normal;
-  if (f.norm() < 1e-12) f = Vec3<double>::UnitY() - ground.normal.y() * ground.normal;
-  return f.normalized();
-}
-
 }  // namespace
 
 PoincareSection poincare_section(const HybridSystem& system, int domain, const Eigen::VectorXd& q) {
@@ -88,8 +82,7 @@ void section_state(const HybridSystem& system, const PoincareSection& section, c
   // targets: where the held contacts are at the guess, moved so that the first sits at the ground's origin
   compute_contact_kinematics(model, data, q_guess, Eigen::VectorXd::Zero(model.nv));
   Eigen::VectorXd target(m);
-  int first = -1;
-  for (int c = 0; c < model.ncontact && first < 0; ++c) first = system.domains[static_cast<std::size_t>(section.domain)].contacts.contains(c) ? c : -1;
+  const int first = first_contact(model, system.domains[static_cast<std::size_t>(section.domain)].contacts);
   const Vec3<double> shift = system.ground.point - data.contact_p_W.col(first);
   {
     Eigen::Index r = 0;
@@ -142,18 +135,7 @@ Eigen::VectorXd poincare_map(const HybridSystem& system, const PoincareSection& 
   const HybridEvent& e = traj.events.front();
   if (e.to != section.domain) throw ArgumentError("the step ends in another domain than it started: a multi-domain gait");
   if (period != nullptr) *period = e.t;
-  if (step_length != nullptr) {
-    const Transition& tr = system.transitions[static_cast<std::size_t>(e.transition)];
-    Data data(system.model);
-    compute_contact_kinematics(system.model, data, e.q, e.qd_minus);
-    *step_length = 0;
-    for (int c = 0; c < system.model.ncontact; ++c) {
-      if (tr.releasing.contains(c)) {
-        *step_length = forward_direction(system.ground).dot(data.contact_p_W.col(tr.guard_contact) - data.contact_p_W.col(c));
-        break;
-      }
-    }
-  }
+  if (step_length != nullptr) *step_length = eom::step_length(system, e);
   const auto ni = static_cast<Eigen::Index>(section.independent.size());
   Eigen::VectorXd out(2 * ni);
   for (Eigen::Index k = 0; k < ni; ++k) {

@@ -26,6 +26,8 @@ struct Ground {
   static Ground sloped(const Model& model, double angle);
   /// Height of p above the plane.
   double height_of(const Vec3<double>& p) const { return normal.dot(p - point); }
+  /// The unit direction along the plane towards world +x (forward, for walkers).
+  Vec3<double> forward() const;
 };
 
 /// What drives the inputs u in a domain.
@@ -99,6 +101,13 @@ struct SimulationOptions {
 /// model (nq != nv, indices out of range), IntegrationError when CVODE fails.
 HybridTrajectory simulate(const HybridSystem& system, int domain0, const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0,
                           const SimulationOptions& options = {});
+
+/// How far an event's striking contact is ahead of the first contact its
+/// transition releases, along the ground (m; 0 when it releases none).
+double step_length(const HybridSystem& system, const HybridEvent& event);
+
+/// The first contact in `set`, or -1.
+int first_contact(const Model& model, ContactSet set);
 
 /// The inputs a domain's controller gives at (q, qd).
 void controller_inputs(const Model& model, const Controller& controller, const VecRef<double>& q, const VecRef<double>& qd,
