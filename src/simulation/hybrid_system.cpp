@@ -92,18 +92,18 @@ HybridTrajectory simulate(const HybridSystem& system, int domain0, const Eigen::
   int domain = domain0;
   double t_enter = 0;
 
-  const auto contact_height = [&](int contact) {
-    const int link = model.contact_link[contact];
-    return system.ground.height_of(data.link_p_WL[link] + data.link_R_WL[link] * model.contact_point[contact]);
+  // a contact point in the world, after forward kinematics into data
+  const auto contact_point = [&](int c) {
+    const int link = model.contact_link[c];
+    return Vec3<double>(data.link_p_WL[link] + data.link_R_WL[link] * model.contact_point[c]);
   };
-  // how far contact a is ahead of contact b along the ground (after forward kinematics)
+  const auto contact_height = [&](int c) { return system.ground.height_of(contact_point(c)); };
+  // the striking point at least min_step ahead of the first released contact, along the ground
   const Vec3<double> forward = system.ground.forward();
-  const auto step_length = [&](int a, int b) {
-    const auto point = [&](int c) {
-      const int link = model.contact_link[c];
-      return Vec3<double>(data.link_p_WL[link] + data.link_R_WL[link] * model.contact_point[c]);
-    };
-    return forward.dot(point(a) - point(b));
+  const auto far_enough = [&](const Transition& tr) {
+    const int behind = first_contact(model, tr.releasing);
+    return !std::isfinite(tr.min_step) || behind < 0 ||
+           forward.dot(contact_point(tr.guard_contact) - contact_point(behind)) >= tr.min_step;
   };
   const auto rhs = [&](double, OdeIntegrator::ConstRef x, OdeIntegrator::Ref xd) {
     const Domain& d = system.domains[static_cast<std::size_t>(domain)];
@@ -138,12 +138,8 @@ HybridTrajectory simulate(const HybridSystem& system, int domain0, const Eigen::
     for (const Transition& tr : system.transitions) {
       if (tr.from != domain || tr.ignore_before > 0) continue;
       const int c = tr.guard_contact;
-      const double height = system.ground.height_of(data.contact_p_W.col(c)),
-                   rate = system.ground.normal.dot(data.contact_v_W.col(c));
-      const int behind = first_contact(model, tr.releasing);
-      const bool counts = !std::isfinite(tr.min_step) || behind < 0 ||
-                          forward.dot(data.contact_p_W.col(c) - data.contact_p_W.col(behind)) >= tr.min_step;
-      if (counts && (height < -1e-9 || (height <= 1e-9 && rate < -1e-9))) {
+      const double height = contact_height(c), rate = system.ground.normal.dot(data.contact_v_W.col(c));
+      if (far_enough(tr) && (height < -1e-9 || (height <= 1e-9 && rate < -1e-9))) {
         throw ArgumentError(fmt::format("simulate: at t = {:.9g}, entering domain '{}', contact '{}' is {} the ground ({} {:.3g} m, "
                                         "{:.3g} m/s): the state maps off the guard",
                                         t, system.domains[static_cast<std::size_t>(domain)].name, model.contact_name[static_cast<std::size_t>(c)],
@@ -174,12 +170,7 @@ HybridTrajectory simulate(const HybridSystem& system, int domain0, const Eigen::
     compute_forward_kinematics(model, data, x.head(n));
     for (int i = 0; i < ntransition && k < 0; ++i) {
       const Transition& tr = system.transitions[static_cast<std::size_t>(i)];
-      if (stop.fired[static_cast<std::size_t>(i)] == 0 || tr.from != domain || t - t_enter < tr.ignore_before) continue;
-      if (std::isfinite(tr.min_step)) {
-        const int behind = first_contact(model, tr.releasing);
-        if (behind >= 0 && step_length(tr.guard_contact, behind) < tr.min_step) continue;
-      }
-      k = i;
+      if (stop.fired[static_cast<std::size_t>(i)] != 0 && tr.from == domain && t - t_enter >= tr.ignore_before && far_enough(tr)) k = i;
     }
     if (k < 0) {
       // a crossing that does not count (a foot scuffing): restart here, so
