@@ -74,6 +74,7 @@ eom_set_warnings(eom_dynamics)
 # code generation, trajectories, plots
 add_library(eom
   src/io/expression.cpp
+  src/io/exact_numbers.cpp
   src/io/yaml.cpp
   src/io/build_model.cpp
   src/io/hybrid_file.cpp

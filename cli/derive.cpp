@@ -145,6 +145,7 @@ Run add_derive(CLI::App& app) {
                   "Delta (qd+ = Delta qd-) when they strike; foot2, or NAME=LINK[@x,y,z]");
   add_contacts_file_option(sub, o->model_options);
   add_model_options(sub, o->model_options);
+  add_exact_options(sub, o->model_options);
   sub->footer("Velocities are named after their coordinates with 'dot' (q1dot, xdot).\nExit status 2 on bad input.");
   return [o, sub] {
     if (sub->parsed()) run_derive(*o);

@@ -32,8 +32,10 @@ int link_of(const std::vector<std::string>& names, const std::string& name, cons
 
 void run_jacobian(const JacobianOptions& o) {
   const ParameterValues overrides = parse_overrides(o.set);
-  const ModelSpec spec = read_spec_for_cli(o.model, o.model_options, overrides);
-  const Model model = build_model(spec, overrides);
+  // numbers at a state come from the file's values as written; closed forms
+  // from its exact numbers (right angles snapped)
+  const ModelSpec spec = o.q.empty() ? read_spec_for_cli(o.model, o.model_options, overrides) : ModelSpec{};
+  const Model model = o.q.empty() ? build_model(spec, overrides) : load_model_for_cli(o.model, o.model_options, overrides);
   const int link = link_of(model.link_name, o.body, "--body", o.model);
   const int frame = o.frame == "world" ? -1 : link_of(model.link_name, o.frame, "--frame", o.model);
   const bool origin = o.point == "origin";
@@ -81,20 +83,11 @@ void run_jacobian(const JacobianOptions& o) {
 
   // closed forms
   const SymbolicModel sm = build_symbolic_model(spec, parse_keep(o.keep, &spec), overrides);
-  const AngleScope scope(*sm.angles);
-  DataTpl<TrigPoly> data(sm.model);
-  VecX<TrigPoly> q(sm.model.nq);
-  for (int k = 0; k < sm.model.nq; ++k) q[k] = TrigPoly(sm.q[static_cast<std::size_t>(k)]);
-  Mat6X<TrigPoly> J = origin ? compute_link_jacobian(sm.model, data, q, link) : compute_com_jacobian(sm.model, data, q, link);
-  if (frame >= 0) {
-    const Mat3<TrigPoly> R = data.link_R_WL[frame].transpose();
-    const Mat3X<TrigPoly> v = R * J.topRows<3>(), w = R * J.bottomRows<3>();
-    J.topRows<3>() = v;
-    J.bottomRows<3>() = w;
-  }
+  const Equations eq = derive_jacobian(sm, link, !origin, frame);
   std::vector<GiNaC::symbol> order = sm.q;
   for (const auto& p : sm.parameters) order.push_back(p.symbol);
-  const ExpressionPrinter printer(o.format == "json" ? Syntax::kSympy : Syntax::kText, order, sm.q.size());
+  ExpressionPrinter printer(o.format == "json" ? Syntax::kSympy : Syntax::kText, order, sm.q.size());
+  printer.print_decimals(o.format != "json" && eq.decimal_numbers);
   nlohmann::json j;
   j["model"] = sm.model.name;
   j["body"] = o.body;
@@ -108,12 +101,13 @@ void run_jacobian(const JacobianOptions& o) {
                                    return s;
                                  }());
   for (const auto& [name, first] : {std::pair<std::string, int>{"Jv", 0}, {"Jw", 3}}) {
+    const AngleScope scope(*sm.angles);
     text += "\n" + name + (first == 0 ? " (linear velocity)" : " (angular velocity)") + "\n";
     j[name] = nlohmann::json::array();
     for (int r = 0; r < 3; ++r) {
       std::vector<std::string> row;
       for (int c = 0; c < sm.model.nv; ++c) {
-        row.push_back(printer.print(J(first + r, c).to_ex()));
+        row.push_back(printer.print(eq.terms.at(name)(r, c)));
         text += fmt::format("{}[{},{}] = {}\n", name, r + 1, c + 1, row.back());
       }
       j[name].push_back(row);
@@ -136,6 +130,7 @@ Run add_jacobian(CLI::App& app) {
   sub->add_option("--set", o->set, "Override parameter values");
   sub->add_option("--format", o->format, "text or json")->check(CLI::IsMember({"text", "json"}));
   add_model_options(sub, o->model_options);
+  add_exact_options(sub, o->model_options);
   return [o, sub] {
     if (sub->parsed()) run_jacobian(*o);
   };

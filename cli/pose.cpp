@@ -110,6 +110,7 @@ Run add_pose(CLI::App& app) {
   sub->add_option("--keep-symbolic", o->keep, "Parameters left as symbols: L1,L2, all or none (default: the model file's 'symbolic:')");
   sub->add_option("--set", o->set, "Override parameter values: L1=0.6");
   add_model_options(sub, o->model_options);
+  add_exact_options(sub, o->model_options);
   sub->footer("Exit status 2 on bad input.");
   return [o, sub] {
     if (sub->parsed()) run_pose(*o);

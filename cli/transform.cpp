@@ -21,6 +21,7 @@ struct TransformOptions {
   bool from_new = false;
   std::vector<std::string> set;
   int precision = 4;
+  ModelOptions model_options;
 };
 
 Eigen::MatrixXd numbers(const GiNaC::matrix& m) {
@@ -59,7 +60,7 @@ nlohmann::json json_matrix(const Eigen::MatrixXd& m) {
 
 void run_transform(const TransformOptions& o) {
   const ParameterValues overrides = parse_overrides(o.set);
-  const ModelSpec spec = read_spec_for_cli(o.model, ModelOptions{}, overrides);
+  const ModelSpec spec = read_spec_for_cli(o.model, o.model_options, overrides);
   const KeepSymbolic keep = parse_keep(o.keep, &spec);
   const Model model = build_model(spec, overrides);
   std::vector<GiNaC::symbol> old_q;
@@ -173,6 +174,7 @@ Run add_transform(CLI::App& app) {
   sub->add_option("--write", o->write, "Write the transformed system as an energy file (affine maps)");
   sub->add_option("-o,--output", o->output, "Write the printout to this file");
   sub->add_option("--set", o->set, "Override parameter values");
+  add_exact_options(sub, o->model_options);
   sub->footer("Closed forms (no --q) need an affine map qt = A q + d, which eom recognises and inverts.\n"
               "D~ = J^T D J, C~ = J^T C J + J^T D Jdot, G~ = J^T G, B~ = J^T B with J = dq/dqt.");
   return [o, sub] {

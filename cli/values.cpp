@@ -8,6 +8,7 @@
 #include "eom/algorithm/check.hpp"
 #include "eom/io/error.hpp"
 #include "eom/io/build_model.hpp"
+#include "eom/io/exact_numbers.hpp"
 #include "eom/io/expression.hpp"
 #include "eom/io/hybrid_file.hpp"
 #include "eom/io/yaml.hpp"
@@ -134,9 +135,9 @@ Eigen::VectorXd parse_vector(const std::string& option, const std::string& text,
 namespace {
 
 Model read_and_build(const std::string& path, const ModelOptions& options, const ParameterValues& overrides,
-                     ModelSpec& spec, std::vector<std::string>* warnings_out) {
+                     ModelSpec& spec, std::vector<std::string>* warnings_out, bool exact = false) {
   std::vector<std::string> warnings;
-  spec = read_model_spec(path, &warnings);
+  spec = read_model_spec(path, &warnings, ExactOptions{exact && !options.no_snap, &warnings});
   if (options.strict) spec.degenerate_inertia_is_warning = false;
   if (!options.contacts_file.empty()) read_contacts_yaml(options.contacts_file, spec);
   spec.contacts.insert(spec.contacts.end(), options.contact_definitions.begin(), options.contact_definitions.end());
@@ -183,7 +184,7 @@ std::vector<std::string> contact_names(const std::string& option, const std::vec
       }
       if (at != std::string::npos) {
         const Eigen::VectorXd p = parse_vector(option, w.substr(at + 1), {"x", "y", "z"});
-        for (int k = 0; k < 3; ++k) c.point[static_cast<std::size_t>(k)] = GiNaC::numeric(p[k]);
+        for (int k = 0; k < 3; ++k) c.point[static_cast<std::size_t>(k)] = exact_decimal(p[k]);
       }
       const bool known = std::any_of(options.contact_definitions.begin(), options.contact_definitions.end(),
                                      [&](const ContactSpec& d) { return d.name == c.name; });
@@ -208,6 +209,12 @@ ContactSet contact_set(const Model& model, const std::string& option, const std:
   }
 }
 
+void add_exact_options(CLI::App* sub, ModelOptions& options) {
+  sub->add_flag("--no-snap", options.no_snap,
+                "Keep URDF rpy angles as written (by default an angle that is a multiple of pi/4 to the precision "
+                "it is written with, like 1.5708 or 3.14159265359, is taken exactly, with a note)");
+}
+
 void add_model_options(CLI::App* sub, ModelOptions& options) {
   sub->add_flag("--strict", options.strict, "Refuse degenerate inertias (URDF placeholders) instead of warning");
   sub->add_flag("--floating-base", options.floating_base,
@@ -218,7 +225,7 @@ void add_model_options(CLI::App* sub, ModelOptions& options) {
 ModelSpec read_spec_for_cli(const std::string& path, const ModelOptions& options, const ParameterValues& overrides,
                             std::vector<std::string>* warnings) {
   ModelSpec spec;
-  read_and_build(path, options, overrides, spec, warnings);
+  read_and_build(path, options, overrides, spec, warnings, true);
   return spec;
 }
 

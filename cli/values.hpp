@@ -49,6 +49,7 @@ struct ModelOptions {
   bool floating_base = false;  // a free-flyer joint replaces the root's weld to the world
   std::string contacts_file;   // contacts: and relabel: added to the model's
   std::vector<ContactSpec> contact_definitions;  // from --contact NAME=LINK[@x,y,z]
+  bool no_snap = false;        // closed forms: URDF rpy angles as written, not snapped to k pi/4
 };
 
 /// The contact names of repeated --contact-like options (`option` names it in
@@ -66,12 +67,15 @@ std::function<std::string(std::size_t)> coordinates_hint(const Model& model, con
                                                          bool velocities);
 std::function<std::string(std::size_t)> inputs_hint(const Model& model);
 
+/// Adds --no-snap to a subcommand that prints closed forms.
+void add_exact_options(CLI::App* sub, ModelOptions& options);
 /// Adds --strict and --floating-base to a subcommand.
 void add_model_options(CLI::App* sub, ModelOptions& options);
 
 /// Reads a model file (YAML or URDF) for a command: reader and builder
 /// warnings go to stderr, one line each (or into `warnings` when given).
-/// The numeric model is built too, so every check runs.
+/// The numeric model is built too, so every check runs. For closed forms: a
+/// URDF's rpy right angles are snapped (unless options.no_snap), one note each.
 ModelSpec read_spec_for_cli(const std::string& path, const ModelOptions& options,
                             const ParameterValues& overrides = {}, std::vector<std::string>* warnings = nullptr);
 Model load_model_for_cli(const std::string& path, const ModelOptions& options,

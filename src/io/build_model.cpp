@@ -4,8 +4,13 @@
 
 #include <sys/stat.h>
 
+#include <cstdlib>
 #include <map>
+#include <optional>
 
+#include <fmt/format.h>
+
+#include "eom/io/exact_numbers.hpp"
 #include "eom/io/expression.hpp"
 #include "eom/io/text_file.hpp"
 #include "eom/io/urdf.hpp"
@@ -161,12 +166,55 @@ Model build_model(const ModelSpec& spec, const ParameterValues& overrides, std::
   return build_model(describe_model(spec, overrides), warnings);
 }
 
-ModelSpec spec_of(const ModelDescription& d) {
-  const auto num = [](double x) { return GiNaC::ex(GiNaC::numeric(x)); };
+namespace {
+
+// R = Rz(yaw) Ry(pitch) Rx(roll), URDF's convention, exactly (row-major)
+std::array<GiNaC::ex, 9> rpy_matrix(const Expr3& rpy) {
+  const GiNaC::ex cr = GiNaC::cos(rpy[0]), sr = GiNaC::sin(rpy[0]), cp = GiNaC::cos(rpy[1]), sp = GiNaC::sin(rpy[1]),
+                  cy = GiNaC::cos(rpy[2]), sy = GiNaC::sin(rpy[2]);
+  return {cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
+          sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
+          -sp,     cp * sr,                cp * cr};
+}
+
+// The rpy a URDF writes, each angle snapped to k pi/4 where it is that to its
+// precision; nothing unless all three are (then the rotation stays the
+// floating-point one). One note per angle that changes.
+std::optional<Expr3> exact_rpy(const std::vector<std::string>& words, const SourceLocation& where,
+                               const ExactOptions& options) {
+  if (words.empty()) return Expr3{0, 0, 0};
+  if (words.size() != 3) return std::nullopt;
+  Expr3 out;
+  std::vector<std::string> notes;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const double written = std::strtod(words[k].c_str(), nullptr);
+    const std::optional<GiNaC::ex> snapped = options.snap_angles ? snap_angle(words[k]) : std::nullopt;
+    if (snapped) {
+      out[k] = *snapped;
+      if (!(snapped->is_zero() && written == 0)) {
+        const double difference = written - GiNaC::ex_to<GiNaC::numeric>(snapped->evalf()).to_double();
+        notes.push_back(fmt::format("{}: note: rpy {} taken as {} exactly ({:.2g} from the value written; --no-snap keeps it)",
+                                    where.str(), words[k], angle_name(*snapped), difference));
+      }
+    } else if (written == 0) {
+      out[k] = 0;
+    } else {
+      return std::nullopt;
+    }
+  }
+  if (options.notes != nullptr) options.notes->insert(options.notes->end(), notes.begin(), notes.end());
+  return out;
+}
+
+}  // namespace
+
+ModelSpec spec_of(const ModelDescription& d, const ExactOptions& options) {
+  const auto num = [](double x) { return GiNaC::ex(exact_decimal(x)); };
   const auto vec = [&](const Vec3<double>& v) { return Expr3{num(v[0]), num(v[1]), num(v[2])}; };
   ModelSpec spec;
   spec.file = d.file;
   spec.name = d.name;
+  spec.decimal_numbers = true;
   spec.gravity = vec(d.gravity);
   spec.gravity_where = d.gravity_where;
   spec.coordinates = d.coordinates;
@@ -184,9 +232,20 @@ ModelSpec spec_of(const ModelDescription& d) {
     s.coordinate = l.coordinate;
     s.axis = vec(l.axis);
     s.origin_xyz = vec(l.placement.p);
-    std::array<GiNaC::ex, 9> r;
-    for (int k = 0; k < 9; ++k) r[k] = num(l.placement.R(k / 3, k % 3));
-    s.origin_rotation = r;
+    const std::optional<Expr3> rpy = l.rpy_where.line > 0 ? exact_rpy(l.rpy_words, l.rpy_where, options) : std::nullopt;
+    if (rpy) {
+      s.origin_rpy = *rpy;
+    } else if (!l.placement.R.isIdentity(0)) {
+      std::array<GiNaC::ex, 9> r;
+      bool exact = true;
+      for (int k = 0; k < 9; ++k) {
+        const double x = l.placement.R(k / 3, k % 3);
+        r[k] = num(x);
+        exact = exact && (x == 0 || x == 1 || x == -1);
+      }
+      s.origin_rotation = r;
+      if (!exact) spec.inexact.push_back(l.rpy_where.line > 0 ? l.rpy_where : l.joint_where);
+    }
     s.lower = l.lower;
     s.upper = l.upper;
     s.velocity_limit = l.velocity_limit;
@@ -199,6 +258,22 @@ ModelSpec spec_of(const ModelDescription& d) {
       s.com = vec(l.com);
       const Mat3<double>& I = l.inertia;
       s.inertia = {num(I(0, 0)), num(I(1, 1)), num(I(2, 2)), num(I(0, 1)), num(I(0, 2)), num(I(1, 2))};
+      if (!l.inertial_rpy_words.empty()) {
+        // the tensor as written, turned into the link frame exactly where the rpy snaps
+        if (const std::optional<Expr3> irpy = exact_rpy(l.inertial_rpy_words, l.inertial_rpy_where, options)) {
+          const std::array<GiNaC::ex, 9> R = rpy_matrix(*irpy);
+          const Mat3<double>& T = l.inertia_as_written;
+          const auto entry = [&](int a, int b) {
+            GiNaC::ex sum = 0;
+            for (int i = 0; i < 3; ++i)
+              for (int j = 0; j < 3; ++j) sum += R[3 * a + i] * num(T(i, j)) * R[3 * b + j];
+            return sum.expand();
+          };
+          s.inertia = {entry(0, 0), entry(1, 1), entry(2, 2), entry(0, 1), entry(0, 2), entry(1, 2)};
+        } else {
+          spec.inexact.push_back(l.inertial_rpy_where);
+        }
+      }
     }
     spec.links.push_back(s);
   }
@@ -237,21 +312,22 @@ std::vector<double> parameter_values(const ModelSpec& spec, const ParameterValue
   return out;
 }
 
-ModelSpec read_model_urdf(const std::string& path, std::vector<std::string>* warnings) {
-  return spec_of(read_urdf(path, warnings));
+ModelSpec read_model_urdf(const std::string& path, std::vector<std::string>* warnings, const ExactOptions& exact) {
+  return spec_of(read_urdf(path, warnings), exact);
 }
 
-ModelSpec read_model_urdf_string(const std::string& text, const std::string& file, std::vector<std::string>* warnings) {
-  return spec_of(read_urdf_string(text, file, warnings));
+ModelSpec read_model_urdf_string(const std::string& text, const std::string& file, std::vector<std::string>* warnings,
+                                 const ExactOptions& exact) {
+  return spec_of(read_urdf_string(text, file, warnings), exact);
 }
 
-ModelSpec read_model_spec(const std::string& path, std::vector<std::string>* warnings) {
+ModelSpec read_model_spec(const std::string& path, std::vector<std::string>* warnings, const ExactOptions& exact) {
   struct stat info {};
   if (::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode)) {
     throw InputError({path, 0}, "is a directory, not a model file");
   }
   if (has_extension(path, ".yaml") || has_extension(path, ".yml")) return read_model_yaml(path);
-  if (has_extension(path, ".urdf")) return read_model_urdf(path, warnings);
+  if (has_extension(path, ".urdf")) return read_model_urdf(path, warnings, exact);
   throw InputError({path, 0}, "unknown model file type (expected .yaml, .yml or .urdf)");
 }
 

@@ -134,6 +134,10 @@ ModelDescription read_urdf_string(const std::string& text, const std::string& pa
       if (l.joint_type == JointType::kRevolute || l.joint_type == JointType::kPrismatic) {
         l.axis = {joint->axis.x, joint->axis.y, joint->axis.z};
       }
+      if (const auto rpy = lines.joint_rpy.find(joint->name); rpy != lines.joint_rpy.end()) {
+        l.rpy_words = rpy->second.words;
+        l.rpy_where = {path, rpy->second.line};
+      }
       const urdf::Pose& X = joint->parent_to_joint_origin_transform;
       l.placement = {rotation(X.rotation), Vec3<double>(X.position.x, X.position.y, X.position.z)};
       if (joint->limits) {
@@ -159,6 +163,11 @@ ModelDescription read_urdf_string(const std::string& text, const std::string& pa
       tensor << I.ixx, I.ixy, I.ixz, I.ixy, I.iyy, I.iyz, I.ixz, I.iyz, I.izz;
       const Mat3<double> R = rotation(I.origin.rotation);
       l.inertia = R * tensor * R.transpose();
+      l.inertia_as_written = tensor;
+      if (const auto rpy = lines.inertial_rpy.find(link->name); rpy != lines.inertial_rpy.end()) {
+        l.inertial_rpy_words = rpy->second.words;
+        l.inertial_rpy_where = {path, rpy->second.line};
+      }
     }
     spec.links.push_back(l);
   }

@@ -147,6 +147,14 @@ void check_joint(const TiXmlElement& joint, const std::string& name, const std::
   }
 }
 
+UrdfRpy rpy_of(const TiXmlElement& origin) {
+  UrdfRpy out;
+  out.line = origin.Row();
+  std::istringstream words(attribute(&origin, "rpy"));
+  for (std::string w; words >> w;) out.words.push_back(w);
+  return out;
+}
+
 void check_all_numbers(const TiXmlElement& root, const std::string& path) {
   std::vector<const TiXmlElement*> stack = {&root};
   while (!stack.empty()) {
@@ -187,8 +195,13 @@ UrdfLines check_urdf_document(const std::string& text, const std::string& path) 
     }
     if (is_link) {
       check_link(*e, name, path);
+      const TiXmlElement* inertial = e->FirstChildElement("inertial");
+      if (const TiXmlElement* origin = inertial ? inertial->FirstChildElement("origin") : nullptr) {
+        lines.inertial_rpy[name] = rpy_of(*origin);
+      }
     } else {
       check_joint(*e, name, path);
+      if (const TiXmlElement* origin = e->FirstChildElement("origin")) lines.joint_rpy[name] = rpy_of(*origin);
     }
   }
   return lines;

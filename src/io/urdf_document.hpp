@@ -10,10 +10,20 @@
 
 namespace eom {
 
-/// Lines of the file's links and joints, by name.
+/// An <origin>'s rpy as the file writes it: each angle's text (for its
+/// precision: snapping to right angles) and the element's line.
+struct UrdfRpy {
+  std::vector<std::string> words;
+  int line = 0;
+};
+
+/// Lines of the file's links and joints, by name, and the rpy of joint
+/// origins and of inertial origins.
 struct UrdfLines {
   std::map<std::string, int> link;
   std::map<std::string, int> joint;
+  std::map<std::string, UrdfRpy> joint_rpy;     // by joint name
+  std::map<std::string, UrdfRpy> inertial_rpy;  // by link name
   int robot = 0;
 };
 

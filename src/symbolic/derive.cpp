@@ -6,6 +6,7 @@
 #include "eom/algorithm/coriolis.hpp"
 #include "eom/algorithm/energy.hpp"
 #include "eom/algorithm/gravity.hpp"
+#include "eom/algorithm/jacobian.hpp"
 #include "eom/algorithm/kinematics.hpp"
 #include "eom/algorithm/mass_matrix.hpp"
 #include "eom/algorithm/regressor.hpp"
@@ -81,7 +82,55 @@ Vec3<Sym> vec3(const Expr3& e, const GiNaC::ex& substitutions) {
   return {Sym(e[0].subs(substitutions)), Sym(e[1].subs(substitutions)), Sym(e[2].subs(substitutions))};
 }
 
-ExMatrix to_ex(const MatX<Sym>& m) {
+// The magnitude of a monomial's numeric factor (0.5 for 0.5*m*cos(q1)).
+double coefficient_of(const GiNaC::ex& term) {
+  GiNaC::numeric c(1);
+  if (GiNaC::is_a<GiNaC::numeric>(term)) return std::abs(GiNaC::ex_to<GiNaC::numeric>(term).to_double());
+  if (GiNaC::is_a<GiNaC::mul>(term)) {
+    for (std::size_t i = 0; i < term.nops(); ++i)
+      if (GiNaC::is_a<GiNaC::numeric>(term.op(i))) c *= GiNaC::ex_to<GiNaC::numeric>(term.op(i));
+  }
+  return std::abs(c.to_double());
+}
+
+std::vector<GiNaC::ex> terms_of(const GiNaC::ex& e) {
+  std::vector<GiNaC::ex> out;
+  if (GiNaC::is_a<GiNaC::add>(e)) {
+    for (std::size_t i = 0; i < e.nops(); ++i) out.push_back(e.op(i));
+  } else if (!e.is_zero()) {
+    out.push_back(e);
+  }
+  return out;
+}
+
+// Round-off of floating-point rotations: the Fourier coefficients (each
+// monomial's number) below SymbolicModel::kRoundoff times the largest of
+// the matrix are zero to the precision of the inputs.
+MatX<Sym> without_roundoff(const MatX<Sym>& m) {
+  double largest = 0;
+  std::vector<std::vector<std::pair<GiNaC::ex, double>>> entries(static_cast<std::size_t>(m.size()));
+  for (Eigen::Index k = 0; k < m.size(); ++k) {
+    for (const GiNaC::ex& t : terms_of(m(k).to_ex().expand())) {
+      const double c = coefficient_of(t);
+      largest = std::max(largest, c);
+      entries[static_cast<std::size_t>(k)].push_back({t, c});
+    }
+  }
+  MatX<Sym> out(m.rows(), m.cols());
+  for (Eigen::Index k = 0; k < m.size(); ++k) {
+    GiNaC::ex kept = 0;
+    for (const auto& [t, c] : entries[static_cast<std::size_t>(k)])
+      if (c >= SymbolicModel::kRoundoff * largest) kept += t;
+    out(k) = Sym::from_ex(kept);
+  }
+  return out;
+}
+
+// whether to_ex drops round-off (the model being derived is inexact)
+thread_local bool drop_roundoff = false;
+
+ExMatrix to_ex(const MatX<Sym>& in) {
+  const MatX<Sym> m = drop_roundoff ? without_roundoff(in) : in;
   ExMatrix out(static_cast<int>(m.rows()), static_cast<int>(m.cols()));
   for (int r = 0; r < out.rows; ++r)
     for (int c = 0; c < out.cols; ++c) out(r, c) = m(r, c).to_ex();
@@ -89,9 +138,9 @@ ExMatrix to_ex(const MatX<Sym>& m) {
 }
 
 ExMatrix scalar(const Sym& s) {
-  ExMatrix out(1, 1);
-  out(0, 0) = s.to_ex();
-  return out;
+  MatX<Sym> m(1, 1);
+  m(0, 0) = s;
+  return to_ex(m);
 }
 
 // The parts of Equations every derivation shares: names and symbols.
@@ -103,6 +152,7 @@ Equations equations_of(const SymbolicModel& sm) {
   eq.parameters = sm.parameters;
   for (int i : sm.model.body_link) eq.bodies.push_back(sm.model.link_name[static_cast<std::size_t>(i)]);
   eq.inputs = sm.model.input_name;
+  eq.decimal_numbers = sm.decimal_numbers;
   return eq;
 }
 
@@ -119,10 +169,19 @@ void symbolic_state(const SymbolicModel& sm, VecX<Sym>& q, VecX<Sym>& qd) {
 // What every derivation starts from: the model's angles in scope, the result's
 // names and symbols, a workspace, and the symbolic state q, qd.
 struct Derivation {
-  explicit Derivation(const SymbolicModel& sm) : scope(*sm.angles), model(sm.model), eq(equations_of(sm)), data(sm.model) {
+  explicit Derivation(const SymbolicModel& sm)
+      : scope(*sm.angles), roundoff(sm.inexact), model(sm.model), eq(equations_of(sm)), data(sm.model) {
     symbolic_state(sm, q, qd);
   }
+  struct RoundoffScope {
+    explicit RoundoffScope(bool on) : previous(drop_roundoff) { drop_roundoff = on; }
+    ~RoundoffScope() { drop_roundoff = previous; }
+    RoundoffScope(const RoundoffScope&) = delete;
+    RoundoffScope& operator=(const RoundoffScope&) = delete;
+    bool previous;
+  };
   const AngleScope scope;
+  const RoundoffScope roundoff;
   const SymModel& model;
   Equations eq;
   DataTpl<Sym> data;
@@ -152,6 +211,8 @@ SymbolicModel build_symbolic_model(const ModelSpec& spec, const KeepSymbolic& ke
 
   // parameters: kept ones stay symbols, the others become exact numbers
   SymbolicModel out;
+  out.inexact = !spec.inexact.empty();
+  out.decimal_numbers = spec.decimal_numbers;
   std::vector<std::string> names;
   for (const ParameterSpec& p : spec.parameters) names.push_back(p.name);
   for (const std::string& k : keep.names) {
@@ -257,7 +318,7 @@ SymbolicModel build_symbolic_model(const ModelSpec& spec, const KeepSymbolic& ke
 
 Equations derive_equations(const SymbolicModel& sm, const std::set<std::string>& only) {
   Derivation d(sm);
-  auto& [scope, model, eq, data, q, qd] = d;
+  auto& [scope, roundoff, model, eq, data, q, qd] = d;
   const auto wanted = [&](const std::string& t) { return only.empty() || only.count(t) != 0; };
   // d.eq, not the binding: clang before 16 cannot capture structured bindings
   const auto add = [&d](const std::string& name, const std::string& description, ExMatrix value) {
@@ -280,7 +341,7 @@ Equations derive_equations(const SymbolicModel& sm, const std::set<std::string>&
 
 Equations derive_craig(const SymbolicModel& sm, bool partials) {
   Derivation d(sm);
-  auto& [scope, model, eq, data, q, qd] = d;
+  auto& [scope, roundoff, model, eq, data, q, qd] = d;
   const MatX<Sym> M = compute_mass_matrix(model, data, q);
   const int n = model.nv;
   // m_ijk = dM_ij / dq_k, exact (TrigPoly differentiates its canonical form)
@@ -319,7 +380,7 @@ Equations derive_craig(const SymbolicModel& sm, bool partials) {
 
 Equations derive_regressor(const SymbolicModel& sm) {
   Derivation d(sm);
-  auto& [scope, model, eq, data, q, qd] = d;
+  auto& [scope, roundoff, model, eq, data, q, qd] = d;
   VecX<Sym> qdd(model.nv);
   for (int k = 0; k < model.nq; ++k) {
     eq.qdd.push_back(GiNaC::symbol(model.coordinate_name[static_cast<std::size_t>(k)] + "ddot"));
@@ -343,7 +404,7 @@ Equations derive_regressor(const SymbolicModel& sm) {
 
 Equations derive_poses(const SymbolicModel& sm, const std::vector<FrameRequest>& frames) {
   Derivation d(sm);
-  auto& [scope, model, eq, data, q, qd] = d;
+  auto& [scope, roundoff, model, eq, data, q, qd] = d;
   compute_forward_kinematics(model, data, q);
   for (const FrameRequest& f : frames) {
     const auto at = std::find(model.link_name.begin(), model.link_name.end(), f.link);
@@ -351,14 +412,27 @@ Equations derive_poses(const SymbolicModel& sm, const std::vector<FrameRequest>&
       throw InputError({"--frame", 0}, "unknown link '" + f.link + "'" + did_you_mean(f.link, model.link_name));
     }
     const auto i = static_cast<std::size_t>(at - model.link_name.begin());
-    ExMatrix T(4, 4);
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) T(r, c) = data.link_R_WL[i](r, c).to_ex();
-      T(r, 3) = (f.at_com ? data.link_com_W[i][r] : data.link_p_WL[i][r]).to_ex();
-    }
+    MatX<Sym> T = MatX<Sym>::Zero(4, 4);
+    T.topLeftCorner<3, 3>() = data.link_R_WL[i];
+    T.topRightCorner<3, 1>() = f.at_com ? data.link_com_W[i] : data.link_p_WL[i];
     T(3, 3) = 1;
-    add_term(eq, f.term(), f.description(), T);
+    add_term(eq, f.term(), f.description(), to_ex(T));
   }
+  return std::move(eq);
+}
+
+Equations derive_jacobian(const SymbolicModel& sm, int link, bool at_com, int frame) {
+  Derivation d(sm);
+  auto& [scope, roundoff, model, eq, data, q, qd] = d;
+  Mat6X<Sym> J = at_com ? compute_com_jacobian(model, data, q, link) : compute_link_jacobian(model, data, q, link);
+  if (frame >= 0) {
+    const Mat3<Sym> R = data.link_R_WL[static_cast<std::size_t>(frame)].transpose();
+    const Mat3X<Sym> v = R * J.topRows<3>(), w = R * J.bottomRows<3>();
+    J.topRows<3>() = v;
+    J.bottomRows<3>() = w;
+  }
+  add_term(eq, "Jv", "linear velocity", to_ex(J.topRows<3>()));
+  add_term(eq, "Jw", "angular velocity", to_ex(J.bottomRows<3>()));
   return std::move(eq);
 }
 
@@ -416,7 +490,7 @@ ImpactMap impact_map(const MatX<Sym>& D, const MatX<Sym>& J) {
 Equations derive_contacts(const SymbolicModel& sm, const std::vector<std::string>& contacts, bool impact,
                           std::string* why_no_impact_map) {
   Derivation d(sm);
-  auto& [scope, model, eq, data, q, qd] = d;
+  auto& [scope, roundoff, model, eq, data, q, qd] = d;
   ContactSet held;
   for (const std::string& name : contacts) {
     const auto at = std::find(model.contact_name.begin(), model.contact_name.end(), name);
@@ -434,16 +508,12 @@ Equations derive_contacts(const SymbolicModel& sm, const std::vector<std::string
     const int row = model.contact_row[c];
     const std::string& name = model.contact_name[c];
     const std::string axes = dim == 2 ? "x, y" : "x, y, z";
-    ExMatrix p(dim, 1), J(dim, model.nv), Jdqd(dim, 1);
-    for (int r = 0; r < dim; ++r) {
-      p(r, 0) = data.contact_p_W(r, c).to_ex();
-      Jdqd(r, 0) = data.contact_Jdqd[row + r].to_ex();
-      for (int k = 0; k < model.nv; ++k) J(r, k) = data.contact_J(row + r, k).to_ex();
-      rows.push_back(row + r);
-    }
-    add_term(eq, "p_" + name, "position of contact '" + name + "' in the world (" + axes + ")", p);
-    add_term(eq, "J_" + name, "Jacobian of contact '" + name + "': its velocity (" + axes + ") = J qd", J);
-    add_term(eq, "Jdqd_" + name, "dJ/dt qd of contact '" + name + "': its acceleration = J qdd + dJ/dt qd", Jdqd);
+    const MatX<Sym> p = data.contact_p_W.col(c).head(dim), J = data.contact_J.middleRows(row, dim),
+                    Jdqd = data.contact_Jdqd.segment(row, dim);
+    for (int r = 0; r < dim; ++r) rows.push_back(row + r);
+    add_term(eq, "p_" + name, "position of contact '" + name + "' in the world (" + axes + ")", to_ex(p));
+    add_term(eq, "J_" + name, "Jacobian of contact '" + name + "': its velocity (" + axes + ") = J qd", to_ex(J));
+    add_term(eq, "Jdqd_" + name, "dJ/dt qd of contact '" + name + "': its acceleration = J qdd + dJ/dt qd", to_ex(Jdqd));
   }
   // the impact map only where its symbolic solve stays small and exists
   const auto m = static_cast<int>(rows.size());

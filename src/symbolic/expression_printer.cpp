@@ -159,6 +159,29 @@ std::vector<GiNaC::ex> ExpressionPrinter::sorted(const GiNaC::ex& e, bool factor
 
 std::string ExpressionPrinter::print(const GiNaC::ex& e) const { return print(e, 0); }
 
+namespace {
+
+// The exact decimal of a rational whose denominator is a multiple of 10 with
+// no prime factor but 2 and 5 (0.05773625); "" for any other.
+std::string terminating_decimal(const GiNaC::numeric& n) {
+  GiNaC::numeric den = n.denom();
+  if (!GiNaC::irem(den, GiNaC::numeric(10)).is_zero()) return "";
+  int twos = 0, fives = 0;
+  while (GiNaC::irem(den, GiNaC::numeric(2)).is_zero()) den = den / 2, ++twos;
+  while (GiNaC::irem(den, GiNaC::numeric(5)).is_zero()) den = den / 5, ++fives;
+  if (!den.is_equal(1)) return "";
+  const int digits = std::max(twos, fives);
+  const GiNaC::numeric scaled = GiNaC::abs(n) * GiNaC::pow(GiNaC::numeric(10), GiNaC::numeric(digits));  // an integer
+  std::ostringstream s;
+  s << scaled;
+  std::string text = s.str();
+  if (static_cast<int>(text.size()) <= digits) text = std::string(static_cast<std::size_t>(digits) + 1 - text.size(), '0') + text;
+  text.insert(text.size() - static_cast<std::size_t>(digits), ".");
+  return (n.is_negative() ? "-" : "") + text;
+}
+
+}  // namespace
+
 std::string ExpressionPrinter::number(const GiNaC::numeric& n, bool in_product) const {
   if (syntax_ == Syntax::kCpp || !n.is_rational()) {
     const std::string s = shortest(n.to_double());
@@ -170,6 +193,11 @@ std::string ExpressionPrinter::number(const GiNaC::numeric& n, bool in_product) 
     return s.str();
   }
   const GiNaC::numeric num = n.numer(), den = n.denom();
+  // a decimal as written (URDF's 0.13585 = 2717/20000, products of them):
+  // exactly that decimal; 1/2, 5/4, 1/3 stay fractions
+  if (decimals_) {
+    if (const std::string d = terminating_decimal(n); !d.empty()) return d;
+  }
   if (syntax_ == Syntax::kLatex) {
     s << (num.is_negative() ? "-" : "") << "\\frac{" << GiNaC::abs(num) << "}{" << den << "}";
     return s.str();

@@ -143,6 +143,7 @@ std::string latex_text(const std::string& text) {
 ExpressionPrinter code_printer(const Equations& eq, Syntax syntax, bool one_based, bool brackets,
                                const std::function<std::string(const std::string&)>& parameter) {
   ExpressionPrinter printer(syntax, symbol_order(eq), state_count(eq));
+  printer.print_decimals(eq.decimal_numbers);
   const auto index = [&](const std::string& array, std::size_t k) {
     const std::size_t i = one_based ? k + 1 : k;
     return brackets ? fmt::format("{}[{}]", array, i) : fmt::format("{}({})", array, i);
@@ -178,7 +179,8 @@ std::vector<GiNaC::ex> common_subexpressions(const std::vector<GiNaC::ex>& entri
 }
 
 std::string write_text(const Equations& eq, const std::string& source) {
-  const ExpressionPrinter printer(Syntax::kText, symbol_order(eq), state_count(eq));
+  ExpressionPrinter printer(Syntax::kText, symbol_order(eq), state_count(eq));
+  printer.print_decimals(eq.decimal_numbers);
   std::string out = fmt::format("model {} ({}): q = ({}), qd = ({})\n", eq.name, source,
                                 joined(names(eq.q), ", "), joined(names(eq.qd), ", "));
   if (eq.parameters.empty()) {
@@ -270,7 +272,8 @@ std::string latex_description(const std::string& text) {
 }
 
 std::string write_latex(const Equations& eq, const std::string& source) {
-  const ExpressionPrinter printer(Syntax::kLatex, symbol_order(eq), state_count(eq));
+  ExpressionPrinter printer(Syntax::kLatex, symbol_order(eq), state_count(eq));
+  printer.print_decimals(eq.decimal_numbers);
   const auto list = [&](const std::vector<GiNaC::symbol>& symbols) {
     std::vector<std::string> items;
     for (const GiNaC::symbol& s : symbols) items.push_back(printer.print(s));

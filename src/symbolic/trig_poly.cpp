@@ -1,5 +1,7 @@
 #include "eom/symbolic/trig_poly.hpp"
 
+#include "eom/io/exact_numbers.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -99,27 +101,7 @@ const AngleSet& AngleScope::current() {
 
 GiNaC::numeric TrigPoly::exact(double c) {
   if (!std::isfinite(c)) throw std::invalid_argument("TrigPoly: non-finite literal");
-  if (c == std::floor(c) && std::abs(c) < 1e15) return GiNaC::numeric(static_cast<long>(c));
-  // the shortest decimal that round-trips, read as an exact rational
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, c);
-  std::string s(buffer, result.ptr);
-  const auto e = s.find_first_of("eE");
-  long exponent = 0;
-  if (e != std::string::npos) {
-    exponent = std::stol(s.substr(e + 1));
-    s = s.substr(0, e);
-  }
-  const bool negative = s[0] == '-';
-  if (negative) s.erase(0, 1);
-  const auto dot = s.find('.');
-  if (dot != std::string::npos) {
-    exponent -= static_cast<long>(s.size() - dot - 1);
-    s.erase(dot, 1);
-  }
-  GiNaC::numeric value(s.c_str());
-  value = value * GiNaC::pow(GiNaC::numeric(10), GiNaC::numeric(exponent));
-  return negative ? -value : value;
+  return exact_decimal(c);
 }
 
 TrigPoly::TrigPoly(const GiNaC::ex& constant) {

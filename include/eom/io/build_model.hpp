@@ -38,14 +38,27 @@ std::vector<double> parameter_values(const ModelSpec& spec, const ParameterValue
 /// Throws InputError at the line of an expression that has no finite value.
 ModelDescription describe_model(const ModelSpec& spec, const ParameterValues& overrides = {});
 
+/// How a URDF's numbers become exact ones (docs/conventions.md, "Exact
+/// numbers from URDF").
+struct ExactOptions {
+  /// An rpy angle that is k pi/4 to the precision it is written with becomes
+  /// k pi/4 exactly (see snap_angle); off, rotations are the floating-point ones.
+  bool snap_angles = false;
+  /// One "file:line: note: ..." per angle snapped.
+  std::vector<std::string>* notes = nullptr;
+};
+
 /// A description in numbers as a spec of exact constants (URDF robots, for
-/// the closed forms).
-ModelSpec spec_of(const ModelDescription& description);
+/// the closed forms): every number the exact decimal it was written as
+/// (exact_decimal), rotations from rpy exact where `exact` snaps them, and
+/// the lines of those computed in floating point in spec.inexact.
+ModelSpec spec_of(const ModelDescription& description, const ExactOptions& exact = {});
 
 /// read_urdf as a spec (for the closed forms).
-ModelSpec read_model_urdf(const std::string& path, std::vector<std::string>* warnings = nullptr);
+ModelSpec read_model_urdf(const std::string& path, std::vector<std::string>* warnings = nullptr,
+                          const ExactOptions& exact = {});
 ModelSpec read_model_urdf_string(const std::string& text, const std::string& file,
-                                 std::vector<std::string>* warnings = nullptr);
+                                 std::vector<std::string>* warnings = nullptr, const ExactOptions& exact = {});
 
 /// Reads and builds a model file (.yaml, .yml or .urdf) for numeric use:
 /// floating base, lumping of fixed links (on by default; every link stays a
@@ -58,6 +71,7 @@ Model load_model(const std::string& path, const ParameterValues& overrides);
 
 /// Reads a model file into its spec (by extension: .yaml, .yml or .urdf);
 /// reader warnings (URDF) go to `warnings`.
-ModelSpec read_model_spec(const std::string& path, std::vector<std::string>* warnings = nullptr);
+ModelSpec read_model_spec(const std::string& path, std::vector<std::string>* warnings = nullptr,
+                          const ExactOptions& exact = {});
 
 }  // namespace eom

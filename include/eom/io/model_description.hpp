@@ -44,6 +44,15 @@ struct LinkDescription {
   Mat3<double> inertia = Mat3<double>::Zero();   // about the CoM, in the link frame
   bool izz_only = false;  // only izz given (planar models): build_model sets ixx = iyy = izz
   SourceLocation inertia_where;
+
+  // What a URDF writes, for exact closed forms (spec_of snaps right angles):
+  // the joint origin's rpy words, and the inertial origin's with the tensor
+  // as given in that frame. Empty words: none written (0 0 0).
+  std::vector<std::string> rpy_words;
+  SourceLocation rpy_where;
+  std::vector<std::string> inertial_rpy_words;
+  SourceLocation inertial_rpy_where;
+  Mat3<double> inertia_as_written = Mat3<double>::Zero();
 };
 
 /// One input: the coefficients of the coordinates in an affine expression

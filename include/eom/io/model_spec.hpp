@@ -101,6 +101,11 @@ struct ModelSpec {
   // published URDFs carry placeholder tensors (rank one, point masses): accept
   // those with a warning instead of an error (--strict turns this off)
   bool degenerate_inertia_is_warning = false;
+  // where numbers were computed in floating point (a URDF rotation that is no
+  // right angle): closed forms drop the round-off this leaves
+  std::vector<SourceLocation> inexact;
+  // its numbers are decimals (a URDF's): closed forms print them as decimals
+  bool decimal_numbers = false;
 };
 
 

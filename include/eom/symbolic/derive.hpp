@@ -27,6 +27,12 @@ struct SymbolicModel {
   std::vector<GiNaC::symbol> qd;  // velocity symbols
   std::vector<SymbolicParameter> parameters;  // kept
   std::shared_ptr<AngleSet> angles;  // the revolute coordinates; make current with AngleScope
+  /// Some numbers were computed in floating point (a URDF rotation that is no
+  /// right angle; ModelSpec::inexact): the results drop coefficients below
+  /// kRoundoff times the largest of their matrix, which are round-off.
+  bool inexact = false;
+  bool decimal_numbers = false;  // ModelSpec::decimal_numbers
+  static constexpr double kRoundoff = 1e-12;
 };
 
 /// Builds the symbolic model. The file is first built numerically, so every
@@ -72,6 +78,11 @@ struct FrameRequest {
 /// in closed form (terms named FrameRequest::term()). Throws InputError for
 /// an unknown link.
 Equations derive_poses(const SymbolicModel& model, const std::vector<FrameRequest>& frames);
+
+/// The Jacobians Jv (linear velocity of the link's origin, or of its centre
+/// of mass with `at_com`) and Jw (angular velocity), each 3 x nv, in the world
+/// or, with `frame` >= 0, in that link's frame: terms "Jv" and "Jw".
+Equations derive_jacobian(const SymbolicModel& model, int link, bool at_com, int frame = -1);
 
 /// The closed forms of the named contacts: position p_NAME, Jacobian J_NAME
 /// and bias Jdqd_NAME (= dJ/dt qd) of each; with `impact_map`, also the

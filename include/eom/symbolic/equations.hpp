@@ -45,6 +45,7 @@ struct Equations {
   std::vector<std::string> order;       // term names in output order
   std::map<std::string, ExMatrix> terms;  // "P", "Pdot", "T", "U", "D", "C", "Cqd", "G", "B", ...
   std::map<std::string, std::string> descriptions;  // one line per term
+  bool decimal_numbers = false;  // numbers came from decimals (URDF): print them so, where exact
 
   /// Substitutions {q = ..., qd = ..., parameter = default} for numeric checks.
   GiNaC::lst point(const std::vector<double>& q_values, const std::vector<double>& qd_values) const;

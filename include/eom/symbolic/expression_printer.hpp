@@ -31,6 +31,10 @@ class ExpressionPrinter {
   /// then coordinates, functions, velocities, sums (-m2*l1*lc2*sin(q2)*q2dot).
   ExpressionPrinter(Syntax syntax, const std::vector<GiNaC::symbol>& order, std::size_t state = 0);
 
+  /// Prints rationals whose denominator is a multiple of 10 with no prime
+  /// factor but 2 and 5 as their exact decimals (0.05773625 for 46189/800000):
+  /// numbers that came from decimals (URDF) read as decimals.
+  void print_decimals(bool on) { decimals_ = on; }
   /// Replaces a symbol's printed name (q1 -> q(0) in generated code).
   void rename(const GiNaC::symbol& s, std::string name);
   /// Prints `name` wherever the exact subexpression `e` occurs (for CSE).
@@ -45,6 +49,7 @@ class ExpressionPrinter {
   static std::string latex_name(const std::string& name);
 
  private:
+  bool decimals_ = false;
   enum Precedence { kSum = 1, kProduct = 2, kPower = 3, kAtom = 4 };
   std::string print(const GiNaC::ex& e, int context) const;
   std::string number(const GiNaC::numeric& n, bool in_product) const;
