@@ -81,6 +81,7 @@ add_library(eom
   src/symbolic/trig_poly.cpp
   src/symbolic/trig_poly_instances.cpp
   src/symbolic/derive.cpp
+  src/symbolic/recursive_form.cpp
   src/symbolic/expression_printer.cpp
   src/symbolic/output.cpp
   src/symbolic/lagrange.cpp

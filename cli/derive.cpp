@@ -6,6 +6,7 @@
 #include "eom/symbolic/derive.hpp"
 #include "eom/symbolic/lagrange.hpp"
 #include "eom/symbolic/output.hpp"
+#include "eom/symbolic/recursive_form.hpp"
 #include <fmt/format.h>
 
 #include "output_file.hpp"
@@ -51,7 +52,7 @@ void run_derive(DeriveOptions& o) {
   const ParameterValues overrides = parse_overrides(o.set);
   const std::set<std::string> only = parse_only(o.only);
   if (is_energy_file(o.model)) {  // the energy route, as `eom lagrange`
-    if (o.regressor || o.form == "craig") throw InputError({o.model, 0}, "--regressor and --form craig need a model file, not an energy file");
+    if (o.regressor || o.form != "lagrange") throw InputError({o.model, 0}, "--regressor, --form craig and --form recursive need a model file, not an energy file");
     Equations eq = lagrange_equations(read_energy_yaml(o.model), parse_keep(o.keep, nullptr), overrides);
     if (only.count("tau") != 0) add_inverse_dynamics(eq);
     select_terms(eq, only);
@@ -63,7 +64,7 @@ void run_derive(DeriveOptions& o) {
   const ModelSpec spec = read_spec_for_cli(o.model, model_options, overrides);
   const SymbolicModel model = build_symbolic_model(spec, parse_keep(o.keep, &spec), overrides);
   if (!contacts.empty()) {
-    if (o.regressor || o.form == "craig") throw InputError({"--contact", 0}, "goes with the Lagrange form, not with --regressor or --form craig");
+    if (o.regressor || o.form != "lagrange") throw InputError({"--contact", 0}, "goes with the Lagrange form, not with --regressor, --form craig or --form recursive");
     std::string why_not;
     Equations eq = derive_contacts(model, contacts, true, &why_not);
     if (!why_not.empty()) {
@@ -83,6 +84,18 @@ void run_derive(DeriveOptions& o) {
       }
       eq = std::move(body);
     }
+    const AngleScope scope(*model.angles);
+    write_output(o.output, write_equations(eq, o.format, o.model, o.name));
+    return;
+  }
+  if (o.form == "recursive") {
+    for (const std::string& t : only) {
+      if (t != "D" && t != "Cqd" && t != "G" && t != "B" && t != "tau") {
+        throw InputError({"--only", 0}, "the recursive form gives D, Cqd, G, B and tau, not '" + t + "'");
+      }
+    }
+    if (o.regressor && !only.empty()) throw InputError({"--only", 0}, "goes with the terms of the recursive form, not with --regressor");
+    Equations eq = derive_recursive(model, only, o.regressor);
     const AngleScope scope(*model.angles);
     write_output(o.output, write_equations(eq, o.format, o.model, o.name));
     return;
@@ -135,8 +148,10 @@ Run add_derive(CLI::App& app) {
   add_function_name_option(sub, o->name);
   sub->add_option("--keep-symbolic", o->keep, "Parameters left as symbols: m_leg,l_leg, all or none (default: the model file's 'symbolic:', else none)");
   sub->add_option("--only", o->only, "Terms to derive, e.g. D,C,G, or tau (D qdd + C qd + G, with qdd named q1ddot...) (default: all but tau)");
-  sub->add_option("--form", o->form, "lagrange (default: D, C, G, B) or craig (M, centrifugal, Coriolis, G)")
-      ->check(CLI::IsMember({"lagrange", "craig"}));
+  sub->add_option("--form", o->form,
+                  "lagrange (default: D, C, G, B expanded), craig (M, centrifugal, Coriolis, G), or recursive (D, "
+                  "Cqd, G as a sequence of intermediate variables, Newton-Euler style: linear in the links, for big arms)")
+      ->check(CLI::IsMember({"lagrange", "craig", "recursive"}));
   sub->add_flag("--partials", o->partials, "With --form craig: also the partial derivatives m_ijk = dM_ij/dq_k");
   sub->add_flag("--regressor", o->regressor, "Instead: the regressor Y(q, qd, qdd) and parameters pi with tau = Y pi");
   sub->add_option("--set", o->set, "Override parameter values: m_leg=6,l_leg=0.9");

@@ -74,6 +74,9 @@ endfunction()
 eom_generate_header(three_link three_link.yaml)
 eom_generate_header(three_link_regressor three_link.yaml --regressor)
 eom_generate_header(two_link_arm two_link_arm.yaml --keep-symbolic all)
+eom_generate_header(two_link_arm_recursive two_link_arm.yaml --form recursive --keep-symbolic all)
+eom_generate_header(three_link_recursive three_link.yaml --form recursive --only D,Cqd,G,B,tau)
+set(recursive_headers ${generated_dir}/two_link_arm_recursive.hpp ${generated_dir}/three_link_recursive.hpp)
 # `eom codegen` at build time: the biped always, shared robots where present
 function(eom_codegen_header name model)
   add_custom_command(OUTPUT ${generated_dir}/${name}.hpp
@@ -85,6 +88,13 @@ endfunction()
 set(codegen_headers ${generated_dir}/biped_unrolled.hpp)
 eom_codegen_header(biped_unrolled ${PROJECT_SOURCE_DIR}/examples/three_link.yaml)
 if(EXISTS ${EOM_ROBOTS_DIR}/panda.urdf AND EXISTS ${EOM_ROBOTS_DIR}/solo12.urdf)
+  # the acceptance of the recursive form: Panda's D, C qd, G and tau as C++
+  add_custom_command(OUTPUT ${generated_dir}/panda_recursive.hpp
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${generated_dir}
+    COMMAND eom_cli derive ${EOM_ROBOTS_DIR}/panda.urdf --form recursive --only D,Cqd,G,tau --format cpp -o ${generated_dir}/panda_recursive.hpp
+    DEPENDS eom_cli ${EOM_ROBOTS_DIR}/panda.urdf
+    COMMENT "eom derive panda.urdf --form recursive --format cpp")
+  list(APPEND recursive_headers ${generated_dir}/panda_recursive.hpp)
   eom_codegen_header(panda_unrolled ${EOM_ROBOTS_DIR}/panda.urdf)
   eom_codegen_header(solo12_floating_unrolled ${EOM_ROBOTS_DIR}/solo12.urdf --floating-base)
   list(APPEND codegen_headers ${generated_dir}/panda_unrolled.hpp ${generated_dir}/solo12_floating_unrolled.hpp)
@@ -93,8 +103,9 @@ else()
   set(have_robot_headers 0)
 endif()
 add_executable(eom_codegen_tests codegen/generated_code_test.cpp codegen/unrolled_dynamics_test.cpp
+  codegen/recursive_code_test.cpp
   ${generated_dir}/three_link.hpp ${generated_dir}/three_link_regressor.hpp ${generated_dir}/two_link_arm.hpp
-  ${codegen_headers})
+  ${codegen_headers} ${recursive_headers})
 target_compile_definitions(eom_codegen_tests PRIVATE EOM_HAVE_ROBOT_HEADERS=${have_robot_headers})
 target_include_directories(eom_codegen_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(eom_codegen_tests PRIVATE eom_test_support GTest::gtest_main)

@@ -108,6 +108,12 @@ CodeBlock code_block(const ExMatrix& m, ExpressionPrinter printer, const std::st
   return block;
 }
 
+// "recursive form: 412 intermediates; all of it costs 890 multiplications, ..."
+std::string recursive_summary(const Equations& eq) {
+  return fmt::format("recursive form: {} intermediate variables; evaluating all of it costs {} multiplications, {} additions, {} functions",
+                     eq.intermediates.size(), eq.operations.multiplications, eq.operations.additions, eq.operations.functions);
+}
+
 std::string header_comment(const Equations& eq, const std::string& source, const std::string& lead) {
   std::string out;
   out += lead + "Equations of motion D(q) qdd + C(q, qd) qd + G(q) = B u of '" + eq.name + "',\n";
@@ -117,6 +123,7 @@ std::string header_comment(const Equations& eq, const std::string& source, const
   if (!eq.qdd.empty()) out += lead + "qdd = (" + joined(names(eq.qdd), ", ") + ")\n";
   if (!eq.bodies.empty()) out += lead + "bodies (columns of P, Pdot) = (" + joined(eq.bodies, ", ") + ")\n";
   if (!eq.inputs.empty()) out += lead + "inputs (columns of B) = (" + joined(eq.inputs, ", ") + ")\n";
+  if (!eq.intermediates.empty()) out += lead + recursive_summary(eq) + "\n";
   return out;
 }
 
@@ -189,6 +196,10 @@ std::string write_text(const Equations& eq, const std::string& source) {
     std::vector<std::string> p;
     for (const auto& s : eq.parameters) p.push_back(fmt::format("{} = {}", s.name, s.value));
     out += "parameters kept as symbols: " + joined(p, ", ") + "\n";
+  }
+  if (!eq.intermediates.empty()) {
+    out += "\n" + recursive_summary(eq) + "\n(S<k>, C<k>: sine and cosine of the k-th coordinate; the terms below use these)\n";
+    for (const Intermediate& a : eq.intermediates) out += a.name.get_name() + " = " + printer.print(a.value) + "\n";
   }
   for (const std::string& name : eq.order) {
     const ExMatrix& m = eq.terms.at(name);
@@ -310,6 +321,15 @@ std::string write_latex(const Equations& eq, const std::string& source) {
       "$D(q)\\ddot q + C(q, \\dot q)\\dot q + G(q) = B u$ with\n"
       "$q = (" + list(eq.q) + ")$" + (eq.qdd.empty() ? " and " : ", ") + "$\\dot q = (" + list(eq.qd) + ")$" +
       (eq.qdd.empty() ? "" : " and $\\ddot q = (" + list(eq.qdd) + ")$") + ".\n";
+  if (!eq.intermediates.empty()) {
+    out += "\\subsection*{Intermediate variables}\n" + latex_text(recursive_summary(eq)) +
+           ". $S_k$ and $C_k$ are the sine and cosine of the $k$-th coordinate.\n\\begin{align*}\n";
+    for (std::size_t i = 0; i < eq.intermediates.size(); ++i) {
+      out += "  " + printer.print(eq.intermediates[i].name) + " &= " + lines(eq.intermediates[i].value) +
+             (i + 1 < eq.intermediates.size() ? " \\\\\n" : "\n");
+    }
+    out += "\\end{align*}\n";
+  }
   for (const std::string& name : eq.order) {
     const ExMatrix& m = eq.terms.at(name);
     std::string symbol = latex_term_symbol(name);
@@ -374,6 +394,15 @@ std::string write_json(const Equations& eq, const std::string& source) {
   out["parameters"] = parameters;
   out["bodies"] = eq.bodies;
   out["inputs"] = eq.inputs;
+  if (!eq.intermediates.empty()) {
+    // in evaluation order: substitute backwards (or evaluate forwards) to get the entries
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (const Intermediate& a : eq.intermediates) list.push_back({a.name.get_name(), printer.print(a.value)});
+    out["intermediates"] = list;
+    out["operations"] = {{"multiplications", eq.operations.multiplications},
+                         {"additions", eq.operations.additions},
+                         {"functions", eq.operations.functions}};
+  }
   for (const std::string& name : eq.order) {
     const ExMatrix& m = eq.terms.at(name);
     const bool matrix = name == "coriolis" || name == "M" || name == "centrifugal" || name.rfind("dM_d", 0) == 0;
@@ -442,8 +471,9 @@ std::string write_matlab(const Equations& eq, const std::string& source, const s
   for (const GiNaC::ex& e : all.entries) {
     if (!e.is_zero()) nonzero.push_back(e);
   }
+  for (const Intermediate& a : eq.intermediates) out += a.name.get_name() + " = " + printer.print(a.value) + ";\n";
   int n = 0;
-  for (const GiNaC::ex& e : common_subexpressions(nonzero)) {
+  for (const GiNaC::ex& e : eq.intermediates.empty() ? common_subexpressions(nonzero) : std::vector<GiNaC::ex>{}) {
     const std::string name = "t" + std::to_string(n++);
     out += name + " = " + printer.print(e) + ";\n";
     printer.substitute(e, name);
@@ -479,7 +509,10 @@ std::string write_python(const Equations& eq, const std::string& source) {
     const CodeTerm ct = code_term(t);
     out += fmt::format("\n\ndef {}(q{}{}, p=PARAMETERS):\n", ct.function, ct.qd ? ", qd" : "", ct.qdd ? ", qdd" : "");
     out += "    \"\"\"" + (eq.descriptions.count(t) ? eq.descriptions.at(t) : t) + ".\"\"\"\n";
-    const CodeBlock block = code_block(m, printer, "t");
+    for (std::size_t i : eq.intermediates_of(t)) {
+      out += "    " + eq.intermediates[i].name.get_name() + " = " + printer.print(eq.intermediates[i].value) + "\n";
+    }
+    const CodeBlock block = code_block(m, printer, eq.intermediates.empty() ? "t" : "u");
     for (const auto& [name, value] : block.temps) out += "    " + name + " = " + value + "\n";
     if (is_scalar(m)) {
       out += "    return " + (block.assignments.empty() ? std::string("0.0") : block.assignments[0].second) + "\n";
@@ -498,7 +531,8 @@ std::string write_python(const Equations& eq, const std::string& source) {
 std::string write_cpp(const Equations& eq, const std::string& source) {
   const ExpressionPrinter printer =
       code_printer(eq, Syntax::kCpp, false, true, [](const std::string& n) { return "p." + identifier(n); });
-  const std::string ns = identifier(eq.name.empty() ? "model" : eq.name) + (eq.terms.count("Y") ? "_regressor" : "");
+  const std::string ns = identifier(eq.name.empty() ? "model" : eq.name) + (eq.terms.count("Y") ? "_regressor" : "") +
+                         (eq.intermediates.empty() ? "" : "_recursive");
   const int n = static_cast<int>(eq.q.size());
   std::string out = header_comment(eq, source, "// ");
   out += "// Needs only Eigen; every function is allocation-free.\n";
@@ -518,14 +552,18 @@ std::string write_cpp(const Equations& eq, const std::string& source) {
     if (ct.qdd) args += ", [[maybe_unused]] const Vector& qdd";
     const std::string params = ", [[maybe_unused]] const Parameters& p = {}";
     out += "\n/// " + (eq.descriptions.count(t) ? eq.descriptions.at(t) : t) + "\n";
-    const CodeBlock block = code_block(m, printer, "t");
+    std::string locals;
+    for (std::size_t i : eq.intermediates_of(t)) {
+      locals += "  const double " + eq.intermediates[i].name.get_name() + " = " + printer.print(eq.intermediates[i].value) + ";\n";
+    }
+    const CodeBlock block = code_block(m, printer, eq.intermediates.empty() ? "t" : "u");
     if (is_scalar(m)) {
-      out += "inline double " + ct.function + "(" + args + params + ") {\n";
+      out += "inline double " + ct.function + "(" + args + params + ") {\n" + locals;
       for (const auto& [name, value] : block.temps) out += "  const double " + name + " = " + value + ";\n";
       out += "  return " + (block.assignments.empty() ? std::string("0.0") : block.assignments[0].second) + ";\n}\n";
       continue;
     }
-    out += "inline void " + ct.function + "(" + args + ", " + type + "& out" + params + ") {\n";
+    out += "inline void " + ct.function + "(" + args + ", " + type + "& out" + params + ") {\n" + locals;
     for (const auto& [name, value] : block.temps) out += "  const double " + name + " = " + value + ";\n";
     out += "  out.setZero();\n";
     for (const auto& [rc, value] : block.assignments) out += fmt::format("  out({}, {}) = {};\n", rc.first, rc.second, value);

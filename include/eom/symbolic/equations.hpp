@@ -33,6 +33,26 @@ struct SymbolicParameter {
   double value = 0;
 };
 
+/// The arithmetic an evaluation costs (the recursive form reports it).
+struct OperationCount {
+  long multiplications = 0;  // and divisions
+  long additions = 0;        // and subtractions
+  long functions = 0;        // sin, cos, sqrt
+  OperationCount& operator+=(const OperationCount& o) {
+    multiplications += o.multiplications;
+    additions += o.additions;
+    functions += o.functions;
+    return *this;
+  }
+};
+
+/// An intermediate variable of the recursive form: name = value, where value
+/// uses the state, the parameters and earlier intermediates only.
+struct Intermediate {
+  GiNaC::symbol name;
+  GiNaC::ex value;
+};
+
 /// The closed forms of a model's equations of motion.
 struct Equations {
   std::string name;
@@ -46,6 +66,14 @@ struct Equations {
   std::map<std::string, ExMatrix> terms;  // "P", "Pdot", "T", "U", "D", "C", "Cqd", "G", "B", ...
   std::map<std::string, std::string> descriptions;  // one line per term
   bool decimal_numbers = false;  // numbers came from decimals (URDF): print them so, where exact
+  /// The recursive form: assignments in evaluation order that the terms'
+  /// entries use (empty for the expanded forms), and what they cost.
+  std::vector<Intermediate> intermediates;
+  OperationCount operations;
+
+  /// The intermediates that the entries of `term` need, directly or through
+  /// others, in evaluation order (indices into `intermediates`).
+  std::vector<std::size_t> intermediates_of(const std::string& term) const;
 
   /// Substitutions {q = ..., qd = ..., parameter = default} for numeric checks.
   GiNaC::lst point(const std::vector<double>& q_values, const std::vector<double>& qd_values) const;
