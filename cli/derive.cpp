@@ -22,6 +22,7 @@ struct DeriveOptions {
   std::string keep;
   std::string only;
   bool regressor = false;
+  bool base_parameters = false;
   std::string form = "lagrange";
   bool partials = false;
   std::vector<std::string> set;
@@ -88,6 +89,12 @@ void run_derive(DeriveOptions& o) {
     write_output(o.output, write_equations(eq, o.format, o.model, o.name));
     return;
   }
+  if (o.base_parameters && !o.regressor) {
+    throw InputError({"--base-parameters", 0}, "goes with --regressor (the base parameters regroup the regressor's columns)");
+  }
+  if (o.base_parameters && o.form != "lagrange") {
+    throw InputError({"--base-parameters", 0}, "is found from the expanded regressor; it does not go with --form " + o.form);
+  }
   if (o.form == "recursive") {
     for (const std::string& t : only) {
       if (t != "D" && t != "Cqd" && t != "G" && t != "B" && t != "tau") {
@@ -106,7 +113,8 @@ void run_derive(DeriveOptions& o) {
   }
   std::set<std::string> needed = only;
   if (only.count("tau") != 0) needed.insert({"D", "Cqd", "G"});
-  Equations eq = o.regressor        ? derive_regressor(model)
+  Equations eq = o.base_parameters  ? derive_base_parameters(model)
+                 : o.regressor      ? derive_regressor(model)
                  : o.form == "craig" ? derive_craig(model, o.partials)
                                      : derive_equations(model, needed);
   if (only.count("tau") != 0) add_inverse_dynamics(eq);
@@ -154,6 +162,9 @@ Run add_derive(CLI::App& app) {
       ->check(CLI::IsMember({"lagrange", "craig", "recursive"}));
   sub->add_flag("--partials", o->partials, "With --form craig: also the partial derivatives m_ijk = dM_ij/dq_k");
   sub->add_flag("--regressor", o->regressor, "Instead: the regressor Y(q, qd, qdd) and parameters pi with tau = Y pi");
+  sub->add_flag("--base-parameters", o->base_parameters,
+                "With --regressor: the base (identifiable) parameters beta, combinations of the standard ones, and the "
+                "reduced regressor Y_base with tau = Y_base beta");
   sub->add_option("--set", o->set, "Override parameter values: m_leg=6,l_leg=0.9");
   sub->add_option("--contact", o->contacts,
                   "Contacts: their position p, Jacobian J and dJ/dt qd, and for small models the plastic impact map "

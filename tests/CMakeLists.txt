@@ -35,6 +35,8 @@ add_executable(eom_tests
   symbolic/trig_poly_test.cpp
   trajectory/polynomial_test.cpp
   symbolic/derive_test.cpp
+  symbolic/recursive_form_test.cpp
+  symbolic/base_parameters_test.cpp
   symbolic/lagrange_test.cpp
   symbolic/change_of_coordinates_test.cpp
   simulation/ode_integrator_test.cpp

@@ -209,7 +209,27 @@ std::optional<Expr3> exact_rpy(const std::vector<std::string>& words, const Sour
 }  // namespace
 
 ModelSpec spec_of(const ModelDescription& d, const ExactOptions& options) {
-  const auto num = [](double x) { return GiNaC::ex(exact_decimal(x)); };
+  // exporters write round-off as values (an axis 0 -1 6.12323e-17, a
+  // position of 1e-17 m, inertias of 1e-20 kg m^2): below kNegligible in SI
+  // units such a value is 0 to the precision of any robot's data
+  constexpr double kNegligible = 1e-15;
+  std::vector<double> dropped;  // of the element being converted
+  const auto num = [&](double x) {
+    if (options.snap_angles && x != 0 && std::abs(x) < kNegligible) {
+      dropped.push_back(x);
+      return GiNaC::ex(0);
+    }
+    return GiNaC::ex(exact_decimal(x));
+  };
+  const auto note_dropped = [&](const SourceLocation& where, const std::string& what) {
+    if (dropped.empty() || options.notes == nullptr) return dropped.clear();
+    std::string values;
+    for (std::size_t k = 0; k < dropped.size() && k < 3; ++k) values += fmt::format("{}{:g}", k ? ", " : "", dropped[k]);
+    if (dropped.size() > 3) values += ", ...";
+    options.notes->push_back(fmt::format("{}: note: {} {} of {} below {:g} taken as 0 ({}; --no-snap keeps them)", where.str(),
+                                         dropped.size(), dropped.size() == 1 ? "value" : "values", what, kNegligible, values));
+    dropped.clear();
+  };
   const auto vec = [&](const Vec3<double>& v) { return Expr3{num(v[0]), num(v[1]), num(v[2])}; };
   ModelSpec spec;
   spec.file = d.file;
@@ -275,6 +295,7 @@ ModelSpec spec_of(const ModelDescription& d, const ExactOptions& options) {
         }
       }
     }
+    note_dropped(l.joint_where.line > 0 ? l.joint_where : l.where, "link '" + l.name + "' and its joint");
     spec.links.push_back(s);
   }
   for (const LinkSpec& l : spec.links) {

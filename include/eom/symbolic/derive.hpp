@@ -31,7 +31,9 @@ struct SymbolicModel {
   /// right angle; ModelSpec::inexact): the results drop coefficients below
   /// kRoundoff times the largest of their matrix, which are round-off.
   bool inexact = false;
+  SourceLocation inexact_at;  // the first such number's line
   bool decimal_numbers = false;  // ModelSpec::decimal_numbers
+  Model numeric;                 // the same model in numbers (numeric checks)
   static constexpr double kRoundoff = 1e-12;
 };
 
@@ -59,6 +61,25 @@ Equations derive_craig(const SymbolicModel& model, bool partials = false);
 /// link origin, link frame). Adds terms "Y" and "pi" (pi's entries as symbols,
 /// and "pi_value" with their values for this model).
 Equations derive_regressor(const SymbolicModel& model);
+
+/// The base (minimal, identifiable) inertial parameters: tau = Y_base beta
+/// with beta = the base columns' parameters plus the linear combinations of
+/// the others that their columns of Y equal (Gautier 1990; Khalil & Dombre
+/// 2002, ch. 12). Found exactly: the columns of the symbolic regressor,
+/// taken in pi's order (each link's parameters before its children's), are
+/// kept when independent of the ones kept before, and every other column is
+/// written as an exact combination of those; parameters whose column is zero
+/// are unidentifiable and drop out. Checked against the rank of stacked
+/// numeric regressors at random states (throws std::logic_error if they
+/// disagree). Terms: "Y_base", "beta" (expressions of pi's symbols),
+/// "beta_value", "pi", "pi_value", and "unidentifiable" (pi's symbols that
+/// appear in no beta). Throws InputError for an inexact model (floating-point
+/// rotations make dependent columns look independent).
+Equations derive_base_parameters(const SymbolicModel& model);
+
+/// The number of base parameters in numbers: the rank of regressors stacked
+/// at `samples` random states (seeded, reproducible), by column-pivoting QR.
+int numeric_base_parameter_count(const Model& model, int samples = 0);
 
 /// A frame whose pose is asked for: a link's own frame, or the frame at the
 /// link's centre of mass with the link's orientation (the {C_i} of textbooks).
