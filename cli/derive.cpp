@@ -30,6 +30,7 @@ struct DeriveOptions {
   std::string name;
   std::vector<std::string> contacts;
   ModelOptions model_options;
+  double budget = kDefaultBudget;
 };
 
 }  // namespace
@@ -67,7 +68,9 @@ void run_derive(DeriveOptions& o) {
   if (!contacts.empty()) {
     if (o.regressor || o.form != "lagrange") throw InputError({"--contact", 0}, "goes with the Lagrange form, not with --regressor, --form craig or --form recursive");
     std::string why_not;
-    Equations eq = derive_contacts(model, contacts, true, &why_not);
+    Equations eq;
+    within_budget(o.budget, {o.model, 0}, "the contacts' closed forms", "ask for fewer contacts or terms (--only)",
+                  [&] { eq = derive_contacts(model, contacts, true, &why_not); });
     if (!why_not.empty()) {
       report_after_commit("eom derive: note: the impact map Delta is not printed: " + why_not +
                           "; eom impact evaluates it at any state");
@@ -75,7 +78,8 @@ void run_derive(DeriveOptions& o) {
     if (!only.empty()) {
       std::set<std::string> needed = only;
       if (only.count("tau") != 0) needed.insert({"D", "Cqd", "G"});
-      Equations body = derive_equations(model, needed);
+      Equations body;
+      within_budget(o.budget, {o.model, 0}, "the closed forms", "use --form recursive", [&] { body = derive_equations(model, needed); });
       if (only.count("tau") != 0) add_inverse_dynamics(body);
       select_terms(body, only);
       for (const std::string& t : eq.order) {
@@ -113,10 +117,18 @@ void run_derive(DeriveOptions& o) {
   }
   std::set<std::string> needed = only;
   if (only.count("tau") != 0) needed.insert({"D", "Cqd", "G"});
-  Equations eq = o.base_parameters  ? derive_base_parameters(model)
-                 : o.regressor      ? derive_regressor(model)
-                 : o.form == "craig" ? derive_craig(model, o.partials)
-                                     : derive_equations(model, needed);
+  Equations eq;
+  const std::string what = o.regressor ? "the regressor" : "the closed forms";
+  within_budget(o.budget, {o.model, 0}, what + " of " + model.model.name,
+                o.base_parameters ? "the base parameters need the expanded regressor; this robot's is too big"
+                : o.regressor     ? "use --form recursive --regressor"
+                                  : "use --form recursive (D, C qd, G as intermediate variables, in well under a second)",
+                [&] {
+                  eq = o.base_parameters   ? derive_base_parameters(model)
+                       : o.regressor       ? derive_regressor(model)
+                       : o.form == "craig" ? derive_craig(model, o.partials)
+                                           : derive_equations(model, needed);
+                });
   if (only.count("tau") != 0) add_inverse_dynamics(eq);
   select_terms(eq, only);
   const AngleScope scope(*model.angles);
@@ -169,6 +181,7 @@ Run add_derive(CLI::App& app) {
   sub->add_option("--contact", o->contacts,
                   "Contacts: their position p, Jacobian J and dJ/dt qd, and for small models the plastic impact map "
                   "Delta (qd+ = Delta qd-) when they strike; foot2, or NAME=LINK[@x,y,z]");
+  add_budget_option(sub, o->budget);
   add_contacts_file_option(sub, o->model_options);
   add_model_options(sub, o->model_options);
   add_exact_options(sub, o->model_options);

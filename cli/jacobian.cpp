@@ -20,6 +20,7 @@ struct JacobianOptions {
   std::string model, body, frame = "world", q, format = "text", keep, point = "com";
   std::vector<std::string> set;
   ModelOptions model_options;
+  double budget = kDefaultBudget;
 };
 
 int link_of(const std::vector<std::string>& names, const std::string& name, const std::string& option,
@@ -83,7 +84,10 @@ void run_jacobian(const JacobianOptions& o) {
 
   // closed forms
   const SymbolicModel sm = build_symbolic_model(spec, parse_keep(o.keep, &spec), overrides);
-  const Equations eq = derive_jacobian(sm, link, !origin, frame);
+  Equations eq;
+  within_budget(o.budget, {o.model, 0}, "the Jacobian of '" + o.body + "'",
+                "evaluate it at a state with --q (or use eom codegen for code)",
+                [&] { eq = derive_jacobian(sm, link, !origin, frame); });
   std::vector<GiNaC::symbol> order = sm.q;
   for (const auto& p : sm.parameters) order.push_back(p.symbol);
   ExpressionPrinter printer(o.format == "json" ? Syntax::kSympy : Syntax::kText, order, sm.q.size());
@@ -131,6 +135,7 @@ Run add_jacobian(CLI::App& app) {
   sub->add_option("--format", o->format, "text or json")->check(CLI::IsMember({"text", "json"}));
   add_model_options(sub, o->model_options);
   add_exact_options(sub, o->model_options);
+  add_budget_option(sub, o->budget);
   return [o, sub] {
     if (sub->parsed()) run_jacobian(*o);
   };

@@ -5,10 +5,13 @@
 
 #include <fmt/format.h>
 
+#include <unistd.h>
+
 #include "eom/algorithm/check.hpp"
 #include "eom/io/error.hpp"
 #include "eom/io/build_model.hpp"
 #include "eom/io/exact_numbers.hpp"
+#include "eom/symbolic/trig_poly.hpp"
 #include "eom/io/expression.hpp"
 #include "eom/io/hybrid_file.hpp"
 #include "eom/io/yaml.hpp"
@@ -207,6 +210,34 @@ ContactSet contact_set(const Model& model, const std::string& option, const std:
     throw InputError({option, 0}, std::string(e.what()) +
                                       (model.ncontact == 0 ? "; define one with " + option + " NAME=LINK@x,y,z or --contacts FILE" : ""));
   }
+}
+
+void within_budget(double budget, const SourceLocation& where, const std::string& what, const std::string& suggestion,
+                   const std::function<void()>& expand) {
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  bool shown = false;
+  const auto progress = [&](double fraction) {
+    if (!tty) return;
+    shown = true;
+    std::cerr << fmt::format("\reom: expanding {}: {:3.0f}% of the work budget", what, 100 * fraction) << std::flush;
+  };
+  try {
+    const WorkBudget cap(budget, progress);
+    expand();
+  } catch (const WorkBudgetExceeded&) {
+    if (shown) std::cerr << "\r\033[K" << std::flush;
+    throw InputError(where, fmt::format("expanding {} exceeds the work budget ({:g} term products, a few seconds; "
+                                        "its printout would be megabytes): {}, or raise --budget",
+                                        what, budget, suggestion));
+  }
+  if (shown) std::cerr << "\r\033[K" << std::flush;
+}
+
+void add_budget_option(CLI::App* sub, double& budget) {
+  sub->add_option("--budget", budget,
+                  fmt::format("Work budget for expanding closed forms, in term products (default {:g}, a few seconds); "
+                              "past it the command stops and says what to do instead", kDefaultBudget))
+      ->check(CLI::PositiveNumber);
 }
 
 void add_exact_options(CLI::App* sub, ModelOptions& options) {

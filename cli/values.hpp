@@ -67,6 +67,18 @@ std::function<std::string(std::size_t)> coordinates_hint(const Model& model, con
                                                          bool velocities);
 std::function<std::string(std::size_t)> inputs_hint(const Model& model);
 
+/// The default of --budget: work units of expanding (TrigPoly term products),
+/// about 2 to 5 s on one core.
+inline constexpr double kDefaultBudget = 1e6;
+
+/// Runs `expand` within a work budget (a progress line on stderr when it is a
+/// terminal); past it, an InputError at `where` saying so and `suggestion`.
+void within_budget(double budget, const SourceLocation& where, const std::string& what, const std::string& suggestion,
+                   const std::function<void()>& expand);
+
+/// Adds --budget to a subcommand that expands closed forms.
+void add_budget_option(CLI::App* sub, double& budget);
+
 /// Adds --no-snap to a subcommand that prints closed forms.
 void add_exact_options(CLI::App* sub, ModelOptions& options);
 /// Adds --strict and --floating-base to a subcommand.

@@ -595,9 +595,62 @@ Equations derive_poses(const SymbolicModel& sm, const std::vector<FrameRequest>&
   return std::move(eq);
 }
 
-Equations derive_jacobian(const SymbolicModel& sm, int link, bool at_com, int frame) {
+namespace {
+
+// The links from the root to each of `links`, as a model of their own with
+// the full q and v: a link's pose needs no other branch, and expanding the
+// whole tree's kinematics costs what its longest chain does. `index` maps
+// the full model's link numbers to the chain's (-1: not in it).
+SymModel chain_model(const SymModel& m, const std::vector<int>& links, std::vector<int>& index) {
+  std::vector<char> keep(static_cast<std::size_t>(m.nlink), 0);
+  for (int l : links)
+    for (int i = l; i >= 0; i = m.link_parent[static_cast<std::size_t>(i)]) keep[static_cast<std::size_t>(i)] = 1;
+  SymModel c;
+  c.name = m.name;
+  c.nq = m.nq, c.nv = m.nv, c.nu = 0;
+  c.coordinate_name = m.coordinate_name;
+  c.velocity_name = m.velocity_name;
+  c.gravity = m.gravity;
+  c.input_matrix = MatX<Sym>::Zero(m.nv, 0);
+  index.assign(static_cast<std::size_t>(m.nlink), -1);
+  for (int i = 0; i < m.nlink; ++i) {  // parents come first
+    const auto k = static_cast<std::size_t>(i);
+    if (!keep[k]) continue;
+    index[k] = c.nlink++;
+    c.link_name.push_back(m.link_name[k]);
+    c.link_parent.push_back(m.link_parent[k] < 0 ? -1 : index[static_cast<std::size_t>(m.link_parent[k])]);
+    c.joint_type.push_back(m.joint_type[k]);
+    c.joint_name.push_back(m.joint_name[k]);
+    c.joint_q_index.push_back(m.joint_q_index[k]);
+    c.joint_v_index.push_back(m.joint_v_index[k]);
+    c.joint_placement.push_back(m.joint_placement[k]);
+    c.joint_axis.push_back(m.joint_axis[k]);
+    c.link_mass.push_back(m.link_mass[k]);
+    c.link_com.push_back(m.link_com[k]);
+    c.link_inertia.push_back(m.link_inertia[k]);
+    if (m.link_mass[k] != Sym(0)) c.body_link.push_back(index[k]);
+  }
+  return c;
+}
+
+}  // namespace
+
+Equations derive_jacobian(const SymbolicModel& full, int link, bool at_com, int frame) {
+  std::vector<int> index;
+  SymbolicModel sm;
+  sm.q = full.q, sm.qd = full.qd, sm.parameters = full.parameters, sm.angles = full.angles;
+  sm.inexact = full.inexact, sm.decimal_numbers = full.decimal_numbers;
+  {
+    const AngleScope scope(*full.angles);
+    std::vector<int> links = {link};
+    if (frame >= 0) links.push_back(frame);
+    sm.model = chain_model(full.model, links, index);
+  }
+  link = index[static_cast<std::size_t>(link)];
+  if (frame >= 0) frame = index[static_cast<std::size_t>(frame)];
   Derivation d(sm);
   auto& [scope, roundoff, model, eq, data, q, qd] = d;
+  eq.bodies.clear();
   Mat6X<Sym> J = at_com ? compute_com_jacobian(model, data, q, link) : compute_link_jacobian(model, data, q, link);
   if (frame >= 0) {
     const Mat3<Sym> R = data.link_R_WL[static_cast<std::size_t>(frame)].transpose();

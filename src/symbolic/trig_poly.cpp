@@ -159,9 +159,30 @@ TrigPoly TrigPoly::operator-() const {
   return out;
 }
 
+namespace {
+thread_local WorkBudget* current_budget = nullptr;
+}  // namespace
+
+WorkBudget::WorkBudget(double limit, std::function<void(double)> progress)
+    : limit_(limit), next_report_(0.02 * limit), progress_(std::move(progress)), previous_(current_budget) {
+  current_budget = this;
+}
+WorkBudget::~WorkBudget() { current_budget = previous_; }
+void WorkBudget::spend(double work) {
+  WorkBudget* b = current_budget;
+  if (b == nullptr) return;
+  b->used_ += work;
+  if (b->used_ > b->limit_) throw WorkBudgetExceeded("the expansion exceeds its work budget");
+  if (b->progress_ && b->used_ >= b->next_report_) {
+    b->next_report_ = b->used_ + 0.02 * b->limit_;
+    b->progress_(b->used_ / b->limit_);
+  }
+}
+
 TrigPoly operator*(const TrigPoly& a, const TrigPoly& b) {
   TrigPoly out;
   if (a.is_zero() || b.is_zero()) return out;
+  WorkBudget::spend(static_cast<double>(a.terms_.size()) * static_cast<double>(b.terms_.size()));
   // a constant factor scales every term
   if (a.is_constant() || b.is_constant()) {
     const TrigPoly& p = a.is_constant() ? b : a;

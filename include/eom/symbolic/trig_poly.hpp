@@ -11,7 +11,9 @@
 // The same templated algorithms that run on double run on TrigPoly.
 #pragma once
 
+#include <functional>
 #include <map>
+#include <stdexcept>
 #include <memory>
 #include <string>
 #include <vector>
@@ -59,6 +61,35 @@ class AngleScope {
 /// (e.g. sin(q1^2), 1/cos(q1)).
 struct NotTrigPolynomial : std::runtime_error {
   using std::runtime_error::runtime_error;
+};
+
+/// Thrown when TrigPoly arithmetic exceeds the current WorkBudget.
+struct WorkBudgetExceeded : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// A cap on the work of expanding, for this thread while it lives: each
+/// product of TrigPolys of p and r terms costs p r (a constant factor: p),
+/// and arithmetic past the cap throws WorkBudgetExceeded. The work grows
+/// with the size of the expanded result, so the cap stops a derivation that
+/// would print megabytes after minutes within about a second per 10^6.
+class WorkBudget {
+ public:
+  /// `progress`, if given, hears the fraction of the budget used at every
+  /// further 2 % (for a progress line).
+  explicit WorkBudget(double limit, std::function<void(double fraction)> progress = {});
+  ~WorkBudget();
+  WorkBudget(const WorkBudget&) = delete;
+  WorkBudget& operator=(const WorkBudget&) = delete;
+  double used() const { return used_; }
+  double limit() const { return limit_; }
+  /// Called by TrigPoly arithmetic: adds `work` to the current budget, if any.
+  static void spend(double work);
+
+ private:
+  double limit_, used_ = 0, next_report_ = 0;
+  std::function<void(double)> progress_;
+  WorkBudget* previous_;
 };
 
 class TrigPoly {
