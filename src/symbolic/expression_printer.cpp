@@ -196,7 +196,9 @@ std::string ExpressionPrinter::number(const GiNaC::numeric& n, bool in_product) 
   // a decimal as written (URDF's 0.13585 = 2717/20000, products of them):
   // exactly that decimal; 1/2, 5/4, 1/3 stay fractions
   if (decimals_) {
-    if (const std::string d = terminating_decimal(n); !d.empty()) return d;
+    // past 24 digits a decimal is a floating-point value's exact expansion
+    // (a rotation's entry): its shortest double reads better and says as much
+    if (const std::string d = terminating_decimal(n); !d.empty()) return d.size() > 26 ? shortest(n.to_double()) : d;
   }
   if (syntax_ == Syntax::kLatex) {
     s << (num.is_negative() ? "-" : "") << "\\frac{" << GiNaC::abs(num) << "}{" << den << "}";

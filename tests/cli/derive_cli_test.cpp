@@ -102,6 +102,71 @@ TEST(DeriveCli, PythonModuleRunsAndMatchesEval) {
   EXPECT_NEAR(py["T"].get<double>(), num["T"].get<double>(), 1e-12);
 }
 
+// The recursive form as a Python module runs and equals eom eval; its JSON
+// lists the intermediates in order and the operation counts.
+TEST(DeriveCli, RecursivePythonAndJsonMatchEval) {
+  if (!has_python_with("numpy, sympy")) GTEST_SKIP() << "python3 with numpy and sympy not installed";
+  const std::string module = test::write_temp_file("biped_rec.py", "");
+  ASSERT_EQ(test::run_eom("derive " + kBiped + " --form recursive --format python -o " + module).status, 0);
+  const std::string json = test::write_temp_file("biped_rec.json", test::run_eom("derive " + kBiped + " --form recursive --format json").out);
+  const std::string out = module + ".out";
+  const std::string script = test::write_temp_file("check_rec.py", R"(
+import json, sys, sympy, numpy as np
+sys.path.insert(0, sys.argv[1].rsplit('/', 1)[0])
+import biped_rec as m
+q = np.array([0.3, 0.9, 2.5, 2.1, 0.4]); qd = np.array([-0.2, 0.1, 0.5, -0.7, 0.3])
+d = json.load(open(sys.argv[2]))
+at = {sympy.Symbol(n): v for n, v in zip(d["coordinates"] + d["velocities"], list(q) + list(qd))}
+for name, value in d["intermediates"]:
+    at[sympy.Symbol(name)] = float(sympy.sympify(value).subs(at))
+D = [[float(sympy.sympify(e).subs(at)) for e in row] for row in d["D"]]
+print(json.dumps({"D": m.mass_matrix(q).tolist(), "Cqd": m.coriolis_vector(q, qd).tolist(), "G": m.gravity(q).tolist(),
+                  "D_json": D, "operations": d["operations"]}))
+)");
+  ASSERT_EQ(std::system(("/usr/bin/python3 " + script + " " + module + " " + json + " > " + out + " 2>&1").c_str()), 0)
+      << test::read_file(out);
+  std::ifstream in(out);
+  const nlohmann::json py = nlohmann::json::parse(in);
+  const nlohmann::json num = nlohmann::json::parse(test::run_eom("eval " + kBiped + " " + kState + " --format json").out);
+  for (int r = 0; r < 5; ++r) {
+    for (int c = 0; c < 5; ++c) {
+      EXPECT_NEAR(py["D"][r][c].get<double>(), num["D"][r][c].get<double>(), 1e-12);
+      EXPECT_NEAR(py["D_json"][r][c].get<double>(), num["D"][r][c].get<double>(), 1e-12);
+    }
+    EXPECT_NEAR(py["Cqd"][r].get<double>(), num["Cqd"][r].get<double>(), 1e-12);
+    EXPECT_NEAR(py["G"][r].get<double>(), num["G"][r].get<double>(), 1e-12);
+  }
+  EXPECT_GT(py["operations"]["multiplications"].get<int>(), 10);
+}
+
+// The issue's acceptance: UR5's D and G carry no round-off term (its URDF's
+// rpy 1.57079632679 is pi/2 to the 11 decimals written), one note per snapped
+// angle; --no-snap brings the 1e-12 terms back.
+TEST(DeriveCli, Ur5ClosedFormsHaveNoRoundoff) {
+  const std::string ur5 = std::string(EOM_ROBOTS_DIR) + "/ur5.urdf";
+  if (!std::ifstream(ur5)) GTEST_SKIP() << "the shared robots are absent: " << ur5;
+  const test::CommandResult r = test::run_eom("derive " + ur5 + " --only D,G");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.find("e-"), std::string::npos) << "a number in exponent form (round-off) in\n" << r.out.substr(0, 3000);
+  EXPECT_NE(r.out.find("D[1,1] = 1.726546021315875+0.877509769205*cos(2*shoulder_lift_joint)"), std::string::npos)
+      << r.out.substr(0, 600);
+  std::size_t notes = 0;
+  for (std::size_t at = r.err.find(": note: rpy "); at != std::string::npos; at = r.err.find(": note: rpy ", at + 1)) ++notes;
+  EXPECT_EQ(notes, 5u) << r.err;
+  const test::CommandResult raw = test::run_eom("derive " + ur5 + " --only D,G --no-snap");
+  ASSERT_EQ(raw.status, 0) << raw.err;
+  EXPECT_NE(raw.out.find("e-12*sin(2*shoulder_lift_joint)"), std::string::npos) << raw.out.substr(0, 600);
+  EXPECT_EQ(raw.err.find("note"), std::string::npos) << raw.err;
+}
+
+TEST(DeriveCli, BaseParametersOfTheBiped) {
+  const test::CommandResult r = test::run_eom("derive " + kBiped + " --regressor --base-parameters");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("beta (the 10 base parameters"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("beta[1] = m_leg1+m_leg2+m_torso\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("beta_value[1] = 20\n"), std::string::npos) << r.out;
+}
+
 TEST(DeriveCli, LatexIsACompleteDocument) {
   const test::CommandResult r = test::run_eom("derive " + kBiped + " --format latex");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -154,7 +219,10 @@ INSTANTIATE_TEST_SUITE_P(
                       LatexCase{"lagrange", "lagrange " + std::string(EOM_SOURCE_DIR) + "/examples/three_link_absolute_energy.yaml"},
                       LatexCase{"transform", "transform " + kBiped + " --to \"x, y, th1 = q1 + q3 - pi, th2 = pi - q2 - q3, th3 = q3\""},
                       LatexCase{"pose", "pose " + kRpArmModel + " --frame link1@com,link2@com"},
-                      LatexCase{"impact_map", "derive " + kBiped + " --contact foot2"}),
+                      LatexCase{"impact_map", "derive " + kBiped + " --contact foot2"},
+                      LatexCase{"recursive", "derive " + kBiped + " --form recursive --only D,Cqd,G,tau"},
+                      LatexCase{"recursive_symbolic", "derive " + kRpArmModel + " --form recursive --keep-symbolic all"},
+                      LatexCase{"base_parameters", "derive " + kBiped + " --regressor --base-parameters"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(DeriveCli, MatlabIsAFunctionFile) {
@@ -209,7 +277,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadRun{"coordinate_twice", "lagrange " + kBadEnergy, "bad_energy.yaml:1: error: coordinate 'a' is named twice"},
         BadRun{"velocity_in_U", "lagrange " + kVelocityU, "velocity_u.yaml:3: error: potential_energy depends on a velocity"},
         BadRun{"unparsable", "lagrange " + kBadExpr, "bad_expr.yaml:2: error: kinetic_energy 'adot^2 +* 2': expected a value before '*' (column 9)"},
-        BadRun{"missing_file", "lagrange /nonexistent.yaml", "cannot open"}),
+        BadRun{"missing_file", "lagrange /nonexistent.yaml", "cannot open"},
+        BadRun{"over_budget", "derive " + kBiped + " --budget 10",
+               "three_link.yaml: error: expanding the closed forms of three_link_biped exceeds the work budget"},
+        BadRun{"base_without_regressor", "derive " + kBiped + " --base-parameters", "--base-parameters: error: goes with --regressor"},
+        BadRun{"base_recursive", "derive " + kBiped + " --regressor --base-parameters --form recursive", "does not go with --form recursive"},
+        BadRun{"recursive_C", "derive " + kBiped + " --form recursive --only C", "the recursive form gives D, Cqd, G, B and tau"},
+        BadRun{"recursive_energy_file", "derive " + kEnergy + " --form recursive", "need a model file, not an energy file"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
