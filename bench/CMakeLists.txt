@@ -65,7 +65,7 @@ target_compile_definitions(eom_bench_dynamics PRIVATE EOM_SOURCE_DIR="${PROJECT_
 
 add_executable(eom_bench_derive derive_bench.cpp)
 target_link_libraries(eom_bench_derive PRIVATE eom::eom benchmark::benchmark)
-target_compile_definitions(eom_bench_derive PRIVATE EOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(eom_bench_derive PRIVATE EOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EOM_ROBOTS_DIR="${EOM_ROBOTS_DIR}")
 
 # load time against the number of links, beside MuJoCo's URDF loader
 add_executable(eom_bench_load load_bench.cpp)

@@ -6,10 +6,13 @@
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
+#include <algorithm>
 #include <map>
 
 #include "eom/io/build_model.hpp"
 #include "eom/symbolic/derive.hpp"
+#include "eom/symbolic/output.hpp"
+#include "eom/symbolic/recursive_form.hpp"
 
 namespace {
 
@@ -96,6 +99,71 @@ void derive_chain(benchmark::State& state) {
   state.counters["n"] = static_cast<double>(state.range(0));
 }
 BENCHMARK(derive_chain)->DenseRange(2, 12)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(1);
+
+// Real robots (../shared/robots): the expanded D and G where they stay
+// readable, the recursive form of D, C qd, G, the closed-form Jacobian of a
+// link; counters give the printout's size and the recursive form's operations.
+std::string robot(const std::string& file) { return EOM_ROBOTS_DIR "/" + file; }
+
+const eom::SymbolicModel* robot_model(benchmark::State& state, const std::string& file) {
+  static std::map<std::string, eom::SymbolicModel> cache;
+  if (const auto it = cache.find(file); it != cache.end()) return &it->second;
+  if (!std::ifstream(robot(file))) {
+    state.SkipWithError(("the shared robots are absent: " + robot(file)).c_str());
+    return nullptr;
+  }
+  std::vector<std::string> notes;
+  return &cache.emplace(file, eom::build_symbolic_model(eom::read_model_spec(robot(file), nullptr, {true, &notes}), {}))
+              .first->second;
+}
+
+void robot_expanded(benchmark::State& state, const std::string& file) {
+  const eom::SymbolicModel* sm = robot_model(state, file);
+  if (sm == nullptr) return;
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    const eom::Equations eq = eom::derive_equations(*sm, {"D", "G"});
+    state.PauseTiming();
+    const eom::AngleScope scope(*sm->angles);
+    bytes = eom::write_text(eq, file).size();
+    state.ResumeTiming();
+  }
+  state.counters["output_kB"] = static_cast<double>(bytes) / 1000;
+}
+BENCHMARK_CAPTURE(robot_expanded, ur5_D_G, std::string("ur5.urdf"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(robot_expanded, z1_D_G, std::string("z1.urdf"))->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void robot_recursive(benchmark::State& state, const std::string& file) {
+  const eom::SymbolicModel* sm = robot_model(state, file);
+  if (sm == nullptr) return;
+  std::size_t bytes = 0;
+  eom::OperationCount ops;
+  for (auto _ : state) {
+    const eom::Equations eq = eom::derive_recursive(*sm, {"D", "Cqd", "G"});
+    state.PauseTiming();
+    bytes = eom::write_cpp(eq, file).size();
+    ops = eq.operations;
+    state.ResumeTiming();
+  }
+  state.counters["output_kB"] = static_cast<double>(bytes) / 1000;
+  state.counters["multiplications"] = static_cast<double>(ops.multiplications);
+  state.counters["additions"] = static_cast<double>(ops.additions);
+}
+BENCHMARK_CAPTURE(robot_recursive, ur5, std::string("ur5.urdf"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(robot_recursive, z1, std::string("z1.urdf"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(robot_recursive, panda, std::string("panda.urdf"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(robot_recursive, icub, std::string("icub.urdf"))->Unit(benchmark::kMillisecond);
+
+void robot_jacobian(benchmark::State& state, const std::string& file, const std::string& link) {
+  const eom::SymbolicModel* sm = robot_model(state, file);
+  if (sm == nullptr) return;
+  const auto at = std::find(sm->model.link_name.begin(), sm->model.link_name.end(), link);
+  const int i = static_cast<int>(at - sm->model.link_name.begin());
+  for (auto _ : state) benchmark::DoNotOptimize(eom::derive_jacobian(*sm, i, true));
+}
+BENCHMARK_CAPTURE(robot_jacobian, panda_link3, std::string("panda.urdf"), std::string("panda_link3"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(robot_jacobian, panda_link5, std::string("panda.urdf"), std::string("panda_link5"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(robot_jacobian, panda_link6, std::string("panda.urdf"), std::string("panda_link6"))->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 
