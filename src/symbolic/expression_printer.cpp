@@ -176,8 +176,8 @@ std::string terminating_decimal(const GiNaC::numeric& n) {
   s << scaled;
   std::string text = s.str();
   if (static_cast<int>(text.size()) <= digits) text = std::string(static_cast<std::size_t>(digits) + 1 - text.size(), '0') + text;
-  text.insert(text.size() - static_cast<std::size_t>(digits), ".");
-  return (n.is_negative() ? "-" : "") + text;
+  const std::size_t point = text.size() - static_cast<std::size_t>(digits);
+  return std::string(n.is_negative() ? "-" : "") + text.substr(0, point) + "." + text.substr(point);
 }
 
 }  // namespace

@@ -160,29 +160,38 @@ void uses(const GiNaC::ex& e, std::map<GiNaC::ex, int, GiNaC::ex_is_less>& count
   for (std::size_t i = 0; i < e.nops(); ++i) uses(e.op(i), count, is_intermediate);
 }
 
-// Drops what no output needs and folds each intermediate used once into its
-// user (up to a readable size), so that lines read like t5 = C2*t3 - S2*t4.
-void tidy(Equations& eq, std::vector<Intermediate> all) {
-  constexpr std::size_t kMaxLeaves = 12;
+// Which of `all` the expressions `roots` need, directly or through others.
+std::vector<char> needed_by(const std::vector<Intermediate>& all, const std::vector<const ExMatrix*>& roots) {
   std::map<GiNaC::ex, std::size_t, GiNaC::ex_is_less> index;
   for (std::size_t i = 0; i < all.size(); ++i) index.emplace(all[i].name, i);
-  // live: reachable from the outputs
-  std::vector<char> live(all.size(), 0);
+  std::vector<char> needed(all.size(), 0);
   std::vector<std::size_t> stack;
   const auto reach = [&](const GiNaC::ex& e) {
     std::map<GiNaC::ex, int, GiNaC::ex_is_less> c;
     uses(e, c, index);
     for (const auto& [s, n] : c) stack.push_back(index.at(s));
   };
-  for (const auto& [name, m] : eq.terms)
-    for (const GiNaC::ex& e : m.entries) reach(e);
+  for (const ExMatrix* m : roots)
+    for (const GiNaC::ex& e : m->entries) reach(e);
   while (!stack.empty()) {
     const std::size_t i = stack.back();
     stack.pop_back();
-    if (live[i]) continue;
-    live[i] = 1;
+    if (needed[i]) continue;
+    needed[i] = 1;
     reach(all[i].value);
   }
+  return needed;
+}
+
+// Drops what no output needs and folds each intermediate used once into its
+// user (up to a readable size), so that lines read like t5 = C2*t3 - S2*t4.
+void tidy(Equations& eq, std::vector<Intermediate> all) {
+  constexpr std::size_t kMaxLeaves = 12;
+  std::map<GiNaC::ex, std::size_t, GiNaC::ex_is_less> index;
+  for (std::size_t i = 0; i < all.size(); ++i) index.emplace(all[i].name, i);
+  std::vector<const ExMatrix*> outputs;
+  for (const auto& [name, m] : eq.terms) outputs.push_back(&m);
+  const std::vector<char> live = needed_by(all, outputs);
   std::map<GiNaC::ex, int, GiNaC::ex_is_less> count;
   for (std::size_t i = 0; i < all.size(); ++i)
     if (live[i]) uses(all[i].value, count, index);
@@ -338,23 +347,7 @@ Equations derive_recursive(const SymbolicModel& sm, const std::set<std::string>&
 }
 
 std::vector<std::size_t> Equations::intermediates_of(const std::string& term) const {
-  std::map<GiNaC::ex, std::size_t, GiNaC::ex_is_less> index;
-  for (std::size_t i = 0; i < intermediates.size(); ++i) index.emplace(intermediates[i].name, i);
-  std::vector<char> needed(intermediates.size(), 0);
-  std::vector<std::size_t> stack;
-  const auto reach = [&](const GiNaC::ex& e) {
-    std::map<GiNaC::ex, int, GiNaC::ex_is_less> c;
-    uses(e, c, index);
-    for (const auto& [s, n] : c) stack.push_back(index.at(s));
-  };
-  for (const GiNaC::ex& e : terms.at(term).entries) reach(e);
-  while (!stack.empty()) {
-    const std::size_t i = stack.back();
-    stack.pop_back();
-    if (needed[i]) continue;
-    needed[i] = 1;
-    reach(intermediates[i].value);
-  }
+  const std::vector<char> needed = needed_by(intermediates, {&terms.at(term)});
   std::vector<std::size_t> out;
   for (std::size_t i = 0; i < intermediates.size(); ++i)
     if (needed[i]) out.push_back(i);
