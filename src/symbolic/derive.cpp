@@ -230,6 +230,18 @@ SymbolicModel build_symbolic_model(const ModelSpec& spec, const KeepSymbolic& ke
   out.decimal_numbers = spec.decimal_numbers;
   std::vector<std::string> names;
   for (const ParameterSpec& p : spec.parameters) names.push_back(p.name);
+  // a file without parameters (a URDF): its links' inertial parameters can
+  // stay symbols, m, m c and the inertia about the link origin (the
+  // regressor's pi): m_LINK, mx_LINK, ..., Izz_LINK
+  static const char* kInertial[10] = {"m", "mx", "my", "mz", "Ixx", "Ixy", "Ixz", "Iyy", "Iyz", "Izz"};
+  const bool inertial_symbols = spec.parameters.empty() && (keep.all || !keep.names.empty());
+  std::map<std::string, GiNaC::symbol> inertial;
+  if (inertial_symbols) {
+    for (const LinkSpec& l : spec.links) {
+      if (!l.has_mass) continue;
+      for (const char* k : kInertial) names.push_back(std::string(k) + "_" + l.name);
+    }
+  }
   for (const std::string& k : keep.names) {
     if (std::find(names.begin(), names.end(), k) == names.end()) {
       throw InputError({"--keep-symbolic", 0}, "unknown parameter '" + k + "'" + did_you_mean(k, names) +
@@ -302,7 +314,36 @@ SymbolicModel build_symbolic_model(const ModelSpec& spec, const KeepSymbolic& ke
     m.joint_axis.push_back(link.joint_type == JointType::kFixed
                                ? Vec3<Sym>(Sym(ax), Sym(ay), Sym(az))
                                : Vec3<Sym>(Sym(ax / norm), Sym(ay / norm), Sym(az / norm)));
-    if (link.has_mass) {
+    const int li = static_cast<int>(m.link_mass.size());
+    if (link.has_mass && inertial_symbols && numeric.link_mass[static_cast<std::size_t>(li)] > 0) {
+      // pi's ten as symbols where kept, numbers elsewhere; the spec's mass,
+      // centre and inertia about it then follow from them exactly
+      const double mass = numeric.link_mass[static_cast<std::size_t>(li)];
+      const Vec3<double> c = numeric.link_com[static_cast<std::size_t>(li)];
+      const Mat3<double> Io = numeric.link_inertia[static_cast<std::size_t>(li)] +
+                              mass * (c.squaredNorm() * Mat3<double>::Identity() - c * c.transpose());
+      const double value[10] = {mass, mass * c[0], mass * c[1], mass * c[2], Io(0, 0), Io(0, 1), Io(0, 2), Io(1, 1), Io(1, 2), Io(2, 2)};
+      GiNaC::ex p[10];
+      for (int k = 0; k < 10; ++k) {
+        const std::string n = std::string(kInertial[k]) + "_" + name;
+        if (keep.all || keep.names.count(n) != 0) {
+          const GiNaC::symbol s(n);
+          out.parameters.push_back({n, s, value[k]});
+          p[k] = s;
+        } else {
+          p[k] = TrigPoly::exact(value[k]);
+        }
+      }
+      const GiNaC::ex mm = p[0], h[3] = {p[1], p[2], p[3]};
+      GiNaC::ex Iom[3][3] = {{p[4], p[5], p[6]}, {p[5], p[7], p[8]}, {p[6], p[8], p[9]}};
+      const GiNaC::ex hh = h[0] * h[0] + h[1] * h[1] + h[2] * h[2];
+      m.link_mass.push_back(Sym(mm));
+      m.link_com.push_back(Vec3<Sym>(Sym(h[0] / mm), Sym(h[1] / mm), Sym(h[2] / mm)));
+      Mat3<Sym> I;
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) I(a, b) = Sym((Iom[a][b] - ((a == b ? hh : GiNaC::ex(0)) - h[a] * h[b]) / mm).expand());
+      m.link_inertia.push_back(I);
+    } else if (link.has_mass) {
       m.link_mass.push_back(Sym(link.mass.subs(values)));
       m.link_com.push_back(vec3(link.com, values));
       std::array<Sym, 6> v;

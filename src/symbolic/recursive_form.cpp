@@ -6,10 +6,11 @@
 #include "eom/algorithm/detail/kinematics_impl.hpp"
 #include "eom/algorithm/detail/regressor_impl.hpp"
 #include "eom/algorithm/regressor.hpp"
-#include "eom/codegen/local_frame_algorithms.hpp"
 #include "eom/io/exact_numbers.hpp"
 #include "eom/model/detail/data_impl.hpp"
 #include "eom/model/detail/model_impl.hpp"
+#include "eom/model/model.hpp"
+#include "eom/spatial/body_inertia.hpp"
 #include "eom/spatial/exact_scalar_traits.hpp"
 
 namespace eom {
@@ -95,6 +96,26 @@ inline Recorded abs2(const Recorded& x) { return x * x; }
 
 template <>
 struct Eigen::NumTraits<eom::Recorded> : eom::ExactScalarTraits<eom::Recorded, 1, 1> {};
+
+namespace eom {
+
+namespace {
+// the links' spatial inertias of the recording, exact (set by derive_recursive)
+thread_local const std::vector<BodyInertia<Recorded>>* g_inertias = nullptr;
+}  // namespace
+
+// Found by argument-dependent lookup from the local-frame algorithms: the
+// inertia as m, m c and I about the origin, computed once exactly (m c/m = c
+// cancels there, not in the recording).
+BodyInertia<Recorded> link_spatial_inertia(const ModelTpl<Recorded>& model, int i) {
+  if (g_inertias != nullptr) return (*g_inertias)[static_cast<std::size_t>(i)];
+  return BodyInertia<Recorded>::from_com(model.link_mass[static_cast<std::size_t>(i)], model.link_com[static_cast<std::size_t>(i)],
+                                         model.link_inertia[static_cast<std::size_t>(i)]);
+}
+
+}  // namespace eom
+
+#include "eom/codegen/local_frame_algorithms.hpp"  // after link_spatial_inertia(Recorded)
 
 namespace eom {
 namespace {
@@ -299,10 +320,36 @@ Equations derive_recursive(const SymbolicModel& sm, const std::set<std::string>&
   Recording rec(named);
   g_recording = &rec;
   struct Reset {
-    ~Reset() { g_recording = nullptr; }
+    ~Reset() {
+      g_recording = nullptr;
+      g_inertias = nullptr;
+    }
   } reset;
 
   const ModelTpl<Recorded> m = recorded_model(model);
+  // each link's m, m c and I about its origin, exactly (symbols stay symbols)
+  std::vector<BodyInertia<Recorded>> inertias;
+  for (int i = 0; i < model.nlink; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const GiNaC::ex mass = constant_of(model.link_mass[k]);
+    GiNaC::ex c[3], I[3][3];
+    for (int a = 0; a < 3; ++a) {
+      c[a] = constant_of(model.link_com[k][a]);
+      for (int b = 0; b < 3; ++b) I[a][b] = constant_of(model.link_inertia[k](a, b));
+    }
+    BodyInertia<Recorded> body;
+    body.mass = Recorded(mass);
+    const GiNaC::ex cc = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+    for (int a = 0; a < 3; ++a) {
+      body.first_moment[a] = Recorded(GiNaC::normal((mass * c[a]).expand()));
+      for (int b = 0; b < 3; ++b) {
+        const GiNaC::ex parallel = mass * ((a == b ? cc : GiNaC::ex(0)) - c[a] * c[b]);
+        body.rotational(a, b) = Recorded(GiNaC::normal((I[a][b] + parallel).expand()));
+      }
+    }
+    inertias.push_back(body);
+  }
+  g_inertias = &inertias;
   VecX<Recorded> q(model.nq), qd(model.nv), qdd(model.nv), zero(model.nv);
   for (int k = 0; k < model.nq; ++k) q[k] = Recorded(sm.q[static_cast<std::size_t>(k)]);
   for (int k = 0; k < model.nv; ++k) {

@@ -179,3 +179,36 @@ TEST(ExactNumbers, NoRoundoffInTheSharedRobotsOutputs) {
 
 }  // namespace
 }  // namespace eom
+
+namespace eom {
+namespace {
+
+// --keep-symbolic on a URDF: every link's m, m c and inertia about its origin
+// are symbols; the closed forms are linear in them (no division by a mass)
+// and equal the numbers at the file's values.
+TEST(RecursiveForm, UrdfInertialParametersStaySymbolic) {
+  const std::string path = robot("ur5.urdf");
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "the shared robots are absent: " << path;
+  std::vector<std::string> notes;
+  const SymbolicModel sm = build_symbolic_model(read_model_spec(path, nullptr, {true, &notes}), {true, {}});
+  ASSERT_EQ(sm.parameters.size(), 10u * sm.numeric.body_link.size());
+  const Equations rec = derive_recursive(sm, {"D", "G"});
+  const Equations full = derive_equations(sm, {"G"});
+  for (const GiNaC::ex& e : full.terms.at("G").entries) {
+    for (const SymbolicParameter& p : sm.parameters) {
+      EXPECT_TRUE(e.expand().diff(p.symbol, 2).is_zero()) << "G is not linear in " << p.name;
+    }
+  }
+  const Model model = load_model(path);
+  Data data(model);
+  const Eigen::VectorXd q = (Eigen::VectorXd(6) << 0.3, -1.2, 0.8, 2.0, -0.4, 1.1).finished();
+  const GiNaC::lst at = with_intermediates(rec, rec.point(test::std_vector(q), {}));
+  const Eigen::MatrixXd D = compute_mass_matrix(model, data, q);
+  const Eigen::VectorXd G = compute_gravity(model, data, q);
+  EXPECT_MATRIX_NEAR(test::value_of(rec.terms.at("D"), at), D, 1e-9 * (1 + D.norm()));
+  EXPECT_MATRIX_NEAR(test::value_of(rec.terms.at("G"), at), G, 1e-9 * (1 + G.norm()));
+  EXPECT_MATRIX_NEAR(test::value_of(full.terms.at("G"), full.point(test::std_vector(q), {})), G, 1e-9 * (1 + G.norm()));
+}
+
+}  // namespace
+}  // namespace eom

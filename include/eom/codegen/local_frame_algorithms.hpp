@@ -53,6 +53,15 @@ BodyInertia<S> inertia_to_parent(const LinkTransform<S>& X, const BodyInertia<S>
   return out;
 }
 
+/// Link i's spatial inertia about its origin, in its frame. A scalar type may
+/// provide its own `link_spatial_inertia(model, i)` (found by argument-
+/// dependent lookup), as the recursive form does to keep m, m c and the
+/// inertia about the origin as symbols without dividing by m.
+template <typename S>
+BodyInertia<S> link_spatial_inertia(const ModelTpl<S>& model, int i) {
+  return BodyInertia<S>::from_com(model.link_mass[i], model.link_com[i], model.link_inertia[i]);
+}
+
 /// Link i's transform from its parent at configuration q.
 template <typename S>
 LinkTransform<S> link_transform(const ModelTpl<S>& model, int i, const VecX<S>& q) {
@@ -110,7 +119,7 @@ VecX<S> inverse_dynamics(const ModelTpl<S>& model, const VecX<S>& q, const VecX<
     }
     vel[i] += vJ;
     acc[i] += aJ + motion_cross<S>(vel[i], vJ);
-    const BodyInertia<S> I = BodyInertia<S>::from_com(model.link_mass[i], model.link_com[i], model.link_inertia[i]);
+    const BodyInertia<S> I = link_spatial_inertia(model, i);
     f[i] = I.apply(acc[i]) + force_cross<S>(vel[i], I.apply(vel[i]));
   }
   VecX<S> tau(model.nv);
@@ -130,7 +139,7 @@ MatX<S> mass_matrix(const ModelTpl<S>& model, const VecX<S>& q) {
   std::vector<BodyInertia<S>> Ic(n);
   for (int i = 0; i < model.nlink; ++i) {
     X[i] = link_transform(model, i, q);
-    Ic[i] = BodyInertia<S>::from_com(model.link_mass[i], model.link_com[i], model.link_inertia[i]);
+    Ic[i] = link_spatial_inertia(model, i);
   }
   for (int i = model.nlink - 1; i >= 0; --i) {
     if (model.link_parent[i] >= 0) Ic[model.link_parent[i]] += inertia_to_parent(X[i], Ic[i]);
