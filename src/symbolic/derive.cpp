@@ -83,6 +83,9 @@ namespace {
 
 using Sym = TrigPoly;
 
+// the ten inertial parameters of a body, in pi's order, as named in closed forms
+constexpr const char* kInertial[10] = {"m", "mx", "my", "mz", "Ixx", "Ixy", "Ixz", "Iyy", "Iyz", "Izz"};
+
 Vec3<Sym> vec3(const Expr3& e, const GiNaC::ex& substitutions) {
   return {Sym(e[0].subs(substitutions)), Sym(e[1].subs(substitutions)), Sym(e[2].subs(substitutions))};
 }
@@ -233,7 +236,6 @@ SymbolicModel build_symbolic_model(const ModelSpec& spec, const KeepSymbolic& ke
   // a file without parameters (a URDF): its links' inertial parameters can
   // stay symbols, m, m c and the inertia about the link origin (the
   // regressor's pi): m_LINK, mx_LINK, ..., Izz_LINK
-  static const char* kInertial[10] = {"m", "mx", "my", "mz", "Ixx", "Ixy", "Ixz", "Iyy", "Iyz", "Izz"};
   const bool inertial_symbols = spec.parameters.empty() && (keep.all || !keep.names.empty());
   std::map<std::string, GiNaC::symbol> inertial;
   if (inertial_symbols) {
@@ -440,6 +442,21 @@ Equations derive_craig(const SymbolicModel& sm, bool partials) {
   return std::move(eq);
 }
 
+void add_inertial_parameters(const SymbolicModel& sm, Equations& eq) {
+  const AngleScope scope(*sm.angles);
+  VecX<Sym> pi_value;
+  inertial_parameters(sm.model, pi_value);
+  // pi as named symbols: m_torso, mx_torso, ..., Izz_torso
+  ExMatrix pi(static_cast<int>(pi_value.size()), 1);
+  for (std::size_t b = 0; b < eq.bodies.size(); ++b) {
+    for (int j = 0; j < 10; ++j) pi(static_cast<int>(10 * b) + j, 0) = GiNaC::symbol(std::string(kInertial[j]) + "_" + eq.bodies[b]);
+  }
+  ExMatrix values(static_cast<int>(pi_value.size()), 1);
+  for (int k = 0; k < pi_value.size(); ++k) values(k, 0) = pi_value[k].to_ex();
+  add_term(eq, "pi", "inertial parameters of each body (about the link origin, link frame)", pi);
+  add_term(eq, "pi_value", "their values in this model", values);
+}
+
 Equations derive_regressor(const SymbolicModel& sm) {
   Derivation d(sm);
   auto& [scope, roundoff, model, eq, data, q, qd] = d;
@@ -450,17 +467,8 @@ Equations derive_regressor(const SymbolicModel& sm) {
   }
   MatX<Sym> Y;
   compute_regressor(model, data, q, qd, qdd, Y);
-  VecX<Sym> pi_value;
-  inertial_parameters(model, pi_value);
-  // pi as named symbols: m_torso, mx_torso, ..., Izz_torso
-  static const char* kNames[10] = {"m", "mx", "my", "mz", "Ixx", "Ixy", "Ixz", "Iyy", "Iyz", "Izz"};
-  ExMatrix pi(static_cast<int>(pi_value.size()), 1);
-  for (std::size_t b = 0; b < eq.bodies.size(); ++b) {
-    for (int j = 0; j < 10; ++j) pi(static_cast<int>(10 * b) + j, 0) = GiNaC::symbol(std::string(kNames[j]) + "_" + eq.bodies[b]);
-  }
   add_term(eq, "Y", "regressor: tau = Y(q, qd, qdd) pi", to_ex(Y));
-  add_term(eq, "pi", "inertial parameters of each body (about the link origin, link frame)", pi);
-  add_term(eq, "pi_value", "their values in this model", to_ex(pi_value));
+  add_inertial_parameters(sm, eq);
   return std::move(eq);
 }
 

@@ -374,6 +374,7 @@ Equations derive_recursive(const SymbolicModel& sm, const std::set<std::string>&
     MatX<Recorded> Y;
     compute_regressor(m, data, q, qd, qdd, Y);
     add("Y", "regressor: tau = Y(q, qd, qdd) pi", to_ex(Y));
+    add_inertial_parameters(sm, eq);
   } else {
     if (wanted("D")) add("D", "mass matrix", to_ex(local::mass_matrix(m, q)));
     if (wanted("Cqd")) add("Cqd", "C(q, qd) qd", to_ex(local::inverse_dynamics(m, q, qd, nullptr, false)));

@@ -212,3 +212,30 @@ TEST(RecursiveForm, UrdfInertialParametersStaySymbolic) {
 
 }  // namespace
 }  // namespace eom
+
+namespace eom {
+namespace {
+
+// --form recursive --regressor: Y as intermediates equals the library's Y.
+TEST(RecursiveForm, RegressorEqualsNumeric) {
+  for (const std::string path : {std::string(EOM_SOURCE_DIR "/examples/three_link.yaml"), robot("ur5.urdf")}) {
+    if (!std::filesystem::exists(path)) continue;
+    const SymbolicModel sm = snapped(path);
+    const Equations rec = derive_recursive(sm, {}, true);
+    EXPECT_EQ(rec.terms.at("pi").rows, rec.terms.at("Y").cols);
+    const Model model = load_model(path, ParameterValues{});  // no lumping: the same bodies
+    Data data(model);
+    std::mt19937 rng(4);
+    const Eigen::VectorXd q = test::random_vector(rng, model.nq, 3.0), qd = test::random_vector(rng, model.nv, 2.0),
+                          qdd = test::random_vector(rng, model.nv, 2.0);
+    GiNaC::lst point = rec.point(test::std_vector(q), test::std_vector(qd));
+    accelerations_point(rec, qdd, point);
+    const GiNaC::lst at = with_intermediates(rec, point);
+    Eigen::MatrixXd Y;
+    compute_regressor(model, data, q, qd, qdd, Y);
+    EXPECT_MATRIX_NEAR(test::value_of(rec.terms.at("Y"), at), Y, 1e-9 * (1 + Y.norm())) << path;
+  }
+}
+
+}  // namespace
+}  // namespace eom

@@ -62,6 +62,10 @@ Equations derive_craig(const SymbolicModel& model, bool partials = false);
 /// and "pi_value" with their values for this model).
 Equations derive_regressor(const SymbolicModel& model);
 
+/// Adds the terms "pi" (the regressor's columns' parameters as symbols) and
+/// "pi_value" (their values) to `eq`, whose `bodies` name the model's bodies.
+void add_inertial_parameters(const SymbolicModel& model, Equations& eq);
+
 /// The base (minimal, identifiable) inertial parameters: tau = Y_base beta
 /// with beta = the base columns' parameters plus the linear combinations of
 /// the others that their columns of Y equal (Gautier 1990; Khalil & Dombre
