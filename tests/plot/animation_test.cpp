@@ -58,10 +58,18 @@ TEST(Animation, ChromiumDrawsTheRobotAndAdvancesFrames) {
   const std::string page = test::write_temp_file("walk.html", walk_page(2.0));
   const std::string flags = " --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --user-data-dir=" +
                             std::filesystem::path(page).parent_path().string() + "/chromium-profile";
-  // playing: after 2 s of the page's (virtual) time the frame has moved on
-  const test::CommandResult played = test::run_shell(std::string(chromium) + flags + " --virtual-time-budget=2000 --dump-dom file://" + page);
-  ASSERT_EQ(played.status, 0) << played.err;
-  const Status a = status_of(played.out);
+  // playing: after 2 s of the page's (virtual) time the frame has moved on.
+  // Chromium spends part of the budget loading the page, more on a loaded
+  // machine (CI seen at frame 3): a longer budget is tried before failing.
+  test::CommandResult played;
+  Status a;
+  for (const int budget : {2000, 6000, 15000}) {
+    played = test::run_shell(std::string(chromium) + flags + " --virtual-time-budget=" + std::to_string(budget) +
+                             " --dump-dom file://" + page);
+    ASSERT_EQ(played.status, 0) << played.err;
+    a = status_of(played.out);
+    if (a.frame > 10) break;
+  }
   ASSERT_GE(a.frame, 0) << played.out.substr(0, 2000);
   EXPECT_GT(a.frames_drawn, 2);
   EXPECT_GT(a.frame, 10);
