@@ -222,7 +222,10 @@ ModelSpec spec_of(const ModelDescription& d, const ExactOptions& options) {
     return GiNaC::ex(exact_decimal(x));
   };
   const auto note_dropped = [&](const SourceLocation& where, const std::string& what) {
-    if (dropped.empty() || options.notes == nullptr) return dropped.clear();
+    if (dropped.empty() || options.notes == nullptr) {
+      dropped.clear();
+      return;
+    }
     std::string values;
     for (std::size_t k = 0; k < dropped.size() && k < 3; ++k) values += fmt::format("{}{:g}", k ? ", " : "", dropped[k]);
     if (dropped.size() > 3) values += ", ...";

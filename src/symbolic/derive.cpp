@@ -159,18 +159,6 @@ ExMatrix scalar(const Sym& s) {
   return to_ex(m);
 }
 
-// The parts of Equations every derivation shares: names and symbols.
-Equations equations_of(const SymbolicModel& sm) {
-  Equations eq;
-  eq.name = sm.model.name;
-  eq.q = sm.q;
-  eq.qd = sm.qd;
-  eq.parameters = sm.parameters;
-  for (int i : sm.model.body_link) eq.bodies.push_back(sm.model.link_name[static_cast<std::size_t>(i)]);
-  eq.inputs = sm.model.input_name;
-  eq.decimal_numbers = sm.decimal_numbers;
-  return eq;
-}
 
 // The symbolic state: q and qd as TrigPolys of their symbols.
 void symbolic_state(const SymbolicModel& sm, VecX<Sym>& q, VecX<Sym>& qd) {
@@ -211,6 +199,18 @@ void add_term(Equations& eq, const std::string& name, const std::string& descrip
 }
 
 }  // namespace
+
+Equations equations_of(const SymbolicModel& sm) {
+  Equations eq;
+  eq.name = sm.model.name;
+  eq.q = sm.q;
+  eq.qd = sm.qd;
+  eq.parameters = sm.parameters;
+  for (int i : sm.model.body_link) eq.bodies.push_back(sm.model.link_name[static_cast<std::size_t>(i)]);
+  eq.inputs = sm.model.input_name;
+  eq.decimal_numbers = sm.decimal_numbers;
+  return eq;
+}
 
 SymbolicModel build_symbolic_model(const ModelSpec& spec, const KeepSymbolic& keep,
                                    const ParameterValues& overrides) {
@@ -686,9 +686,7 @@ SymModel chain_model(const SymModel& m, const std::vector<int>& links, std::vect
 
 Equations derive_jacobian(const SymbolicModel& full, int link, bool at_com, int frame) {
   std::vector<int> index;
-  SymbolicModel sm;
-  sm.q = full.q, sm.qd = full.qd, sm.parameters = full.parameters, sm.angles = full.angles;
-  sm.inexact = full.inexact, sm.decimal_numbers = full.decimal_numbers;
+  SymbolicModel sm = full;  // symbols, parameters and flags; the model becomes the chain
   {
     const AngleScope scope(*full.angles);
     std::vector<int> links = {link};

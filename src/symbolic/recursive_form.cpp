@@ -295,14 +295,7 @@ OperationCount count_operations(const Equations& eq) {
 
 Equations derive_recursive(const SymbolicModel& sm, const std::set<std::string>& only, bool regressor) {
   const SymModel& model = sm.model;
-  Equations eq;
-  eq.name = model.name;
-  eq.q = sm.q;
-  eq.qd = sm.qd;
-  eq.parameters = sm.parameters;
-  eq.inputs = model.input_name;
-  for (int i : model.body_link) eq.bodies.push_back(model.link_name[static_cast<std::size_t>(i)]);
-  eq.decimal_numbers = sm.decimal_numbers;
+  Equations eq = equations_of(sm);
 
   // sin q_k and cos q_k are S<k>, C<k>: computed first, named as textbooks do
   std::map<GiNaC::ex, GiNaC::ex, GiNaC::ex_is_less> named;

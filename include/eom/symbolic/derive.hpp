@@ -43,6 +43,10 @@ struct SymbolicModel {
 SymbolicModel build_symbolic_model(const ModelSpec& spec, const KeepSymbolic& keep,
                                    const ParameterValues& overrides = {});
 
+/// An empty result for `model`: its name, symbols, kept parameters, bodies,
+/// inputs and number style, which every derivation starts from.
+Equations equations_of(const SymbolicModel& model);
+
 /// Derives the closed forms of P, Pdot, T, U, D, C, Cqd, G, B (those listed in
 /// `only`, or all when it is empty).
 Equations derive_equations(const SymbolicModel& model, const std::set<std::string>& only = {});
