@@ -18,9 +18,13 @@ packages=(
   libgtest-dev           # tests
   libbenchmark-dev       # benchmarks
   python3-numpy python3-sympy  # tests run the generated Python and parse the JSON with SymPy
+  pybind11-dev python3-dev python3-pytest  # the Python module (import eom) and its tests
+  python3-matplotlib     # the Python examples' plots
+  python3-distributed    # Dask: the gait sweep scales out (examples/python/gait_sweep.py)
   texlive-latex-base     # tests compile every LaTeX document eom writes (pdflatex)
   # peers: agreement tests (DART) and side-by-side benchmarks (DART, KDL, MuJoCo)
   libdart-dev libdart-utils-urdf-dev liborocos-kdl-dev libmujoco-dev
+  python3-dartpy python3-pykdl  # the Python bindings' per-call overhead, side by side
 )
 
 # extra packages for `make fuzz`: clang with libFuzzer

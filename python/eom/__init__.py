@@ -1,0 +1,46 @@
+"""eom: equations of motion of robots, from one model file.
+
+    import eom
+    model = eom.load_model("robot.urdf")          # or an eom model file (.yaml)
+    data = eom.Data(model)                         # workspace, made once
+    D = eom.compute_mass_matrix(model, data, model.neutral())
+
+Numeric algorithms are named as in C++ (compute_mass_matrix,
+compute_inverse_dynamics, compute_forward_dynamics, ...) and each has a short
+alias without "compute_" (eom.mass_matrix). They take NumPy arrays (float64
+arrays are used in place) and return read-only views of Data's memory: no
+copy, and the next call overwrites them. Closed forms come as SymPy matrices
+(eom.derive), hybrid systems run with eom.simulate and eom.gait. Errors are
+eom.InputError (with the command line's 'file:line: error: ...' message) and
+eom.ArgumentError, both ValueErrors. See docs/python.md.
+"""
+import sys as _sys
+
+try:
+    import numpy as _numpy  # noqa: F401  (the bindings convert through NumPy)
+except ImportError as _e:  # pragma: no cover
+    raise ImportError(
+        f"eom needs NumPy, which this Python ({_sys.executable}) lacks; run Debian's /usr/bin/python3 "
+        "(scripts/install-deps.sh installs python3-numpy)") from _e
+
+from ._eom import *  # noqa: F401,F403
+from ._eom import (Data, HybridSystem, Model, InputError, ArgumentError, IntegrationError,  # noqa: F401
+                   load_model, load_hybrid, add_contact, generate_dynamics_header)
+from ._sympy import derive, Equations  # noqa: F401
+from ._hybrid import simulate, gait, Trajectory, Event, PeriodicGait  # noqa: F401
+from . import _eom
+
+__version__ = "0.1.0"
+
+
+def codegen(model, name):
+    """eom codegen: a C++ header with the dynamics unrolled for `model`
+    (same as generate_dynamics_header)."""
+    return generate_dynamics_header(model, name)
+
+
+# the short names: eom.mass_matrix is eom.compute_mass_matrix
+for _name in dir(_eom):
+    if _name.startswith("compute_"):
+        globals()[_name[len("compute_"):]] = getattr(_eom, _name)
+del _name

@@ -1,0 +1,74 @@
+// What the binding files share: the Data wrapper whose arrays NumPy sees
+// without a copy, argument conversions (names or indices), and the
+// declarations of each file's part of the module. The bindings add no
+// physics: every function calls the library's function of the same name.
+#pragma once
+#include <array>
+#include <memory>
+#include <string>
+
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "eom/eom.hpp"
+
+namespace eom::python {
+
+namespace py = pybind11;
+
+/// Read-only inputs: a float64 NumPy vector is used in place, anything else
+/// (a list, an int array) is converted once.
+using VecIn = Eigen::Ref<const Eigen::VectorXd>;
+
+/// Data's arrays that Python sees, one view each, made on first use.
+enum class Field {
+  kD, kC, kCqd, kG, kTau, kQdd, kJ, kJointS, kJointdS, kP, kPdot,
+  kContactP, kContactV, kContactJ, kContactJdqd, kContactForce, kContactImpulse,
+  kQddDu, kQdPlus, kContactVPlus, kResetQ, kResetQd, kContactAnchor,
+  kLinkR, kLinkP, kLinkCom, kLinkV, kLinkComVel,
+  kCount
+};
+
+/// eom::Data for Python. The views' base holds the Data (shared_ptr) and
+/// not this object, so a view outlives a dropped Data without a cycle. No
+/// algorithm resizes Data, so a view stays valid: it shows the latest result
+/// (as Pinocchio's data.M does); copy it to keep one.
+struct PyData {
+  explicit PyData(const Model& model);
+  std::shared_ptr<Data> data;
+  int nq, nv, nlink, ncontact_row;  // of the model it was made for
+  std::array<py::object, static_cast<std::size_t>(Field::kCount)> views;
+  /// The read-only NumPy view of a field (cached).
+  const py::object& view(Field f);
+};
+
+/// Throws ArgumentError when data was made for a model of another shape.
+void check_fits(const char* function, const Model& model, const PyData& data);
+
+/// A link given by name or index. Throws ArgumentError for an unknown name
+/// (with the nearest) or an index out of range.
+int link_argument(const Model& model, const py::handle& link);
+/// A frame by name or index.
+int frame_argument(const Model& model, const py::handle& frame);
+/// Contacts by names or indices: ["foot1"], [0, 1], or one name.
+ContactSet contact_set_argument(const Model& model, const py::handle& contacts);
+/// The names of a contact set, in model order.
+std::vector<std::string> contact_set_names(const Model& model, ContactSet set);
+
+/// A read-only NumPy view of a column-major Eigen matrix (a vector when
+/// cols == -1) whose memory `owner` keeps alive.
+py::array readonly_view(const double* data, Eigen::Index rows, Eigen::Index cols, const py::handle& owner);
+
+void bind_errors(py::module_& m);
+void bind_model(py::module_& m);
+void bind_data(py::module_& m);
+void bind_algorithms(py::module_& m);
+void bind_symbolic(py::module_& m);
+void bind_simulation(py::module_& m);
+/// Model's pickle state: every field, plain Python values.
+py::tuple model_state(const Model& model);
+Model model_from_state(const py::tuple& state);
+
+}  // namespace eom::python

@@ -1,0 +1,332 @@
+// Hybrid systems (eom simulate, eom gait): loading, simulating, periodic
+// gaits. A HybridSystem pickles as the text of its two files, the parameter
+// values and the controller gains set since, so a worker that has neither
+// file nor shared disk rebuilds it exactly (eom/_hybrid.py, docs/python.md).
+#include <filesystem>
+#include <fstream>
+#include <cmath>
+#include <functional>
+
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include "bindings.hpp"
+#include "eom/io/hybrid_file.hpp"
+#include "eom/io/text_file.hpp"
+#include "eom/simulation/periodic_gait.hpp"
+
+namespace eom::python {
+
+namespace {
+
+constexpr int kHybridStateVersion = 1;
+
+/// A hybrid system file as loaded, with the sources it was read from.
+struct PyHybrid {
+  HybridFile file;
+  std::string hybrid_name;    // the file's name, for messages
+  std::string model_relpath;  // the model file, relative to the hybrid file's folder
+  std::string hybrid_text, model_text;
+  ParameterValues set;
+};
+
+PyHybrid load_hybrid(const std::string& path, const ParameterValues& set) {
+  PyHybrid h;
+  h.file = read_hybrid_yaml(path, set);
+  h.hybrid_name = path;
+  h.set = set;
+  h.hybrid_text = read_text_file(path, "hybrid system file");
+  h.model_text = read_text_file(h.file.model_file, "model file");
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  h.model_relpath = std::filesystem::path(h.file.model_file).lexically_relative(folder.empty() ? "." : folder).string();
+  return h;
+}
+
+// Writes the two sources into a private folder (named by their hash, so a
+// worker writes them once) with the same relative layout, and reads them.
+PyHybrid restore_hybrid(const std::string& name, const std::string& relpath, const std::string& hybrid_text,
+                        const std::string& model_text, const ParameterValues& set) {
+  namespace fs = std::filesystem;
+  const std::size_t hash = std::hash<std::string>{}(hybrid_text + '\0' + model_text + '\0' + relpath);
+  fs::path root = fs::temp_directory_path() / fmt::format("eom-hybrid-{:016x}", hash);
+  // the hybrid file sits as deep as the model path climbs out of its folder
+  fs::path folder = root;
+  for (const auto& part : fs::path(relpath)) {
+    if (part == "..") folder /= "h";
+  }
+  const fs::path hybrid_path = folder / fs::path(name).filename();
+  const fs::path model_path = (folder / relpath).lexically_normal();
+  if (model_path.string().rfind(root.string(), 0) != 0) throw ArgumentError("a pickled eom.HybridSystem with a model path outside it");
+  const auto write = [](const fs::path& p, const std::string& text) {
+    fs::create_directories(p.parent_path());
+    const fs::path tmp = p.string() + fmt::format(".{}", ::getpid());
+    {
+      std::ofstream out(tmp, std::ios::binary);
+      out << text;
+      if (!out) throw ArgumentError("cannot write " + tmp.string() + " to unpickle a hybrid system");
+    }
+    fs::rename(tmp, p);  // atomic: workers sharing the folder never read half a file
+  };
+  write(model_path, model_text);
+  write(hybrid_path, hybrid_text);
+  PyHybrid h = load_hybrid(hybrid_path.string(), set);
+  h.hybrid_name = name;
+  return h;
+}
+
+py::dict controller_dict(const Controller& c) {
+  py::dict d;
+  const char* kinds[] = {"passive", "pd", "torque", "hzd"};
+  d["kind"] = kinds[static_cast<int>(c.kind)];
+  d["kp"] = c.kp;
+  d["kd"] = c.kd;
+  d["reference"] = c.reference;
+  d["hzd_kp"] = c.hzd_kp;
+  d["hzd_kd"] = c.hzd_kd;
+  d["epsilon"] = c.epsilon;
+  d["torque_limit"] = c.torque_limit;
+  d["bezier_alpha"] = c.bezier_alpha;
+  d["theta_plus"] = c.theta_plus;
+  d["theta_minus"] = c.theta_minus;
+  return d;
+}
+
+int domain_argument(const HybridSystem& s, const py::handle& domain) {
+  if (py::isinstance<py::str>(domain)) {
+    const std::string name = domain.cast<std::string>();
+    std::vector<std::string> names;
+    for (std::size_t k = 0; k < s.domains.size(); ++k) {
+      if (s.domains[k].name == name) return static_cast<int>(k);
+      names.push_back(s.domains[k].name);
+    }
+    throw ArgumentError("the hybrid system has no domain '" + name + "'" + did_you_mean(name, names));
+  }
+  const int k = domain.cast<int>();
+  if (k < 0 || k >= static_cast<int>(s.domains.size())) throw ArgumentError(fmt::format("domain index {} is out of range", k));
+  return k;
+}
+
+void set_gains(HybridSystem& s, int domain, const py::dict& gains) {
+  Controller& c = s.domains[static_cast<std::size_t>(domain)].controller;
+  for (const auto& [key, value] : gains) {
+    const std::string k = key.cast<std::string>();
+    const auto vector = [&](Eigen::VectorXd& v, Eigen::Index size, const char* what) {
+      Eigen::VectorXd x = value.cast<Eigen::VectorXd>();
+      if (x.size() != size) throw ArgumentError(fmt::format("{} needs {} values, one per input; {} given", what, size, x.size()));
+      v = x;
+    };
+    const auto positive = [&](double& v, bool strictly) {
+      const double x = value.cast<double>();
+      if (!std::isfinite(x) || x < 0 || (strictly && x == 0)) throw ArgumentError(fmt::format("{} must be a {} number, not {}", k, strictly ? "positive" : "non-negative", x));
+      v = x;
+    };
+    if (k == "epsilon") positive(c.epsilon, true);
+    else if (k == "hzd_kp") positive(c.hzd_kp, false);
+    else if (k == "hzd_kd") positive(c.hzd_kd, false);
+    else if (k == "kp") vector(c.kp, s.model.nu, "kp");
+    else if (k == "kd") vector(c.kd, s.model.nu, "kd");
+    else if (k == "reference") vector(c.reference, s.model.nu, "reference");
+    else if (k == "torque_limit") vector(c.torque_limit, s.model.nu, "torque_limit");
+    else throw ArgumentError("unknown controller gain '" + k + "'" + did_you_mean(k, {"epsilon", "hzd_kp", "hzd_kd", "kp", "kd", "reference", "torque_limit"}));
+  }
+}
+
+py::list gain_state(const HybridSystem& s) {
+  py::list out;
+  for (const Domain& d : s.domains) {
+    const Controller& c = d.controller;
+    py::dict g;
+    g["epsilon"] = c.epsilon;
+    g["hzd_kp"] = c.hzd_kp;
+    g["hzd_kd"] = c.hzd_kd;
+    g["kp"] = c.kp;
+    g["kd"] = c.kd;
+    g["reference"] = c.reference;
+    g["torque_limit"] = c.torque_limit;
+    out.append(g);
+  }
+  return out;
+}
+
+void restore_gains(HybridSystem& s, const py::list& gains) {
+  if (gains.size() != s.domains.size()) throw ArgumentError("a pickled eom.HybridSystem whose gains do not fit its domains");
+  for (std::size_t k = 0; k < s.domains.size(); ++k) {
+    Controller& c = s.domains[k].controller;
+    const py::dict g = gains[k].cast<py::dict>();
+    c.epsilon = g["epsilon"].cast<double>();
+    c.hzd_kp = g["hzd_kp"].cast<double>();
+    c.hzd_kd = g["hzd_kd"].cast<double>();
+    c.kp = g["kp"].cast<Eigen::VectorXd>();
+    c.kd = g["kd"].cast<Eigen::VectorXd>();
+    c.reference = g["reference"].cast<Eigen::VectorXd>();
+    c.torque_limit = g["torque_limit"].cast<Eigen::VectorXd>();
+  }
+}
+
+Eigen::MatrixXd rows_of(const std::vector<Eigen::VectorXd>& items, Eigen::Index width) {
+  Eigen::MatrixXd out(static_cast<Eigen::Index>(items.size()), width);
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (items[i].size() == width) out.row(static_cast<Eigen::Index>(i)) = items[i].transpose();
+    else out.row(static_cast<Eigen::Index>(i)).setConstant(std::numeric_limits<double>::quiet_NaN());  // no HZD outputs here
+  }
+  return out;
+}
+
+void initial_state(const PyHybrid& h, const py::object& q0, const py::object& qd0, Eigen::VectorXd& q, Eigen::VectorXd& qd) {
+  const Model& model = h.file.system.model;
+  q = q0.is_none() ? h.file.q0 : q0.cast<Eigen::VectorXd>();
+  qd = qd0.is_none() ? (h.file.qd0.size() > 0 ? h.file.qd0 : Eigen::VectorXd::Zero(model.nv)) : qd0.cast<Eigen::VectorXd>();
+  if (q.size() == 0) throw InputError({h.hybrid_name, 0}, "no initial state: give 'initial: {q: [...], qd: [...]}' in the file or q0 and qd0");
+  if (q.size() != model.nq) throw ArgumentError(fmt::format("q0 has {} values; {} has nq = {}", q.size(), model.name, model.nq));
+  if (qd.size() != model.nv) throw ArgumentError(fmt::format("qd0 has {} values; {} has nv = {}", qd.size(), model.name, model.nv));
+}
+
+py::dict trajectory_dict(const HybridSystem& s, const HybridTrajectory& r) {
+  const Model& model = s.model;
+  py::dict d;
+  d["t"] = Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(r.t.data(), static_cast<Eigen::Index>(r.t.size())));
+  d["q"] = rows_of(r.q, model.nq);
+  d["qd"] = rows_of(r.qd, model.nv);
+  d["u"] = rows_of(r.u, model.nu);
+  Eigen::Index ny = 0;
+  for (const auto& y : r.y) ny = std::max(ny, y.size());
+  d["y"] = rows_of(r.y, ny);
+  d["domain"] = r.domain;
+  py::list events;
+  for (const HybridEvent& e : r.events) {
+    py::dict x;
+    x["t"] = e.t;
+    x["transition"] = e.transition;
+    x["from_domain"] = e.from;
+    x["to_domain"] = e.to;
+    x["q"] = e.q;
+    x["qd_minus"] = e.qd_minus;
+    x["qd_plus"] = e.qd_plus;
+    x["q_after"] = e.q_after;
+    x["qd_after"] = e.qd_after;
+    x["impulse"] = e.impulse;
+    x["step_length"] = step_length(s, e);
+    events.append(x);
+  }
+  d["events"] = events;
+  d["t_final"] = r.t_final;
+  d["rhs_evaluations"] = r.rhs_evaluations;
+  d["coordinate_name"] = model.coordinate_name;
+  d["velocity_name"] = model.velocity_name;
+  d["input_name"] = model.input_name;
+  return d;
+}
+
+py::dict gait_dict(const Model& model, const PeriodicGait& g) {
+  py::dict d;
+  std::vector<std::string> names;
+  for (const int k : g.section.independent) names.push_back(model.coordinate_name[static_cast<std::size_t>(k)]);
+  for (const int k : g.section.independent) names.push_back(model.velocity_name[static_cast<std::size_t>(k)]);
+  d["section"] = names;
+  d["z"] = g.z;
+  d["q"] = g.q;
+  d["qd"] = g.qd;
+  d["period"] = g.period;
+  d["step_length"] = g.step_length;
+  d["speed"] = g.speed;
+  d["jacobian"] = g.jacobian;
+  d["eigenvalues"] = g.eigenvalues;
+  d["spectral_radius"] = g.spectral_radius;
+  d["stable"] = g.stable;
+  d["iterations"] = g.iterations;
+  d["residuals"] = g.residuals;
+  return d;
+}
+
+}  // namespace
+
+void bind_simulation(py::module_& m) {
+  py::class_<PyHybrid> hybrid(m, "HybridSystem", R"(A legged robot as a hybrid system, read from a hybrid system file
+(docs/hybrid-format.md): its model, ground, domains with their held contacts
+and controllers, transitions (guards, impact, relabel) and default start.
+
+eom.simulate(system) and eom.gait(system) run it. Pickles as the text of its
+two files, its parameter values and the controller gains set since (a few kB).)");
+  hybrid
+      .def_property_readonly("model", [](const PyHybrid& h) { return std::make_shared<Model>(h.file.system.model); },
+                             "a copy of the robot model")
+      .def_property_readonly("file", [](const PyHybrid& h) { return h.hybrid_name; })
+      .def_property_readonly("parameters", [](const PyHybrid& h) { return h.set; }, "the parameter values given to load_hybrid")
+      .def_property_readonly("domains", [](const PyHybrid& h) {
+        std::vector<std::string> names;
+        for (const Domain& d : h.file.system.domains) names.push_back(d.name);
+        return names;
+      })
+      .def_property_readonly("initial_domain", [](const PyHybrid& h) { return h.file.initial_domain; })
+      .def_property_readonly("q0", [](const PyHybrid& h) { return h.file.q0; }, "the file's initial configuration (empty if none)")
+      .def_property_readonly("qd0", [](const PyHybrid& h) { return h.file.qd0; })
+      .def_property_readonly("t_final", [](const PyHybrid& h) { return h.file.options.t_final; })
+      .def("controller", [](const PyHybrid& h, const py::object& domain) {
+        return controller_dict(h.file.system.domains[static_cast<std::size_t>(domain_argument(h.file.system, domain))].controller);
+      }, py::arg("domain") = 0, "The controller of a domain (name or index) as a dict: kind, gains, the HZD design.")
+      .def("set_controller_gains", [](PyHybrid& h, const py::object& domain, const py::kwargs& gains) {
+        set_gains(h.file.system, domain_argument(h.file.system, domain), gains);
+      }, py::arg("domain") = 0,
+         "Changes a domain's controller gains: epsilon, hzd_kp, hzd_kd (HZD: v = -kp/eps^2 y - kd/eps ydot), kp, kd, "
+         "reference, torque_limit (one per input).")
+      .def("__repr__", [](const PyHybrid& h) {
+        return fmt::format("<eom.HybridSystem '{}' of {}: {} domains, {} transitions>", h.hybrid_name, h.file.system.model.name,
+                           h.file.system.domains.size(), h.file.system.transitions.size());
+      })
+      .def(py::pickle(
+          [](const PyHybrid& h) {
+            return py::make_tuple(kHybridStateVersion, h.hybrid_name, h.model_relpath, py::bytes(h.hybrid_text), py::bytes(h.model_text), h.set,
+                                  gain_state(h.file.system));
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 7 || t[0].cast<int>() != kHybridStateVersion) throw ArgumentError("not a pickled eom.HybridSystem of this version");
+            PyHybrid h = restore_hybrid(t[1].cast<std::string>(), t[2].cast<std::string>(), t[3].cast<std::string>(), t[4].cast<std::string>(),
+                                        t[5].cast<ParameterValues>());
+            restore_gains(h.file.system, t[6].cast<py::list>());
+            return h;
+          }));
+
+  m.def("load_hybrid", &load_hybrid, py::arg("path"), py::arg("set") = ParameterValues{},
+        "Reads a hybrid system file (what eom simulate and eom gait run); set changes model parameters, {\"m_torso\": 12}.");
+
+  m.def(
+      "_simulate",
+      [](const PyHybrid& h, const py::object& q0, const py::object& qd0, const py::object& domain, double t_final, int max_events,
+         double sample_dt) {
+        Eigen::VectorXd q, qd;
+        initial_state(h, q0, qd0, q, qd);
+        SimulationOptions options = h.file.options;
+        if (t_final > 0) options.t_final = t_final;
+        if (max_events >= 0) options.max_events = max_events;
+        if (sample_dt > 0) options.sample_dt = sample_dt;
+        const int d0 = domain.is_none() ? h.file.initial_domain : domain_argument(h.file.system, domain);
+        HybridTrajectory r;
+        {
+          const py::gil_scoped_release release;
+          r = simulate(h.file.system, d0, q, qd, options);
+        }
+        return trajectory_dict(h.file.system, r);
+      },
+      py::arg("system"), py::arg("q0"), py::arg("qd0"), py::arg("domain"), py::arg("t_final"), py::arg("max_events"), py::arg("sample_dt"));
+
+  m.def(
+      "_gait",
+      [](const PyHybrid& h, const py::object& q0, const py::object& qd0, const py::object& domain, double tolerance, int max_iterations) {
+        Eigen::VectorXd q, qd;
+        initial_state(h, q0, qd0, q, qd);
+        GaitOptions options;
+        options.tolerance = tolerance;
+        options.max_iterations = max_iterations;
+        const int d0 = domain.is_none() ? h.file.initial_domain : domain_argument(h.file.system, domain);
+        PeriodicGait g;
+        {
+          const py::gil_scoped_release release;
+          g = find_periodic_gait(h.file.system, d0, q, qd, options);
+        }
+        return gait_dict(h.file.system.model, g);
+      },
+      py::arg("system"), py::arg("q0"), py::arg("qd0"), py::arg("domain"), py::arg("tolerance"), py::arg("max_iterations"));
+}
+
+}  // namespace eom::python
