@@ -59,6 +59,7 @@ PyHybrid restore_hybrid(const std::string& name, const std::string& relpath, con
   const fs::path model_path = (folder / relpath).lexically_normal();
   if (model_path.string().rfind(root.string(), 0) != 0) throw ArgumentError("a pickled eom.HybridSystem with a model path outside it");
   const auto write = [](const fs::path& p, const std::string& text) {
+    if (fs::exists(p) && fs::file_size(p) == text.size()) return;  // written before (the folder is named by the hash)
     fs::create_directories(p.parent_path());
     const fs::path tmp = p.string() + fmt::format(".{}", ::getpid());
     {
@@ -270,6 +271,15 @@ two files, its parameter values and the controller gains set since (a few kB).)"
       }, py::arg("domain") = 0,
          "Changes a domain's controller gains: epsilon, hzd_kp, hzd_kd (HZD: v = -kp/eps^2 y - kd/eps ydot), kp, kd, "
          "reference, torque_limit (one per input).")
+      .def("with_parameters", [](const PyHybrid& h, const ParameterValues& set) {
+        ParameterValues merged = h.set;
+        for (const auto& [k, v] : set) merged[k] = v;
+        PyHybrid out = restore_hybrid(h.hybrid_name, h.model_relpath, h.hybrid_text, h.model_text, merged);
+        restore_gains(out.file.system, gain_state(h.file.system));
+        return out;
+      }, py::arg("set"),
+         "The same system read again from its sources with model parameters changed ({\"m_torso\": 12}); the HZD design "
+         "(impact invariance) follows the new model, the controller gains set since are kept.")
       .def("__repr__", [](const PyHybrid& h) {
         return fmt::format("<eom.HybridSystem '{}' of {}: {} domains, {} transitions>", h.hybrid_name, h.file.system.model.name,
                            h.file.system.domains.size(), h.file.system.transitions.size());

@@ -3,11 +3,20 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <stdexcept>
 #include <cstdlib>
 #include <numbers>
 #include <sstream>
 
 namespace eom {
+
+GiNaC::numeric exact_double(double c) {
+  if (!std::isfinite(c)) throw std::invalid_argument("exact_double: not a finite number");
+  int e = 0;
+  const double fraction = std::frexp(c, &e);  // c = fraction 2^e, 0.5 <= |fraction| < 1
+  const auto mantissa = static_cast<long>(std::ldexp(fraction, 53));
+  return GiNaC::numeric(mantissa) * GiNaC::ex_to<GiNaC::numeric>(GiNaC::pow(GiNaC::numeric(2), e - 53));
+}
 
 GiNaC::numeric exact_decimal(double c) {
   if (c == std::floor(c) && std::abs(c) < 1e15) return GiNaC::numeric(static_cast<long>(c));

@@ -128,6 +128,7 @@ Eigen::VectorXd poincare_map(const HybridSystem& system, const PoincareSection& 
   sim.sample_dt = options.max_step_time;  // no samples needed
   sim.integrator.rtol = 1e-11;
   sim.integrator.atol = 1e-12;
+  sim.integrator.max_steps = options.max_integrator_steps;
   const HybridTrajectory traj = simulate(system, section.domain, q, qd, sim);
   if (traj.events.empty()) {
     throw ArgumentError(fmt::format("the step from this state never ends: no guard fired within {} s", options.max_step_time));

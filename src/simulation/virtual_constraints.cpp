@@ -8,6 +8,7 @@
 #include "eom/algorithm/check.hpp"
 #include "eom/algorithm/contact.hpp"
 #include "eom/algorithm/impact.hpp"
+#include "eom/io/exact_numbers.hpp"
 #include "eom/symbolic/compile_program.hpp"
 
 namespace eom {
@@ -19,7 +20,7 @@ GiNaC::ex bezier(const Eigen::VectorXd& alpha, const GiNaC::ex& s) {
   const int m = static_cast<int>(alpha.size()) - 1;
   GiNaC::ex b = 0;
   for (int k = 0; k <= m; ++k) {
-    b += GiNaC::numeric(alpha[k]) * GiNaC::binomial(GiNaC::numeric(m), GiNaC::numeric(k)) * GiNaC::pow(s, k) *
+    b += exact_double(alpha[k]) * GiNaC::binomial(GiNaC::numeric(m), GiNaC::numeric(k)) * GiNaC::pow(s, k) *
          GiNaC::pow(1 - s, m - k);
   }
   return b;
@@ -35,7 +36,7 @@ std::vector<GiNaC::symbol> concat(std::vector<GiNaC::symbol> a, const std::vecto
 std::vector<GiNaC::ex> VirtualConstraints::desired_of_q() const {
   std::vector<GiNaC::ex> hd;
   if (alpha.size() > 0) {
-    const GiNaC::ex s = (phase - GiNaC::numeric(theta_plus)) / GiNaC::numeric(theta_minus - theta_plus);
+    const GiNaC::ex s = (phase - exact_double(theta_plus)) / exact_double(theta_minus - theta_plus);
     for (int i = 0; i < alpha.rows(); ++i) hd.push_back(bezier(alpha.row(i).transpose(), s));
   } else {
     for (const GiNaC::ex& e : desired) hd.push_back(e.subs(theta == phase));

@@ -1,5 +1,6 @@
 #include "eom/symbolic/compile_program.hpp"
 
+#include <algorithm>
 #include <map>
 #include <sstream>
 
@@ -36,6 +37,41 @@ class Compiler {
   }
   int constant(double v) { return emit(Op::kConstant, -1, -1, v); }
 
+  // GiNaC orders the operands of sums and products by hashes seeded with
+  // type-name addresses, which move from run to run (ASLR). Evaluating them
+  // in that order made results differ in the last bits between processes
+  // (and 1e-10 after a Poincare map's Newton steps). Operands go in the
+  // order of a key built from names and values only.
+  const std::string& key(const GiNaC::ex& e) {
+    const auto found = key_.find(e);
+    if (found != key_.end()) return found->second;
+    std::string k;
+    if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
+      std::vector<std::string> parts;
+      for (std::size_t i = 0; i < e.nops(); ++i) parts.push_back(key(e.op(i)));
+      std::sort(parts.begin(), parts.end());
+      k = GiNaC::is_a<GiNaC::add>(e) ? "+(" : "*(";
+      for (const std::string& part : parts) k += part + ",";
+      k += ")";
+    } else if (GiNaC::is_a<GiNaC::power>(e)) {
+      k = "^(" + key(e.op(0)) + "," + key(e.op(1)) + ")";
+    } else if (GiNaC::is_a<GiNaC::function>(e)) {
+      k = GiNaC::ex_to<GiNaC::function>(e).get_name() + "(";
+      for (std::size_t i = 0; i < e.nops(); ++i) k += key(e.op(i)) + ",";
+      k += ")";
+    } else {
+      k = text(e);  // a symbol's name, a number's value
+    }
+    return key_.emplace(e, std::move(k)).first->second;
+  }
+
+  std::vector<GiNaC::ex> operands_in_key_order(const GiNaC::ex& e) {
+    std::vector<GiNaC::ex> ops;
+    for (std::size_t i = 0; i < e.nops(); ++i) ops.push_back(e.op(i));
+    std::stable_sort(ops.begin(), ops.end(), [&](const GiNaC::ex& a, const GiNaC::ex& b) { return key(a) < key(b); });
+    return ops;
+  }
+
   static std::string text(const GiNaC::ex& e) {
     std::ostringstream os;
     os << e;
@@ -53,9 +89,10 @@ class Compiler {
       throw ArgumentError("expression: '" + GiNaC::ex_to<GiNaC::symbol>(e).get_name() + "' is not a name this expression may use");
     }
     if (GiNaC::is_a<GiNaC::add>(e)) {
-      int s = compile(e.op(0));
-      for (std::size_t k = 1; k < e.nops(); ++k) {
-        const GiNaC::ex term = e.op(k);
+      const std::vector<GiNaC::ex> terms = operands_in_key_order(e);
+      int s = compile(terms[0]);
+      for (std::size_t k = 1; k < terms.size(); ++k) {
+        const GiNaC::ex& term = terms[k];
         // a - b rather than a + (-1 * b)
         if (GiNaC::is_a<GiNaC::mul>(term) && term.op(term.nops() - 1).is_equal(-1)) {
           s = emit(Op::kSub, s, compile(-term));
@@ -69,8 +106,7 @@ class Compiler {
       // numerator factors times, denominator factors (negative powers) divide
       int num = -1, den = -1;
       bool negate = false;
-      for (std::size_t k = 0; k < e.nops(); ++k) {
-        const GiNaC::ex f = e.op(k);
+      for (const GiNaC::ex& f : operands_in_key_order(e)) {
         if (f.is_equal(-1)) {
           negate = !negate;
           continue;
@@ -117,6 +153,7 @@ class Compiler {
 
   ExpressionProgram& p_;
   std::map<GiNaC::ex, int, GiNaC::ex_is_less> slot_;
+  std::map<GiNaC::ex, std::string, GiNaC::ex_is_less> key_;
   std::map<std::tuple<int, int, int, double>, int> emitted_;
 };
 

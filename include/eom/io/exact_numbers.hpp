@@ -19,6 +19,11 @@ namespace eom {
 /// integer below 1e15 exactly. `c` must be finite.
 GiNaC::numeric exact_decimal(double c);
 
+/// The double's own value (m 2^e) as an exact rational. GiNaC adds
+/// floating-point numbers in an order that changes from run to run; with
+/// exact rationals the sum, and the double it rounds to, does not.
+GiNaC::numeric exact_double(double c);
+
 /// The tolerance an angle written as `word` is snapped with: half a unit of
 /// its last written digit (5e-5 for "1.5708", 5e-12 for "1.57079632679"),
 /// plus 1e-15 for the double that holds it, and never more than 1e-4 rad.

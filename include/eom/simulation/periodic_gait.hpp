@@ -15,6 +15,11 @@ struct GaitOptions {
   int max_iterations = 30;
   double fd_step = 1e-5;     // central differences for the Jacobian of P (the integrator's 1e-11 noise / h, against h^2)
   double max_step_time = 10; // s a step may take before the guess is called a fall
+  /// CVODE steps a step may take (a good one takes a few hundred at the map's
+  /// 1e-11 tolerance): a start that falls and chatters against the torque
+  /// limits is given up in well under a second instead of crawling to
+  /// max_step_time (IntegrationError).
+  long max_integrator_steps = 20000;
 };
 
 /// The section's coordinates: just after a reset into `domain`, the held
