@@ -35,27 +35,35 @@ void bind_algorithms(py::module_& m) {
   // configurations
   m.def("normalize_configuration",
         [](const Model& model, const VecIn& q) {
+          check_finite("normalize_configuration", "q", q);
           Eigen::VectorXd out = q;
           const double deviation = normalize_configuration(model, out);
           return py::make_tuple(out, deviation);
         },
         arg("model"), arg("q"),
         "q with every free joint's quaternion scaled to unit length, and the largest | |quaternion| - 1 | found: (q, deviation).");
-  m.def("integrate", [](const Model& model, const VecIn& q, const VecIn& v, double dt) { return integrate(model, q, v, dt); },
+  m.def("integrate", [](const Model& model, const VecIn& q, const VecIn& v, double dt) {
+          check_finite("integrate", "q", q);
+          check_finite("integrate", "v", v); return integrate(model, q, v, dt); },
         arg("model"), arg("q"), arg("v"), arg("dt") = 1.0,
         "The configuration reached from q moving with velocity v for dt s (free joints: X exp(dt v), v in the moving frame).");
-  m.def("difference", [](const Model& model, const VecIn& q0, const VecIn& q1) { return difference(model, q0, q1); }, arg("model"),
+  m.def("difference", [](const Model& model, const VecIn& q0, const VecIn& q1) {
+          check_finite("difference", "q0", q0);
+          check_finite("difference", "q1", q1); return difference(model, q0, q1); }, arg("model"),
         arg("q0"), arg("q1"), "The velocity that carries q0 to q1 in unit time: integrate(q0, difference(q0, q1)) = q1.");
 
   // kinematics and frames
   m.def("compute_forward_kinematics",
         [](const Model& model, PyData& data, const VecIn& q) {
+          check_finite("compute_forward_kinematics", "q", q);
           check_fits("compute_forward_kinematics", model, data);
           compute_forward_kinematics(model, *data.data, q);
         },
         arg("model"), arg("data"), arg("q"), "Places every link: data.link_R_WL, link_p_WL, link_com_W, joint_S_W, P.");
   m.def("compute_velocities",
         [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd) {
+          check_finite("compute_velocities", "q", q);
+          check_finite("compute_velocities", "qd", qd);
           check_fits("compute_velocities", model, data);
           compute_velocities(model, *data.data, q, qd);
         },
@@ -76,6 +84,7 @@ void bind_algorithms(py::module_& m) {
         arg("model"), arg("data"), arg("link"), "The pose of a link (name or index) as a 4x4 matrix, after compute_forward_kinematics.");
   m.def("compute_frame_jacobian",
         [](const Model& model, PyData& data, const VecIn& q, const py::object& frame) {
+          check_finite("compute_frame_jacobian", "q", q);
           check_fits("compute_frame_jacobian", model, data);
           compute_frame_jacobian(model, *data.data, q, frame_argument(model, frame));
           return data.view(Field::kJ);
@@ -83,6 +92,7 @@ void bind_algorithms(py::module_& m) {
         arg("model"), arg("data"), arg("q"), arg("frame"), "Jacobian of a frame's origin (rows 0-2) and angular velocity (3-5), in the world: data.J.");
   m.def("compute_point_jacobian",
         [](const Model& model, PyData& data, const VecIn& q, const py::object& link, const Eigen::Vector3d& p) {
+          check_finite("compute_point_jacobian", "q", q);
           check_fits("compute_point_jacobian", model, data);
           compute_point_jacobian(model, *data.data, q, link_argument(model, link), p);
           return data.view(Field::kJ);
@@ -90,6 +100,7 @@ void bind_algorithms(py::module_& m) {
         arg("model"), arg("data"), arg("q"), arg("link"), arg("point"), "Jacobian of a point fixed on a link (in its frame, m): data.J (6 x nv).");
   m.def("compute_com_jacobian",
         [](const Model& model, PyData& data, const VecIn& q, const py::object& link) {
+          check_finite("compute_com_jacobian", "q", q);
           check_fits("compute_com_jacobian", model, data);
           compute_com_jacobian(model, *data.data, q, link_argument(model, link));
           return data.view(Field::kJ);
@@ -97,6 +108,7 @@ void bind_algorithms(py::module_& m) {
         arg("model"), arg("data"), arg("q"), arg("link"), "Jacobian of a link's centre of mass: data.J.");
   m.def("compute_link_jacobian",
         [](const Model& model, PyData& data, const VecIn& q, const py::object& link) {
+          check_finite("compute_link_jacobian", "q", q);
           check_fits("compute_link_jacobian", model, data);
           compute_link_jacobian(model, *data.data, q, link_argument(model, link));
           return data.view(Field::kJ);
@@ -106,18 +118,22 @@ void bind_algorithms(py::module_& m) {
   // energies and the terms of D qdd + C qd + G = B u
   m.def("compute_kinetic_energy",
         [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd) {
+          check_finite("compute_kinetic_energy", "q", q);
+          check_finite("compute_kinetic_energy", "qd", qd);
           check_fits("compute_kinetic_energy", model, data);
           return compute_kinetic_energy(model, *data.data, q, qd);
         },
         arg("model"), arg("data"), arg("q"), arg("qd"), "Kinetic energy T, J (also data.T).");
   m.def("compute_potential_energy",
         [](const Model& model, PyData& data, const VecIn& q) {
+          check_finite("compute_potential_energy", "q", q);
           check_fits("compute_potential_energy", model, data);
           return compute_potential_energy(model, *data.data, q);
         },
         arg("model"), arg("data"), arg("q"), "Potential energy U, J, zero at the world origin (also data.U).");
   m.def("compute_mass_matrix",
         [](const Model& model, PyData& data, const VecIn& q) {
+          check_finite("compute_mass_matrix", "q", q);
           check_fits("compute_mass_matrix", model, data);
           compute_mass_matrix(model, *data.data, q);
           return data.view(Field::kD);
@@ -125,6 +141,8 @@ void bind_algorithms(py::module_& m) {
         arg("model"), arg("data"), arg("q"), "Mass matrix D(q) by the composite-rigid-body algorithm: data.D (nv x nv).");
   m.def("compute_coriolis_matrix",
         [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd) {
+          check_finite("compute_coriolis_matrix", "q", q);
+          check_finite("compute_coriolis_matrix", "qd", qd);
           check_fits("compute_coriolis_matrix", model, data);
           compute_coriolis_matrix(model, *data.data, q, qd);
           return data.view(Field::kC);
@@ -132,6 +150,8 @@ void bind_algorithms(py::module_& m) {
         arg("model"), arg("data"), arg("q"), arg("qd"), "Coriolis matrix C(q, qd) of Christoffel symbols (Ddot - 2C skew): data.C.");
   m.def("compute_coriolis_vector",
         [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd) {
+          check_finite("compute_coriolis_vector", "q", q);
+          check_finite("compute_coriolis_vector", "qd", qd);
           check_fits("compute_coriolis_vector", model, data);
           compute_coriolis_vector(model, *data.data, q, qd);
           return data.view(Field::kCqd);
@@ -139,6 +159,7 @@ void bind_algorithms(py::module_& m) {
         arg("model"), arg("data"), arg("q"), arg("qd"), "C(q, qd) qd by Newton-Euler: data.Cqd (nv).");
   m.def("compute_gravity",
         [](const Model& model, PyData& data, const VecIn& q) {
+          check_finite("compute_gravity", "q", q);
           check_fits("compute_gravity", model, data);
           compute_gravity(model, *data.data, q);
           return data.view(Field::kG);
@@ -146,6 +167,9 @@ void bind_algorithms(py::module_& m) {
         arg("model"), arg("data"), arg("q"), "Gravity vector G(q) = dU/dq: data.G (nv).");
   m.def("compute_inverse_dynamics",
         [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd, const VecIn& qdd) {
+          check_finite("compute_inverse_dynamics", "q", q);
+          check_finite("compute_inverse_dynamics", "qd", qd);
+          check_finite("compute_inverse_dynamics", "qdd", qdd);
           check_fits("compute_inverse_dynamics", model, data);
           compute_inverse_dynamics(model, *data.data, q, qd, qdd);
           return data.view(Field::kTau);
@@ -153,6 +177,9 @@ void bind_algorithms(py::module_& m) {
         arg("model"), arg("data"), arg("q"), arg("qd"), arg("qdd"), "Inverse dynamics tau = D qdd + C qd + G by recursive Newton-Euler (RNEA): data.tau.");
   m.def("compute_forward_dynamics",
         [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd, const VecIn& u) {
+          check_finite("compute_forward_dynamics", "q", q);
+          check_finite("compute_forward_dynamics", "qd", qd);
+          check_finite("compute_forward_dynamics", "u", u);
           check_fits("compute_forward_dynamics", model, data);
           compute_forward_dynamics(model, *data.data, q, qd, u);
           return data.view(Field::kQdd);
@@ -161,6 +188,9 @@ void bind_algorithms(py::module_& m) {
         "Forward dynamics qdd = D^-1 (B u - C qd - G) by the articulated-body algorithm (ABA), inputs u (nu): data.qdd.");
   m.def("compute_forward_dynamics_tau",
         [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd, const VecIn& tau) {
+          check_finite("compute_forward_dynamics_tau", "q", q);
+          check_finite("compute_forward_dynamics_tau", "qd", qd);
+          check_finite("compute_forward_dynamics_tau", "tau", tau);
           check_fits("compute_forward_dynamics_tau", model, data);
           compute_forward_dynamics_tau(model, *data.data, q, qd, tau);
           return data.view(Field::kQdd);
@@ -175,6 +205,9 @@ void bind_algorithms(py::module_& m) {
         arg("model"), "pi: 10 per body (m, m c, I about the link origin: Ixx Ixy Ixz Iyy Iyz Izz), with tau = Y pi.");
   m.def("compute_regressor",
         [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd, const VecIn& qdd) {
+          check_finite("compute_regressor", "q", q);
+          check_finite("compute_regressor", "qd", qd);
+          check_finite("compute_regressor", "qdd", qdd);
           check_fits("compute_regressor", model, data);
           Eigen::MatrixXd Y;
           compute_regressor(model, *data.data, q, qd, qdd, Y);
@@ -185,6 +218,8 @@ void bind_algorithms(py::module_& m) {
   // contacts, constrained dynamics, impacts
   m.def("compute_contact_kinematics",
         [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd) {
+          check_finite("compute_contact_kinematics", "q", q);
+          check_finite("compute_contact_kinematics", "qd", qd);
           check_fits("compute_contact_kinematics", model, data);
           compute_contact_kinematics(model, *data.data, q, qd);
         },
@@ -198,6 +233,9 @@ void bind_algorithms(py::module_& m) {
   m.def("compute_constrained_dynamics",
         [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd, const VecIn& u, const py::object& active, double kp,
            double kd) {
+          check_finite("compute_constrained_dynamics", "q", q);
+          check_finite("compute_constrained_dynamics", "qd", qd);
+          check_finite("compute_constrained_dynamics", "u", u);
           check_fits("compute_constrained_dynamics", model, data);
           compute_constrained_dynamics(model, *data.data, q, qd, u, contact_set_argument(model, active), constraint_options(kp, kd));
           return data.view(Field::kQdd);
@@ -207,6 +245,9 @@ void bind_algorithms(py::module_& m) {
   m.def("compute_constrained_dynamics_tau",
         [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd, const VecIn& tau, const py::object& active, double kp,
            double kd) {
+          check_finite("compute_constrained_dynamics_tau", "q", q);
+          check_finite("compute_constrained_dynamics_tau", "qd", qd);
+          check_finite("compute_constrained_dynamics_tau", "tau", tau);
           check_fits("compute_constrained_dynamics_tau", model, data);
           compute_constrained_dynamics_tau(model, *data.data, q, qd, tau, contact_set_argument(model, active), constraint_options(kp, kd));
           return data.view(Field::kQdd);
@@ -222,6 +263,8 @@ void bind_algorithms(py::module_& m) {
         arg("model"), arg("data"), arg("active"), "After compute_constrained_dynamics at the same state: dqdd/du (nv x nu), data.qdd_du.");
   m.def("compute_impact",
         [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd_minus, const py::object& closed, double restitution) {
+          check_finite("compute_impact", "q", q);
+          check_finite("compute_impact", "qd_minus", qd_minus);
           check_fits("compute_impact", model, data);
           compute_impact(model, *data.data, q, qd_minus, contact_set_argument(model, closed), impact_options(restitution));
           return data.view(Field::kQdPlus);
@@ -230,6 +273,8 @@ void bind_algorithms(py::module_& m) {
         "The impact map with the contacts `closed` held after it: data.qd_plus, data.contact_impulse (Lambda, N s).");
   m.def("compute_reset",
         [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd_minus, const py::object& closed, double restitution) {
+          check_finite("compute_reset", "q", q);
+          check_finite("compute_reset", "qd_minus", qd_minus);
           check_fits("compute_reset", model, data);
           compute_reset(model, *data.data, q, qd_minus, contact_set_argument(model, closed), impact_options(restitution));
           return py::make_tuple(data.view(Field::kResetQ), data.view(Field::kResetQd));
@@ -238,6 +283,8 @@ void bind_algorithms(py::module_& m) {
         "The hybrid reset, impact then relabel: (data.reset_q, data.reset_qd).");
   m.def("apply_relabel",
         [](const Model& model, const VecIn& q, const VecIn& qd) {
+          check_finite("apply_relabel", "q", q);
+          check_finite("apply_relabel", "qd", qd);
           Eigen::VectorXd q_out(model.nq), qd_out(model.nv);
           apply_relabel(model, q, qd, q_out, qd_out);
           return py::make_tuple(q_out, qd_out);

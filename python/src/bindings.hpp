@@ -44,6 +44,13 @@ struct PyData {
   const py::object& view(Field f);
 };
 
+/// Throws ArgumentError naming the first entry of v that is NaN or infinite.
+[[noreturn]] void report_not_finite(const char* function, const char* argument, const VecIn& v);
+/// Inputs must be finite: a NaN in gives NaNs out, silently, deep inside.
+inline void check_finite(const char* function, const char* argument, const VecIn& v) {
+  if (!v.allFinite()) report_not_finite(function, argument, v);
+}
+
 /// Throws ArgumentError when data was made for a model of another shape.
 void check_fits(const char* function, const Model& model, const PyData& data);
 

@@ -1,4 +1,6 @@
 // eom.Data: the workspace, its results as NumPy views over its own memory.
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "bindings.hpp"
@@ -127,6 +129,12 @@ const py::object& PyData::view(Field f) {
     case Field::kCount: break;
   }
   return v;
+}
+
+void report_not_finite(const char* function, const char* argument, const VecIn& v) {
+  Eigen::Index k = 0;
+  while (k < v.size() && std::isfinite(v[k])) ++k;
+  throw ArgumentError(fmt::format("{}: {}[{}] is {}; the inputs must be finite numbers", function, argument, k, k < v.size() ? v[k] : 0.0));
 }
 
 void check_fits(const char* function, const Model& model, const PyData& data) {

@@ -167,7 +167,9 @@ Model build_model(const ModelDescription& spec, std::vector<std::string>* warnin
         if (!spec.degenerate_inertia_is_warning || !inertia_is_degenerate_only(inertia)) {
           throw InputError(link.inertia_where, what + ": " + problem);
         }
-        if (warnings) warnings->push_back(link.inertia_where.str() + ": warning: " + what + ": " + problem + "; accepted as published (--strict refuses it)");
+        // an all-zero tensor is a point mass, which --strict accepts too: say so rather than promise a refusal
+        const char* outcome = inertia.isZero(0) ? "; taken as a point mass" : "; accepted as published (--strict refuses it)";
+        if (warnings) warnings->push_back(link.inertia_where.str() + ": warning: " + what + ": " + problem + outcome);
       }
     }
     model.link_mass.push_back(mass);

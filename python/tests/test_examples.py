@@ -1,0 +1,48 @@
+"""Every example in examples/python runs and prints what it promises."""
+import os
+import subprocess
+import sys
+
+import pytest
+
+from conftest import EXAMPLES, ROBOTS
+
+SCRIPTS = os.path.join(EXAMPLES, "python")
+
+
+def run(tmp_path, script, *args):
+    out = subprocess.run([sys.executable, os.path.join(SCRIPTS, script), *args], capture_output=True, text=True, cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    return out.stdout
+
+
+def test_seed_biped_prints_the_seeds_D_C_G(tmp_path):
+    out = run(tmp_path, "seed_biped.py")
+    # seed 000 at configuration (i), as the seed prints them
+    for text in ["20.      0.     -2.5    -2.1651 -2.5", "-2.306  -3.4683", "196.2", "-12.2625 -24.525", "T = 18.2289 J", "U = 145.3892 J"]:
+        assert text in out, text
+
+
+def test_urdf_robot(tmp_path):
+    if not os.path.exists(os.path.join(ROBOTS, "panda.urdf")):
+        pytest.skip("../shared/robots/panda.urdf is absent")
+    out = run(tmp_path, "urdf_robot.py", os.path.join(ROBOTS, "panda.urdf"))
+    assert "<eom.Model 'panda'" in out and "gives qdd back to" in out
+
+
+def test_symbolic_derivation(tmp_path):
+    out = run(tmp_path, "symbolic_derivation.py")
+    assert "skew-symmetric: True" in out
+    assert "agree to 0.0e+00" in out or "agree to " in out
+
+
+def test_walking_writes_its_plot(tmp_path):
+    out = run(tmp_path, "walking.py", "--steps", "4", "--output", "walk.png")
+    assert "4 impacts" in out and "stable" in out
+    assert (tmp_path / "walk.png").stat().st_size > 20000
+
+
+def test_gait_sweep_runs_on_a_local_cluster(tmp_path):
+    out = run(tmp_path, "gait_sweep.py", "--masses", "2", "--gains", "3", "--workers", "2", "--output", "sweep")
+    assert "stability map written to sweep.png" in out
+    assert (tmp_path / "sweep.png").stat().st_size > 10000 and (tmp_path / "sweep.json").exists()

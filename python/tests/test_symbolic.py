@@ -1,0 +1,96 @@
+"""eom.derive: SymPy matrices equal to the command line's closed forms and
+to the numeric library; eom.codegen's header."""
+import json
+import os
+import subprocess
+
+import numpy as np
+import pytest
+import sympy
+
+import eom
+from conftest import EOM, cli_json, example, robot
+
+
+def cli_sympy(*args):
+    return json.loads(subprocess.run([EOM, "derive", *args, "--format", "json"], capture_output=True, text=True, check=True).stdout)
+
+
+def test_closed_forms_are_the_command_lines():
+    path = example("three_link.yaml")
+    eq = eom.derive(path, only=["D", "C", "G"])
+    ref = cli_sympy(path, "--only", "D,C,G")
+    assert eq.json == json.dumps(ref, indent=2) or json.loads(eq.json) == ref  # the very document the CLI writes
+    names = {n: sympy.Symbol(n) for n in ref["coordinates"] + ref["velocities"]}
+    for term in ["D", "C", "G"]:
+        expected = sympy.Matrix([[sympy.sympify(e, locals=names) for e in row] for row in ref[term]]) \
+            if isinstance(ref[term][0], list) else sympy.Matrix([sympy.sympify(e, locals=names) for e in ref[term]])
+        assert isinstance(eq[term], sympy.MatrixBase)
+        assert sympy.simplify(eq[term] - expected) == sympy.zeros(*expected.shape)
+    assert [str(s) for s in eq.q] == ref["coordinates"]
+
+
+def test_closed_forms_equal_the_numbers(rng):
+    path = example("three_link.yaml")
+    eq = eom.derive(path, only=["D", "Cqd", "G"])
+    model = eom.load_model(path)
+    data = eom.Data(model)
+    f = sympy.lambdify(eq.q + eq.qd, [eq["D"], eq["Cqd"], eq["G"]], "numpy")
+    for _ in range(5):
+        q, qd = rng.uniform(-2, 2, 5), rng.uniform(-1, 1, 5)
+        D, Cqd, G = f(*q, *qd)
+        np.testing.assert_allclose(np.array(D, dtype=float), eom.compute_mass_matrix(model, data, q), atol=1e-12)
+        np.testing.assert_allclose(np.array(Cqd, dtype=float).ravel(), eom.compute_coriolis_vector(model, data, q, qd), atol=1e-12)
+        np.testing.assert_allclose(np.array(G, dtype=float).ravel(), eom.compute_gravity(model, data, q), atol=1e-11)
+
+
+def test_kept_symbols_and_the_recursive_form_of_a_urdf_robot(rng):
+    arm = eom.derive(example("two_link_arm.yaml"), only=["D"], keep_symbolic=["m2", "l1"])
+    assert {str(s) for s in arm.parameters} == {"m2", "l1"}
+    assert sympy.Symbol("m2") in arm["D"].free_symbols
+    # UR5's recursive form: intermediates put back give the numeric D
+    path = robot("ur5.urdf")
+    eq = eom.derive(path, form="recursive", only=["D", "G"])
+    assert len(eq.intermediates) > 10 and eq.notes  # the snapped-angle notes come back too
+    model = eom.load_model(path)
+    q = rng.uniform(-2, 2, model.nq)
+    at = dict(zip(eq.q, q))
+    values = {}
+    for name, value in eq.intermediates:
+        values[name] = float(value.subs(at).subs(values))
+    D = np.array(eq["D"].subs(at).subs(values), dtype=float)
+    np.testing.assert_allclose(D, eom.compute_mass_matrix(model, eom.Data(model), q), atol=1e-10)
+
+
+def test_regressor_and_base_parameters():
+    eq = eom.derive(example("two_link_arm.yaml"), regressor=True, base_parameters=True)
+    # Khalil and Dombre's grouping: link 2's mass joins link 1's first moment (l1 = 1 m), 6 base parameters
+    assert eq["beta"].shape == (6, 1) and eq["Y_base"].shape == (2, 6)
+    assert sympy.simplify(eq["beta"][0] - sympy.Symbol("mx_link1") - sympy.Symbol("m_link2")) == 0
+    y = eom.derive(example("two_link_arm.yaml"), regressor=True)
+    assert y["Y"].shape == (2, 20) and y["pi"].shape == (20, 1)
+
+
+def test_bad_requests_raise():
+    with pytest.raises(eom.ArgumentError, match="did you mean 'D'"):
+        eom.derive(example("three_link.yaml"), only=["DD"])
+    with pytest.raises(eom.ArgumentError):
+        eom.derive(example("three_link.yaml"), form="newton")
+    with pytest.raises(eom.InputError, match="work budget"):
+        eom.derive(robot("panda.urdf"), only=["D"], budget=1e4)
+    with pytest.raises(eom.InputError, match="no-such"):
+        eom.derive("no-such.yaml")
+
+
+def test_codegen_header_compiles_and_runs(tmp_path, rng):
+    model = eom.load_model(example("two_link_arm.yaml"))
+    header = eom.codegen(model, "arm")
+    (tmp_path / "arm.hpp").write_text(header)
+    q = rng.uniform(-1, 1, 2)
+    (tmp_path / "main.cpp").write_text(
+        '#include "arm.hpp"\n#include <cstdio>\nint main() { double q[2] = {%r, %r}, D[4];\n'
+        '  eom_generated::arm::mass_matrix(q, D);\n  for (double d : D) std::printf("%%.17g\\n", d); }\n' % tuple(q))
+    subprocess.run(["g++", "-std=c++17", "-I/usr/include/eigen3", "-o", str(tmp_path / "main"), str(tmp_path / "main.cpp")], check=True)
+    out = subprocess.run([str(tmp_path / "main")], capture_output=True, text=True, check=True).stdout.split()
+    D = np.array([float(x) for x in out]).reshape(2, 2, order="F")
+    np.testing.assert_allclose(D, eom.compute_mass_matrix(model, eom.Data(model), q), atol=1e-12)
