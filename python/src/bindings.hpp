@@ -5,6 +5,7 @@
 #pragma once
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <pybind11/eigen.h>
@@ -18,9 +19,16 @@ namespace eom::python {
 
 namespace py = pybind11;
 
-/// Read-only inputs: a float64 NumPy vector is used in place, anything else
-/// (a list, an int array) is converted once.
-using VecIn = Eigen::Ref<const Eigen::VectorXd>;
+/// A read-only vector argument: a contiguous float64 NumPy vector is used in
+/// place, anything else (a list, an int array, a strided view) is converted
+/// once and kept alive for the call. Its own caster (below) because
+/// pybind11's Eigen::Ref caster allocates twice per argument, which was most
+/// of a call's overhead.
+struct VecIn : Eigen::Map<const Eigen::VectorXd> {
+  VecIn(const double* data, Eigen::Index size, py::object keep = {})
+      : Eigen::Map<const Eigen::VectorXd>(data, size), converted(std::move(keep)) {}
+  py::object converted;  // the converted copy, when one was needed
+};
 
 /// Data's arrays that Python sees, one view each, made on first use.
 enum class Field {
@@ -79,3 +87,36 @@ py::tuple model_state(const Model& model);
 Model model_from_state(const py::tuple& state);
 
 }  // namespace eom::python
+
+namespace pybind11::detail {
+template <>
+struct type_caster<eom::python::VecIn> {
+  std::optional<eom::python::VecIn> value;
+  static constexpr auto name = const_name("numpy.ndarray[numpy.float64[n]]");
+  template <typename T>
+  using cast_op_type = const eom::python::VecIn&;
+  operator const eom::python::VecIn&() { return *value; }
+
+  bool load(handle src, bool convert) {
+    const auto& api = npy_api::get();
+    if (api.PyArray_Check_(src.ptr())) {
+      const PyArray_Proxy* a = array_proxy(src.ptr());
+      const PyArrayDescr_Proxy* d = array_descriptor_proxy(a->descr);
+      if (a->nd == 1 && d->type_num == npy_api::NPY_DOUBLE_ && d->byteorder != '>' &&
+          (a->dimensions[0] <= 1 || a->strides[0] == static_cast<ssize_t>(sizeof(double))) &&
+          (a->flags & npy_api::NPY_ARRAY_ALIGNED_) != 0) {
+        value.emplace(reinterpret_cast<const double*>(a->data), static_cast<Eigen::Index>(a->dimensions[0]));
+        return true;
+      }
+    }
+    if (!convert) return false;
+    auto converted = array_t<double, array::c_style | array::forcecast>::ensure(src);
+    if (!converted || converted.ndim() != 1) {
+      PyErr_Clear();
+      return false;
+    }
+    value.emplace(converted.data(), static_cast<Eigen::Index>(converted.shape(0)), std::move(converted));
+    return true;
+  }
+};
+}  // namespace pybind11::detail

@@ -152,8 +152,16 @@ def test_float64_inputs_are_used_in_place_and_lists_converted():
     a = eom.compute_mass_matrix(model, data, SEED_Q).copy()
     b = eom.compute_mass_matrix(model, data, list(SEED_Q)).copy()
     c = eom.compute_mass_matrix(model, data, np.asfortranarray(SEED_Q[::-1][::-1]))
+    strided = np.zeros(10)
+    strided[::2] = SEED_Q
+    d = eom.compute_mass_matrix(model, data, strided[::2]).copy()  # a strided view: converted, not misread
+    ints = eom.compute_gravity(model, data, np.array([0, 1, 2, 3, 4])).copy()
+    np.testing.assert_array_equal(ints, eom.compute_gravity(model, data, np.arange(5.0)))
     np.testing.assert_array_equal(a, b)
     np.testing.assert_array_equal(a, c)
+    np.testing.assert_array_equal(a, d)
+    with pytest.raises(TypeError):
+        eom.compute_mass_matrix(model, data, np.zeros((5, 1)))  # a matrix is not a vector
 
 
 def test_contacts_constrained_dynamics_and_the_impact_equal_the_command_line():
