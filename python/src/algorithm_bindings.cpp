@@ -87,7 +87,7 @@ void bind_algorithms(py::module_& m) {
           check_finite("compute_frame_jacobian", "q", q);
           check_fits("compute_frame_jacobian", model, data);
           compute_frame_jacobian(model, *data.data, q, frame_argument(model, frame));
-          return data.view(Field::kJ);
+          return as_array(data.view(Field::kJ));
         },
         arg("model"), arg("data"), arg("q"), arg("frame"), "Jacobian of a frame's origin (rows 0-2) and angular velocity (3-5), in the world: data.J.");
   m.def("compute_point_jacobian",
@@ -95,7 +95,7 @@ void bind_algorithms(py::module_& m) {
           check_finite("compute_point_jacobian", "q", q);
           check_fits("compute_point_jacobian", model, data);
           compute_point_jacobian(model, *data.data, q, link_argument(model, link), p);
-          return data.view(Field::kJ);
+          return as_array(data.view(Field::kJ));
         },
         arg("model"), arg("data"), arg("q"), arg("link"), arg("point"), "Jacobian of a point fixed on a link (in its frame, m): data.J (6 x nv).");
   m.def("compute_com_jacobian",
@@ -103,7 +103,7 @@ void bind_algorithms(py::module_& m) {
           check_finite("compute_com_jacobian", "q", q);
           check_fits("compute_com_jacobian", model, data);
           compute_com_jacobian(model, *data.data, q, link_argument(model, link));
-          return data.view(Field::kJ);
+          return as_array(data.view(Field::kJ));
         },
         arg("model"), arg("data"), arg("q"), arg("link"), "Jacobian of a link's centre of mass: data.J.");
   m.def("compute_link_jacobian",
@@ -111,7 +111,7 @@ void bind_algorithms(py::module_& m) {
           check_finite("compute_link_jacobian", "q", q);
           check_fits("compute_link_jacobian", model, data);
           compute_link_jacobian(model, *data.data, q, link_argument(model, link));
-          return data.view(Field::kJ);
+          return as_array(data.view(Field::kJ));
         },
         arg("model"), arg("data"), arg("q"), arg("link"), "Jacobian of a link frame's origin: data.J.");
 
@@ -136,7 +136,7 @@ void bind_algorithms(py::module_& m) {
           check_finite("compute_mass_matrix", "q", q);
           check_fits("compute_mass_matrix", model, data);
           compute_mass_matrix(model, *data.data, q);
-          return data.view(Field::kD);
+          return as_array(data.view(Field::kD));
         },
         arg("model"), arg("data"), arg("q"), "Mass matrix D(q) by the composite-rigid-body algorithm: data.D (nv x nv).");
   m.def("compute_coriolis_matrix",
@@ -145,7 +145,7 @@ void bind_algorithms(py::module_& m) {
           check_finite("compute_coriolis_matrix", "qd", qd);
           check_fits("compute_coriolis_matrix", model, data);
           compute_coriolis_matrix(model, *data.data, q, qd);
-          return data.view(Field::kC);
+          return as_array(data.view(Field::kC));
         },
         arg("model"), arg("data"), arg("q"), arg("qd"), "Coriolis matrix C(q, qd) of Christoffel symbols (Ddot - 2C skew): data.C.");
   m.def("compute_coriolis_vector",
@@ -154,7 +154,7 @@ void bind_algorithms(py::module_& m) {
           check_finite("compute_coriolis_vector", "qd", qd);
           check_fits("compute_coriolis_vector", model, data);
           compute_coriolis_vector(model, *data.data, q, qd);
-          return data.view(Field::kCqd);
+          return as_array(data.view(Field::kCqd));
         },
         arg("model"), arg("data"), arg("q"), arg("qd"), "C(q, qd) qd by Newton-Euler: data.Cqd (nv).");
   m.def("compute_gravity",
@@ -162,7 +162,7 @@ void bind_algorithms(py::module_& m) {
           check_finite("compute_gravity", "q", q);
           check_fits("compute_gravity", model, data);
           compute_gravity(model, *data.data, q);
-          return data.view(Field::kG);
+          return as_array(data.view(Field::kG));
         },
         arg("model"), arg("data"), arg("q"), "Gravity vector G(q) = dU/dq: data.G (nv).");
   m.def("compute_inverse_dynamics",
@@ -172,7 +172,7 @@ void bind_algorithms(py::module_& m) {
           check_finite("compute_inverse_dynamics", "qdd", qdd);
           check_fits("compute_inverse_dynamics", model, data);
           compute_inverse_dynamics(model, *data.data, q, qd, qdd);
-          return data.view(Field::kTau);
+          return as_array(data.view(Field::kTau));
         },
         arg("model"), arg("data"), arg("q"), arg("qd"), arg("qdd"), "Inverse dynamics tau = D qdd + C qd + G by recursive Newton-Euler (RNEA): data.tau.");
   m.def("compute_forward_dynamics",
@@ -182,7 +182,7 @@ void bind_algorithms(py::module_& m) {
           check_finite("compute_forward_dynamics", "u", u);
           check_fits("compute_forward_dynamics", model, data);
           compute_forward_dynamics(model, *data.data, q, qd, u);
-          return data.view(Field::kQdd);
+          return as_array(data.view(Field::kQdd));
         },
         arg("model"), arg("data"), arg("q"), arg("qd"), arg("u"),
         "Forward dynamics qdd = D^-1 (B u - C qd - G) by the articulated-body algorithm (ABA), inputs u (nu): data.qdd.");
@@ -193,7 +193,7 @@ void bind_algorithms(py::module_& m) {
           check_finite("compute_forward_dynamics_tau", "tau", tau);
           check_fits("compute_forward_dynamics_tau", model, data);
           compute_forward_dynamics_tau(model, *data.data, q, qd, tau);
-          return data.view(Field::kQdd);
+          return as_array(data.view(Field::kQdd));
         },
         arg("model"), arg("data"), arg("q"), arg("qd"), arg("tau"), "Forward dynamics (ABA) with generalized forces tau (nv): data.qdd.");
   m.def("inertial_parameters",
@@ -238,7 +238,7 @@ void bind_algorithms(py::module_& m) {
           check_finite("compute_constrained_dynamics", "u", u);
           check_fits("compute_constrained_dynamics", model, data);
           compute_constrained_dynamics(model, *data.data, q, qd, u, contact_set_argument(model, active), constraint_options(kp, kd));
-          return data.view(Field::kQdd);
+          return as_array(data.view(Field::kQdd));
         },
         arg("model"), arg("data"), arg("q"), arg("qd"), arg("u"), arg("active"), arg("baumgarte_kp") = 0.0, arg("baumgarte_kd") = 0.0,
         "Forward dynamics with the contacts `active` (names or indices) held: data.qdd, and data.contact_force (lambda, N).");
@@ -250,7 +250,7 @@ void bind_algorithms(py::module_& m) {
           check_finite("compute_constrained_dynamics_tau", "tau", tau);
           check_fits("compute_constrained_dynamics_tau", model, data);
           compute_constrained_dynamics_tau(model, *data.data, q, qd, tau, contact_set_argument(model, active), constraint_options(kp, kd));
-          return data.view(Field::kQdd);
+          return as_array(data.view(Field::kQdd));
         },
         arg("model"), arg("data"), arg("q"), arg("qd"), arg("tau"), arg("active"), arg("baumgarte_kp") = 0.0, arg("baumgarte_kd") = 0.0,
         "The same with generalized forces tau: data.qdd and data.contact_force.");
@@ -258,7 +258,7 @@ void bind_algorithms(py::module_& m) {
         [](const Model& model, PyData& data, const py::object& active) {
           check_fits("compute_constrained_input_response", model, data);
           compute_constrained_input_response(model, *data.data, contact_set_argument(model, active));
-          return data.view(Field::kQddDu);
+          return as_array(data.view(Field::kQddDu));
         },
         arg("model"), arg("data"), arg("active"), "After compute_constrained_dynamics at the same state: dqdd/du (nv x nu), data.qdd_du.");
   m.def("compute_impact",
@@ -267,7 +267,7 @@ void bind_algorithms(py::module_& m) {
           check_finite("compute_impact", "qd_minus", qd_minus);
           check_fits("compute_impact", model, data);
           compute_impact(model, *data.data, q, qd_minus, contact_set_argument(model, closed), impact_options(restitution));
-          return data.view(Field::kQdPlus);
+          return as_array(data.view(Field::kQdPlus));
         },
         arg("model"), arg("data"), arg("q"), arg("qd_minus"), arg("closed"), arg("restitution") = 0.0,
         "The impact map with the contacts `closed` held after it: data.qd_plus, data.contact_impulse (Lambda, N s).");

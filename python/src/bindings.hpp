@@ -59,6 +59,9 @@ inline void check_finite(const char* function, const char* argument, const VecIn
   if (!v.allFinite()) report_not_finite(function, argument, v);
 }
 
+/// A Data view typed as an array, so that help() shows numpy.ndarray.
+inline py::array as_array(const py::object& view) { return py::reinterpret_borrow<py::array>(view); }
+
 /// Throws ArgumentError when data was made for a model of another shape.
 void check_fits(const char* function, const Model& model, const PyData& data);
 

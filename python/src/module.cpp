@@ -52,10 +52,13 @@ void bind_errors(py::module_& m) {
 PYBIND11_MODULE(_eom, m) {
   m.doc() = "eom: equations of motion of robots. See help(eom) and docs/python.md.";
   namespace ep = eom::python;
+  // classes and signatures read eom.Model, not eom._eom.Model (eom re-exports them all)
+  m.attr("__name__") = "eom";
   ep::bind_errors(m);
   ep::bind_model(m);
   ep::bind_data(m);
   ep::bind_algorithms(m);
   ep::bind_symbolic(m);
   ep::bind_simulation(m);
+  m.attr("__name__") = "eom._eom";
 }
