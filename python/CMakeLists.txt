@@ -23,7 +23,7 @@ target_link_libraries(eom_python PRIVATE eom::eom fmt::fmt nlohmann_json::nlohma
 eom_set_warnings(eom_python)
 
 # the pure-Python part of the package, copied next to the extension
-set(EOM_PYTHON_SOURCES __init__.py _sympy.py _hybrid.py py.typed)
+set(EOM_PYTHON_SOURCES __init__.py _sympy.py _hybrid.py)
 set(copied)
 foreach(f ${EOM_PYTHON_SOURCES})
   add_custom_command(OUTPUT ${EOM_PYTHON_PACKAGE_DIR}/${f}

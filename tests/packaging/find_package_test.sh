@@ -37,3 +37,14 @@ if ldd "$work/numeric_consumer/numeric_consumer" | grep -E "libginac|libcln"; th
   echo "the numeric consumer links computer algebra"
   exit 1
 fi
+
+# the Python module, installed where Debian's python3 looks under this prefix
+# (lib/python3.X/dist-packages; /usr/local/lib/python3.X/dist-packages by default)
+shopt -s nullglob
+modules=("$work"/prefix/lib/python3*/dist-packages/eom)
+if ((${#modules[@]} > 0)); then
+  site=$(dirname "${modules[0]}")
+  out=$(cd "$work" && PYTHONPATH="$site" /usr/bin/python3 -c "import eom, sys; m = eom.load_model(sys.argv[1]); print(eom.__file__.startswith(sys.argv[2]), m.total_mass())" "$source_dir/examples/three_link.yaml" "$site")
+  echo "installed Python module printed $out"
+  [[ "$out" == "True 20.0" ]]
+fi
