@@ -33,6 +33,10 @@ demo: build
 	@$(BUILD)/eom simulate examples/three_link_walking.yaml --steps 20 --animate $(BUILD)/walk.html --plot $(BUILD)/walk.svg > $(BUILD)/walk.txt
 	@sed -n '1,5p;21,23p' $(BUILD)/walk.txt
 	@echo "   open $(BUILD)/walk.html (play, pause, time slider) and $(BUILD)/walk.svg"
+	@echo
+	@echo "== Python: import eom (PYTHONPATH=$(BUILD)/python /usr/bin/python3), the biped's D at (i) =="
+	@PYTHONPATH=$(BUILD)/python /usr/bin/python3 -c "import eom, numpy as np; m = eom.load_model('examples/three_link.yaml'); \
+	  print(np.round(eom.mass_matrix(m, eom.Data(m), [0.5, np.sqrt(3)/2, np.radians(150), np.radians(120), np.radians(30)]), 4))"
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

@@ -76,17 +76,24 @@ PyHybrid restore_hybrid(const std::string& name, const std::string& relpath, con
   return h;
 }
 
+// the gains a user may set (set_gains), which a pickle carries
+py::dict gains_of(const Controller& c) {
+  py::dict g;
+  g["epsilon"] = c.epsilon;
+  g["hzd_kp"] = c.hzd_kp;
+  g["hzd_kd"] = c.hzd_kd;
+  g["kp"] = c.kp;
+  g["kd"] = c.kd;
+  g["reference"] = c.reference;
+  g["torque_limit"] = c.torque_limit;
+  return g;
+}
+
 py::dict controller_dict(const Controller& c) {
   py::dict d;
   const char* kinds[] = {"passive", "pd", "torque", "hzd"};
   d["kind"] = kinds[static_cast<int>(c.kind)];
-  d["kp"] = c.kp;
-  d["kd"] = c.kd;
-  d["reference"] = c.reference;
-  d["hzd_kp"] = c.hzd_kp;
-  d["hzd_kd"] = c.hzd_kd;
-  d["epsilon"] = c.epsilon;
-  d["torque_limit"] = c.torque_limit;
+  for (const auto& [key, value] : gains_of(c)) d[key] = value;
   d["bezier_alpha"] = c.bezier_alpha;
   d["theta_plus"] = c.theta_plus;
   d["theta_minus"] = c.theta_minus;
@@ -135,18 +142,7 @@ void set_gains(HybridSystem& s, int domain, const py::dict& gains) {
 
 py::list gain_state(const HybridSystem& s) {
   py::list out;
-  for (const Domain& d : s.domains) {
-    const Controller& c = d.controller;
-    py::dict g;
-    g["epsilon"] = c.epsilon;
-    g["hzd_kp"] = c.hzd_kp;
-    g["hzd_kd"] = c.hzd_kd;
-    g["kp"] = c.kp;
-    g["kd"] = c.kd;
-    g["reference"] = c.reference;
-    g["torque_limit"] = c.torque_limit;
-    out.append(g);
-  }
+  for (const Domain& d : s.domains) out.append(gains_of(d.controller));
   return out;
 }
 
