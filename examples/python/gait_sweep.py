@@ -14,6 +14,7 @@ per task two numbers and the key of that copy; a small dict comes back.
 Nothing in eom knows about Dask. Writes gait_sweep.png (the stability map)
 and gait_sweep.json (every point).
 """
+import _eom_path  # noqa: F401  (Debian's python3 and build/python, when needed)
 import argparse
 import json
 import math
@@ -23,11 +24,7 @@ import time
 
 import numpy as np
 
-try:
-    import eom
-except ImportError:  # not installed: the build tree of `make demo`
-    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build", "python"))
-    import eom
+import eom
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 WALKING = os.path.join(HERE, "..", "three_link_walking.yaml")

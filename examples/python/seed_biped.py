@@ -4,16 +4,12 @@ C qd, T, U) from Python, as `eom eval` prints them.
 
     /usr/bin/python3 examples/python/seed_biped.py
 """
+import _eom_path  # noqa: F401  (Debian's python3 and build/python, when needed)
 import os
-import sys
 
 import numpy as np
 
-try:
-    import eom
-except ImportError:  # not installed: the build tree of `make demo`
-    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build", "python"))
-    import eom
+import eom
 
 here = os.path.dirname(os.path.abspath(__file__))
 model = eom.load_model(os.path.join(here, "..", "three_link.yaml"))

@@ -4,17 +4,13 @@ with its masses and lengths kept as symbols, checked against the numbers.
 
     /usr/bin/python3 examples/python/symbolic_derivation.py
 """
+import _eom_path  # noqa: F401  (Debian's python3 and build/python, when needed)
 import os
-import sys
 
 import numpy as np
 import sympy
 
-try:
-    import eom
-except ImportError:  # not installed: the build tree of `make demo`
-    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build", "python"))
-    import eom
+import eom
 
 here = os.path.dirname(os.path.abspath(__file__))
 path = os.path.join(here, "..", "two_link_arm.yaml")

@@ -4,16 +4,13 @@ inverse and forward dynamics, and a Jacobian, at a random state.
 
     /usr/bin/python3 examples/python/urdf_robot.py [robot.urdf]
 """
+import _eom_path  # noqa: F401  (Debian's python3 and build/python, when needed)
 import os
 import sys
 
 import numpy as np
 
-try:
-    import eom
-except ImportError:  # not installed: the build tree of `make demo`
-    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build", "python"))
-    import eom
+import eom
 
 here = os.path.dirname(os.path.abspath(__file__))
 path = sys.argv[1] if len(sys.argv) > 1 else os.path.join(here, "..", "..", "..", "shared", "robots", "panda.urdf")

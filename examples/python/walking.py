@@ -5,17 +5,13 @@ motion (angles, hip torques, virtual-constraint outputs; impacts dashed).
 
     /usr/bin/python3 examples/python/walking.py [--steps 20] [--output walking.png]
 """
+import _eom_path  # noqa: F401  (Debian's python3 and build/python, when needed)
 import argparse
 import os
-import sys
 
 import numpy as np
 
-try:
-    import eom
-except ImportError:  # not installed: the build tree of `make demo`
-    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build", "python"))
-    import eom
+import eom
 
 here = os.path.dirname(os.path.abspath(__file__))
 parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])

@@ -13,6 +13,8 @@ distributed = pytest.importorskip("dask.distributed")
 
 
 def load_sweep():
+    import sys
+    sys.path.insert(0, os.path.join(EXAMPLES, "python"))  # its _eom_path helper
     spec = importlib.util.spec_from_file_location("gait_sweep", os.path.join(EXAMPLES, "python", "gait_sweep.py"))
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)

@@ -23,6 +23,21 @@ def test_seed_biped_prints_the_seeds_D_C_G(tmp_path):
         assert text in out, text
 
 
+def test_examples_run_under_a_python3_without_numpy(tmp_path):
+    # the python3 first on a user's PATH may lack NumPy (pyenv): the example re-runs itself under Debian's
+    import shutil
+    other = shutil.which("python3")
+    if other is None or os.path.realpath(other) == os.path.realpath("/usr/bin/python3"):
+        pytest.skip("the python3 on PATH is Debian's: nothing to fall back from")
+    if subprocess.run([other, "-c", "import numpy"], capture_output=True).returncode == 0:
+        pytest.skip(f"{other} has NumPy")
+    out = subprocess.run([other, os.path.join(SCRIPTS, "seed_biped.py")], capture_output=True, text=True, cwd=tmp_path,
+                         env={k: v for k, v in os.environ.items() if k != "PYTHONPATH"})
+    assert out.returncode == 0, out.stderr
+    assert "has no NumPy: running with Debian's /usr/bin/python3" in out.stderr
+    assert "-2.1651" in out.stdout
+
+
 def test_urdf_robot(tmp_path):
     if not os.path.exists(os.path.join(ROBOTS, "panda.urdf")):
         pytest.skip("../shared/robots/panda.urdf is absent")
