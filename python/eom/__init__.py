@@ -16,12 +16,32 @@ eom.ArgumentError, both ValueErrors. See docs/python.md.
 """
 import sys as _sys
 
-try:
-    import numpy as _numpy  # noqa: F401  (the bindings convert through NumPy)
-except ImportError as _e:  # pragma: no cover
-    raise ImportError(
-        f"eom needs NumPy, which this Python ({_sys.executable}) lacks; run Debian's /usr/bin/python3 "
-        "(scripts/install-deps.sh installs python3-numpy)") from _e
+
+def _find_numpy():
+    """NumPy, or Debian's when this Python has none: a pyenv or virtualenv
+    python3 of the same version (the same extension ABI) can load Debian's
+    python3-numpy, so `python3 -c "import eom"` works wherever Debian's would."""
+    try:
+        import numpy  # noqa: F401
+        return
+    except ImportError:
+        pass
+    import os
+    import sysconfig
+    import warnings
+    debian = "/usr/lib/python3/dist-packages"
+    suffix = sysconfig.get_config_var("EXT_SUFFIX") or ".so"
+    if os.path.exists(os.path.join(debian, "numpy", "core", "_multiarray_umath" + suffix)) and debian not in _sys.path:
+        _sys.path.append(debian)  # after this Python's own packages: they keep precedence
+        warnings.warn(f"this Python ({_sys.executable}) has no NumPy: eom uses Debian's from {debian} "
+                      "(built for the same Python version); run /usr/bin/python3 to avoid this", RuntimeWarning, stacklevel=3)
+        import numpy  # noqa: F401
+        return
+    raise ImportError(f"eom needs NumPy, which this Python ({_sys.executable}) lacks; run Debian's /usr/bin/python3 "
+                      "(scripts/install-deps.sh installs python3-numpy)")
+
+
+_find_numpy()
 
 from ._eom import *  # noqa: F401,F403
 from ._eom import (Data, HybridSystem, Model, InputError, ArgumentError, IntegrationError,  # noqa: F401

@@ -5,6 +5,7 @@ import sys
 
 import pytest
 
+import eom
 from conftest import EXAMPLES, ROBOTS
 
 SCRIPTS = os.path.join(EXAMPLES, "python")
@@ -24,7 +25,7 @@ def test_seed_biped_prints_the_seeds_D_C_G(tmp_path):
 
 
 def test_examples_run_under_a_python3_without_numpy(tmp_path):
-    # the python3 first on a user's PATH may lack NumPy (pyenv): the example re-runs itself under Debian's
+    # the python3 first on a user's PATH may lack NumPy (pyenv): eom borrows Debian's (same Python version)
     import shutil
     other = shutil.which("python3")
     if other is None or os.path.realpath(other) == os.path.realpath("/usr/bin/python3"):
@@ -34,8 +35,14 @@ def test_examples_run_under_a_python3_without_numpy(tmp_path):
     out = subprocess.run([other, os.path.join(SCRIPTS, "seed_biped.py")], capture_output=True, text=True, cwd=tmp_path,
                          env={k: v for k, v in os.environ.items() if k != "PYTHONPATH"})
     assert out.returncode == 0, out.stderr
-    assert "has no NumPy: running with Debian's /usr/bin/python3" in out.stderr
+    assert "has no NumPy: eom uses Debian's" in out.stderr
     assert "-2.1651" in out.stdout
+    # and the acceptance's one-liner, with the module from the build tree
+    code = "import eom; m = eom.load_model(%r); print(eom.mass_matrix(m, eom.Data(m), m.neutral())[0, 0])" % os.path.join(EXAMPLES, "three_link.yaml")
+    out = subprocess.run([other, "-c", code], capture_output=True, text=True, cwd=tmp_path,
+                         env={**os.environ, "PYTHONPATH": os.path.dirname(os.path.dirname(eom.__file__))})
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "20.0"
 
 
 def test_urdf_robot(tmp_path):
