@@ -54,6 +54,7 @@ add_library(eom_dynamics
   src/algorithm/contact.cpp
   src/algorithm/constrained_dynamics.cpp
   src/algorithm/impact.cpp
+  src/algorithm/derivatives.cpp
   src/io/error.cpp
   src/io/text_file.cpp
   src/io/model_description.cpp

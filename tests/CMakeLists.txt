@@ -31,6 +31,7 @@ add_executable(eom_tests
   algorithm/jacobian_test.cpp
   algorithm/no_allocation_test.cpp
   algorithm/contact_test.cpp
+  algorithm/derivatives_test.cpp
   io/fuzz_regressions_test.cpp
   symbolic/trig_poly_test.cpp
   trajectory/polynomial_test.cpp

@@ -8,6 +8,7 @@
 #include "eom/algorithm/constrained_dynamics.hpp"
 #include "eom/algorithm/contact.hpp"
 #include "eom/algorithm/coriolis.hpp"
+#include "eom/algorithm/derivatives.hpp"
 #include "eom/algorithm/energy.hpp"
 #include "eom/algorithm/forward_dynamics.hpp"
 #include "eom/algorithm/frames.hpp"

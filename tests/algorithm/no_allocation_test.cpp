@@ -48,6 +48,9 @@ void expect_no_allocation(Model model, std::mt19937& rng) {
     compute_coriolis_vector(model, data, q, qd);
     compute_gravity(model, data, q);
     compute_inverse_dynamics(model, data, q, qd, qdd);
+    compute_inverse_dynamics_derivatives(model, data, q, qd, qdd);
+    compute_gravity_derivatives(model, data, q);
+    compute_forward_dynamics_derivatives(model, data, q, qd, qdd);
     compute_forward_dynamics(model, data, q, qd, u);
     compute_forward_dynamics_tau(model, data, q, qd, qdd);
     compute_contact_kinematics(model, data, q, qd);

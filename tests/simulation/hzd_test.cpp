@@ -9,6 +9,9 @@
 #include <cmath>
 #include <random>
 
+#include <Eigen/Eigenvalues>
+
+#include "eom/algorithm/check.hpp"
 #include "eom/io/hybrid_file.hpp"
 #include "eom/simulation/periodic_gait.hpp"
 #include "eom/simulation/virtual_constraints.hpp"

@@ -45,6 +45,11 @@ struct DataTpl {
   std::vector<Scalar> subtree_mass;        // kg                                    (nlink)
   std::vector<Vec3<Scalar>> subtree_mass_com; // sum of m c over the subtree, kg m  (nlink)
 
+  // derivatives (algorithm/derivatives.hpp), along integrate()'s tangent directions for q
+  Mat6X<Scalar> joint_psi_W;   // v_parent x S of each velocity           (6 x nv)
+  Mat6X<Scalar> joint_dpsi_W;  // a_parent x S + v_parent x psi           (6 x nv)
+  MatX<Scalar> dtau_dq, dtau_dv;               // inverse dynamics          (nv x nv)
+  MatX<Scalar> dqdd_dq, dqdd_dv, dqdd_dtau;    // forward dynamics          (nv x nv)
   // energies
   Scalar T = Scalar(0);  // kinetic energy, J
   Scalar U = Scalar(0);  // potential energy, J (zero at the world origin)

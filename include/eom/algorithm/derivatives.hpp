@@ -1,0 +1,44 @@
+// Partial derivatives of inverse and forward dynamics, analytically: one
+// Newton-Euler sweep plus subtree sums, not finite differences (after
+// Carpentier and Mansard, "Analytical derivatives of rigid body dynamics
+// algorithms", RSS 2018, in eom's world-frame formulation).
+//
+// Derivatives with respect to q are taken along integrate()'s tangent
+// directions: column k is d/de of f(integrate(q, e_k e)) at e = 0, so they
+// have nv columns also for free joints (whose v is the body-frame twist).
+#pragma once
+#include "eom/algorithm/kinematics.hpp"
+#include "eom/model/data.hpp"
+#include "eom/model/model.hpp"
+
+namespace eom {
+
+/// The partials of tau = ID(q, qd, qdd): data.dtau_dq and data.dtau_dv
+/// (nv x nv; d tau / d qdd is D). Also fills data.tau. No allocation.
+///
+/// With psi_k = v_p x S_k and dpsi_k = a_p x S_k + v_p x psi_k (p the parent
+/// of k's link, a including gravity), and over the subtree of the deeper of
+/// the two links: Ic (inertia), Mc = 2 Bc (Coriolis factor, as in
+/// compute_coriolis_matrix) and F (force),
+///   d tau_j / d q_k  = S_j . (Ic dpsi_k + Mc psi_k) [+ S_j . (S_k x* F_k) when j is above k's joint]
+///   d tau_j / d qd_k = S_j . (Ic (psi_k + dS_k) + Mc S_k).
+template <typename Scalar>
+void compute_inverse_dynamics_derivatives(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const VecRef<Scalar>& q,
+                                          const VecRef<Scalar>& qd, const VecRef<Scalar>& qdd);
+
+/// The partials of qdd = FD(q, qd, tau): data.dqdd_dq, data.dqdd_dv and
+/// data.dqdd_dtau = D^-1 (nv x nv), from -D^-1 times the inverse dynamics'
+/// partials at qdd (the factor of D along the tree). Also fills data.qdd.
+/// No allocation.
+void compute_forward_dynamics_derivatives(const Model& model, Data& data, const VecRef<double>& q, const VecRef<double>& qd,
+                                          const VecRef<double>& tau);
+
+/// d G / d q (nv x nv) into data.dtau_dq: the inverse dynamics' partial at qd = qdd = 0.
+template <typename Scalar>
+void compute_gravity_derivatives(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const VecRef<Scalar>& q);
+
+extern template void compute_inverse_dynamics_derivatives(const Model&, Data&, const VecRef<double>&, const VecRef<double>&,
+                                                          const VecRef<double>&);
+extern template void compute_gravity_derivatives(const Model&, Data&, const VecRef<double>&);
+
+}  // namespace eom
