@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <tuple>
 #include <iostream>
 
 #include <fmt/format.h>
@@ -24,6 +25,7 @@ namespace {
 struct EvalOptions {
   std::string model;
   std::string q, qd, qdd, u;
+  bool derivatives = false;
   std::string format = "text";
   int precision = -1;  // -1: 4 decimals in text, full precision in JSON
   std::vector<std::string> set;
@@ -100,7 +102,32 @@ struct EvalResult {
   std::vector<std::string> contacts, contact_rows;
   Eigen::MatrixXd contact_J;
   Eigen::VectorXd contact_Jdqd, constrained_qdd, contact_force;
+  // with --derivatives: partials along integrate()'s tangent directions (docs/conventions.md)
+  Eigen::MatrixXd dG_dq, dCqd_dq, dCqd_dv, dtau_dq, dtau_dv, dqdd_dq, dqdd_dv, dqdd_du;
 };
+
+// the partials --derivatives computed, with what each is
+std::vector<std::tuple<const char*, const Eigen::MatrixXd*, const char*>> derivative_list(const EvalResult& r) {
+  std::vector<std::tuple<const char*, const Eigen::MatrixXd*, const char*>> out;
+  const auto add = [&](const char* key, const Eigen::MatrixXd& m, const char* what) {
+    if (m.size() > 0) out.emplace_back(key, &m, what);
+  };
+  add("dG_dq", r.dG_dq, "d G / d q; columns: q's tangent directions, in velocity order");
+  add("dCqd_dq", r.dCqd_dq, "d (C qd) / d q; columns: q's tangent directions");
+  add("dCqd_dv", r.dCqd_dv, "d (C qd) / d qd; columns: velocities");
+  add("dtau_dq", r.dtau_dq, "d tau / d q at qdd; columns: q's tangent directions (d tau / d qdd is D)");
+  add("dtau_dv", r.dtau_dv, "d tau / d qd at qdd; columns: velocities");
+  add("dqdd_dq", r.dqdd_dq, "d qdd / d q of the forward dynamics at u; columns: q's tangent directions");
+  add("dqdd_dv", r.dqdd_dv, "d qdd / d qd at u; columns: velocities");
+  add("dqdd_du", r.dqdd_du, "d qdd / d u = D^-1 B; columns: inputs");
+  return out;
+}
+
+std::vector<std::pair<const char*, const Eigen::MatrixXd*>> derivative_terms(const EvalResult& r) {
+  std::vector<std::pair<const char*, const Eigen::MatrixXd*>> out;
+  for (const auto& [key, m, what] : derivative_list(r)) out.emplace_back(key, m);
+  return out;
+}
 
 void print_result(const EvalOptions& o, const EvalResult& r) {
   if (o.format == "json") {
@@ -136,6 +163,7 @@ void print_result(const EvalOptions& o, const EvalResult& r) {
     matrix("B", r.B);
     if (r.tau.size() > 0) vector("tau", r.tau);
     if (r.qdd.size() > 0) vector("qdd", r.qdd);
+    for (const auto& [key, m] : derivative_terms(r)) matrix(key, *m);
     if (!r.contacts.empty()) {
       text("contacts", r.contacts);
       text("contact_rows", r.contact_rows);
@@ -173,6 +201,7 @@ void print_result(const EvalOptions& o, const EvalResult& r) {
   write_labelled(out, "B", "input matrix; columns " + joined(r.inputs), r.B, p);
   if (r.tau.size() > 0) write_labelled(out, "tau", "inverse dynamics D qdd + C qd + G", r.tau, p);
   if (r.qdd.size() > 0) write_labelled(out, "qdd", "forward dynamics D^-1 (B u - C qd - G)", r.qdd, p);
+  for (const auto& [key, m, what] : derivative_list(r)) write_labelled(out, key, what, *m, p);
   if (!r.contacts.empty()) {
     const std::string rows = "rows " + joined(r.contact_rows);
     write_labelled(out, "contact_J", "Jacobian of the held contacts; " + rows, r.contact_J, p);
@@ -190,6 +219,7 @@ std::vector<std::string> suffixed(const std::vector<std::string>& names, const s
 
 // An energy file: the closed forms of the energy route, evaluated.
 EvalResult eval_energy(const EvalOptions& o, const ParameterValues& overrides) {
+  if (o.derivatives) throw InputError({"--derivatives", 0}, "needs a model file: an energy file has no tree to differentiate along");
   const Equations eq = lagrange_equations(read_energy_yaml(o.model), {}, overrides);
   EvalResult r;
   r.model = eq.name;
@@ -262,6 +292,28 @@ EvalResult eval_model(EvalOptions& o, const ParameterValues& overrides) {
   }
   const Eigen::VectorXd u = o.u.empty() ? Eigen::VectorXd::Zero(model.nu) : parse_vector("--u", o.u, r.inputs, inputs_hint(model));
   if (!o.u.empty()) r.qdd = compute_forward_dynamics(model, data, r.q, r.qd, u);
+  if (o.derivatives) {
+    compute_gravity_derivatives(model, data, r.q);
+    r.dG_dq = data.dtau_dq;
+    compute_coriolis_vector_derivatives(model, data, r.q, r.qd);
+    r.dCqd_dq = data.dtau_dq;
+    r.dCqd_dv = data.dtau_dv;
+    if (!o.qdd.empty()) {
+      compute_inverse_dynamics_derivatives(model, data, r.q, r.qd, parse_vector("--qdd", o.qdd, accelerations));
+      r.dtau_dq = data.dtau_dq;
+      r.dtau_dv = data.dtau_dv;
+    }
+    if (!o.u.empty()) {
+      try {
+        compute_forward_dynamics_derivatives(model, data, r.q, r.qd, model.input_matrix * u);
+      } catch (const ArgumentError& e) {
+        throw InputError({o.model, 0}, e.what());
+      }
+      r.dqdd_dq = data.dqdd_dq;
+      r.dqdd_dv = data.dqdd_dv;
+      r.dqdd_du = data.dqdd_dtau * model.input_matrix;
+    }
+  }
   if (!contacts.empty()) {
     const ContactSet held = contact_set(model, "--contact", contacts);
     try {
@@ -304,6 +356,7 @@ void check_finite(const EvalResult& r) {
     require_finite(*value, name);
   }
   require_finite(Eigen::Vector2d(r.T, r.U), "the energy T, U");
+  for (const auto& [key, m] : derivative_terms(r)) require_finite(*m, key);
 }
 
 void run_eval(EvalOptions& o) {
@@ -326,6 +379,9 @@ Run add_eval(CLI::App& app) {
   sub->add_option("--qd", options->qd, "Velocities (default: zero)");
   sub->add_option("--qdd", options->qdd, "Accelerations: also print tau, the inverse dynamics");
   sub->add_option("--u", options->u, "Inputs: also print qdd, the forward dynamics");
+  sub->add_flag("--derivatives", options->derivatives,
+                "Also the analytic partials: dG_dq, dCqd_dq, dCqd_dv; with --qdd dtau_dq, dtau_dv; with --u dqdd_dq, "
+                "dqdd_dv, dqdd_du (q columns along integrate's tangent directions: nv of them)");
   sub->add_option("--format", options->format, "Output format")
       ->check(CLI::IsMember({"text", "json"}));
   sub->add_option("--precision", options->precision,

@@ -9,7 +9,7 @@ find_package(pybind11 2.6 CONFIG REQUIRED)
 set(EOM_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/eom)
 
 # one translation unit per part of the API: the two cores compile them side by side
-pybind11_add_module(eom_python MODULE
+pybind11_add_module(eom_python MODULE NO_EXTRAS  # no LTO: its serial link cost CI a minute, for calls into a non-LTO library
   src/module.cpp
   src/model_bindings.cpp
   src/data_bindings.cpp

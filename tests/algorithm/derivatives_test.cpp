@@ -54,6 +54,13 @@ void expect_partials_match(const Model& model, std::mt19937& rng, const std::str
     return compute_gravity(model, scratch, x);
   }, fq, fv);
   EXPECT_LT(relative(data.dtau_dq, fq), 1e-6) << what << " dG/dq";
+  // C qd
+  compute_coriolis_vector_derivatives(model, data, q, qd);
+  finite_differences(model, q, qd, [&](const Eigen::VectorXd& x, const Eigen::VectorXd& xd) -> Eigen::VectorXd {
+    return compute_coriolis_vector(model, scratch, x, xd);
+  }, fq, fv);
+  EXPECT_LT(relative(data.dtau_dq, fq), 1e-6) << what << " dCqd/dq";
+  EXPECT_LT(relative(data.dtau_dv, fv), 1e-6) << what << " dCqd/dv";
   // forward dynamics
   compute_forward_dynamics_derivatives(model, data, q, qd, tau);
   finite_differences(model, q, qd, [&](const Eigen::VectorXd& x, const Eigen::VectorXd& xd) -> Eigen::VectorXd {

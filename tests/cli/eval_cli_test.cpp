@@ -2,11 +2,17 @@
 // --set, --qdd and --u.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
+#include <random>
 #include <iterator>
 
 #include <nlohmann/json.hpp>
 
+#include <fmt/format.h>
+
+#include "eom/eom.hpp"
+#include "eom/io/build_model.hpp"
 #include "support/run_command.hpp"
 
 namespace eom {
@@ -140,6 +146,79 @@ TEST(CodegenCli, WritesOneHeaderWhole) {
   EXPECT_NE(text.find("namespace eom_generated::my_biped"), std::string::npos);
   EXPECT_NE(text.find("inline void inverse_dynamics(const double* q, const double* v, const double* a, double* tau)"), std::string::npos);
   EXPECT_EQ(text.find("#include <eom"), std::string::npos);  // only Eigen
+}
+
+}  // namespace
+}  // namespace eom
+
+namespace eom {
+namespace {
+
+std::string numbers(const Eigen::VectorXd& v) {
+  std::string s;
+  for (Eigen::Index k = 0; k < v.size(); ++k) s += fmt::format("{:.17g} ", v[k]);
+  return "\"" + s + "\"";
+}
+
+Eigen::MatrixXd json_matrix(const nlohmann::json& m) {
+  Eigen::MatrixXd out(static_cast<Eigen::Index>(m.size()), static_cast<Eigen::Index>(m[0].size()));
+  for (Eigen::Index r = 0; r < out.rows(); ++r) {
+    for (Eigen::Index c = 0; c < out.cols(); ++c) out(r, c) = m[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)].get<double>();
+  }
+  return out;
+}
+
+// The acceptance: eom eval --derivatives prints dtau/dq and dtau/dv equal to finite
+// differences of eom eval's own tau (q moved along integrate's tangent directions)
+void expect_cli_derivatives_match(const std::string& path, const Model& model, const std::string& flags) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-1, 1);
+  Eigen::VectorXd q = neutral_configuration(model);
+  for (Eigen::Index k = 0; k < q.size(); ++k) q[k] += 0.5 * u(rng);
+  normalize_configuration(model, q);
+  Eigen::VectorXd qd(model.nv), qdd(model.nv);
+  for (int k = 0; k < model.nv; ++k) qd[k] = u(rng), qdd[k] = u(rng);
+  const auto tau = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& xd) {
+    const test::CommandResult r =
+        test::run_eom("eval " + path + " " + flags + " --q " + numbers(x) + " --qd " + numbers(xd) + " --qdd " + numbers(qdd) + " --format json");
+    EXPECT_EQ(r.status, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    return Eigen::VectorXd(json_matrix(nlohmann::json::array({j["tau"]})).transpose());
+  };
+  const test::CommandResult r = test::run_eom("eval " + path + " " + flags + " --q " + numbers(q) + " --qd " + numbers(qd) + " --qdd " +
+                                              numbers(qdd) + " --derivatives --format json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const Eigen::MatrixXd dq = json_matrix(j["dtau_dq"]), dv = json_matrix(j["dtau_dv"]);
+  ASSERT_EQ(dq.rows(), model.nv);
+  ASSERT_EQ(dq.cols(), model.nv);
+  const double h = 1e-6;
+  Eigen::MatrixXd fq(model.nv, model.nv), fv(model.nv, model.nv);
+  for (int k = 0; k < model.nv; ++k) {
+    Eigen::VectorXd e = Eigen::VectorXd::Zero(model.nv);
+    e[k] = h;
+    fq.col(k) = (tau(integrate(model, q, e), qd) - tau(integrate(model, q, -e), qd)) / (2 * h);
+    fv.col(k) = (tau(q, qd + e) - tau(q, qd - e)) / (2 * h);
+  }
+  EXPECT_LT((dq - fq).cwiseAbs().maxCoeff() / std::max(1.0, fq.cwiseAbs().maxCoeff()), 1e-6) << path;
+  EXPECT_LT((dv - fv).cwiseAbs().maxCoeff() / std::max(1.0, fv.cwiseAbs().maxCoeff()), 1e-6) << path;
+  for (const char* key : {"dG_dq", "dCqd_dq", "dCqd_dv"}) EXPECT_TRUE(j.contains(key)) << key;
+}
+
+TEST(EvalCli, DerivativesEqualFiniteDifferences) {
+  expect_cli_derivatives_match(kModel, load_model(kModel), "");
+  const std::string solo = std::string(EOM_ROBOTS_DIR) + "/solo12.urdf";
+  if (!std::filesystem::exists(solo)) GTEST_SKIP() << solo << " is absent (the shared robots live in ../shared/robots)";
+  LoadOptions options;
+  options.floating_base = true;
+  expect_cli_derivatives_match(solo, load_urdf(solo, options), "--floating-base");
+}
+
+TEST(EvalCli, DerivativesNeedAModelFile) {
+  const std::string energy = std::string(EOM_SOURCE_DIR) + "/examples/three_link_absolute_energy.yaml";
+  const test::CommandResult r = test::run_eom("eval " + energy + " --q \"0 0 0 0 0\" --derivatives");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--derivatives: error: needs a model file"), std::string::npos) << r.err;
 }
 
 }  // namespace

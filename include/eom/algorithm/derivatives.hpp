@@ -37,6 +37,13 @@ void compute_forward_dynamics_derivatives(const Model& model, Data& data, const 
 template <typename Scalar>
 void compute_gravity_derivatives(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const VecRef<Scalar>& q);
 
+/// The partials of C(q, qd) qd into data.dtau_dq and data.dtau_dv: the
+/// inverse dynamics' at qdd = 0 without gravity.
+template <typename Scalar>
+void compute_coriolis_vector_derivatives(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const VecRef<Scalar>& q,
+                                         const VecRef<Scalar>& qd);
+
+extern template void compute_coriolis_vector_derivatives(const Model&, Data&, const VecRef<double>&, const VecRef<double>&);
 extern template void compute_inverse_dynamics_derivatives(const Model&, Data&, const VecRef<double>&, const VecRef<double>&,
                                                           const VecRef<double>&);
 extern template void compute_gravity_derivatives(const Model&, Data&, const VecRef<double>&);

@@ -88,10 +88,17 @@ void compute_gravity_derivatives(const ModelTpl<Scalar>& model, DataTpl<Scalar>&
   detail::inverse_dynamics_derivatives<Scalar>(model, data, q, zero, nullptr, true);
 }
 
+template <typename Scalar>
+void compute_coriolis_vector_derivatives(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const VecRef<Scalar>& q,
+                                         const VecRef<Scalar>& qd) {
+  detail::inverse_dynamics_derivatives<Scalar>(model, data, q, qd, nullptr, false);
+}
+
 }  // namespace eom
 
 // Explicit instantiation for a scalar S.
 #define EOM_INSTANTIATE_DERIVATIVES(S)                                                                            \
   template void compute_inverse_dynamics_derivatives(const ModelTpl<S>&, DataTpl<S>&, const VecRef<S>&,           \
                                                      const VecRef<S>&, const VecRef<S>&);                         \
-  template void compute_gravity_derivatives(const ModelTpl<S>&, DataTpl<S>&, const VecRef<S>&);
+  template void compute_gravity_derivatives(const ModelTpl<S>&, DataTpl<S>&, const VecRef<S>&);                   \
+  template void compute_coriolis_vector_derivatives(const ModelTpl<S>&, DataTpl<S>&, const VecRef<S>&, const VecRef<S>&);
