@@ -97,3 +97,8 @@ if(TARGET eom_python)
     EOM_PYTHON_DIR="${PROJECT_BINARY_DIR}/python" EOM_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   add_dependencies(eom_bench_python eom_python)
 endif()
+
+# the analytic partials beside ID, FD and finite differences
+add_executable(eom_bench_derivatives derivatives_bench.cpp)
+target_link_libraries(eom_bench_derivatives PRIVATE eom::eom benchmark::benchmark)
+target_compile_definitions(eom_bench_derivatives PRIVATE EOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EOM_ROBOTS_DIR="${EOM_ROBOTS_DIR}")

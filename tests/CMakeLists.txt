@@ -32,6 +32,7 @@ add_executable(eom_tests
   algorithm/no_allocation_test.cpp
   algorithm/contact_test.cpp
   algorithm/derivatives_test.cpp
+  algorithm/derivatives_autodiff_test.cpp
   io/fuzz_regressions_test.cpp
   symbolic/trig_poly_test.cpp
   trajectory/polynomial_test.cpp
@@ -50,6 +51,8 @@ add_executable(eom_tests
 target_link_libraries(eom_tests PRIVATE eom_test_support GTest::gtest_main)
 # test files repeat gtest's and Eigen's templates: batch them (CI time)
 set_target_properties(eom_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 5)
+# it instantiates the model and Newton-Euler for AutoDiffScalar: alone, not in a batch
+set_source_files_properties(algorithm/derivatives_autodiff_test.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 gtest_discover_tests(eom_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(eom_cli_tests cli/eval_cli_test.cpp cli/bad_input_cli_test.cpp cli/hostile_input_test.cpp cli/seed_questions_test.cpp cli/derive_cli_test.cpp cli/mechanics_cli_test.cpp io/urdf_test.cpp docs/docs_test.cpp cli/contact_cli_test.cpp cli/simulate_cli_test.cpp)

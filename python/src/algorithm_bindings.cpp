@@ -215,6 +215,47 @@ void bind_algorithms(py::module_& m) {
         },
         arg("model"), arg("data"), arg("q"), arg("qd"), arg("qdd"), "The regressor Y (nv x 10 nbody) with tau = Y inertial_parameters(model). A new array.");
 
+  // partial derivatives (q along integrate's tangent directions: nv columns)
+  m.def("compute_inverse_dynamics_derivatives",
+        [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd, const VecIn& qdd) {
+          check_finite("compute_inverse_dynamics_derivatives", "q", q);
+          check_finite("compute_inverse_dynamics_derivatives", "qd", qd);
+          check_finite("compute_inverse_dynamics_derivatives", "qdd", qdd);
+          check_fits("compute_inverse_dynamics_derivatives", model, data);
+          compute_inverse_dynamics_derivatives(model, *data.data, q, qd, qdd);
+          return py::make_tuple(data.view(Field::kDtauDq), data.view(Field::kDtauDv));
+        },
+        arg("model"), arg("data"), arg("q"), arg("qd"), arg("qdd"),
+        "Analytic partials of the inverse dynamics: (data.dtau_dq, data.dtau_dv); d tau / d qdd is D.");
+  m.def("compute_forward_dynamics_derivatives",
+        [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd, const VecIn& tau) {
+          check_finite("compute_forward_dynamics_derivatives", "q", q);
+          check_finite("compute_forward_dynamics_derivatives", "qd", qd);
+          check_finite("compute_forward_dynamics_derivatives", "tau", tau);
+          check_fits("compute_forward_dynamics_derivatives", model, data);
+          compute_forward_dynamics_derivatives(model, *data.data, q, qd, tau);
+          return py::make_tuple(data.view(Field::kDqddDq), data.view(Field::kDqddDv), data.view(Field::kDqddDtau));
+        },
+        arg("model"), arg("data"), arg("q"), arg("qd"), arg("tau"),
+        "Analytic partials of the forward dynamics with generalized forces tau: (data.dqdd_dq, data.dqdd_dv, data.dqdd_dtau = D^-1).");
+  m.def("compute_gravity_derivatives",
+        [](const Model& model, PyData& data, const VecIn& q) {
+          check_finite("compute_gravity_derivatives", "q", q);
+          check_fits("compute_gravity_derivatives", model, data);
+          compute_gravity_derivatives(model, *data.data, q);
+          return as_array(data.view(Field::kDtauDq));
+        },
+        arg("model"), arg("data"), arg("q"), "d G / d q into data.dtau_dq.");
+  m.def("compute_coriolis_vector_derivatives",
+        [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd) {
+          check_finite("compute_coriolis_vector_derivatives", "q", q);
+          check_finite("compute_coriolis_vector_derivatives", "qd", qd);
+          check_fits("compute_coriolis_vector_derivatives", model, data);
+          compute_coriolis_vector_derivatives(model, *data.data, q, qd);
+          return py::make_tuple(data.view(Field::kDtauDq), data.view(Field::kDtauDv));
+        },
+        arg("model"), arg("data"), arg("q"), arg("qd"), "The partials of C(q, qd) qd: (data.dtau_dq, data.dtau_dv).");
+
   // contacts, constrained dynamics, impacts
   m.def("compute_contact_kinematics",
         [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd) {

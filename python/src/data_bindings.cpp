@@ -50,6 +50,11 @@ constexpr FieldInfo kFields[] = {
     {Field::kLinkCom, "link_com_W", "centre of mass of each link in the world, m (nlink x 3)"},
     {Field::kLinkV, "link_v_W", "spatial velocity of each link [linear; angular] about the world origin (nlink x 6), compute_velocities"},
     {Field::kLinkComVel, "link_com_vel_W", "velocity of each link's centre of mass, m/s (nlink x 3)"},
+    {Field::kDtauDq, "dtau_dq", "d tau / d q (nv x nv, q along integrate's tangent directions), compute_*_derivatives"},
+    {Field::kDtauDv, "dtau_dv", "d tau / d qd (nv x nv), compute_inverse_dynamics_derivatives"},
+    {Field::kDqddDq, "dqdd_dq", "d qdd / d q of the forward dynamics (nv x nv), compute_forward_dynamics_derivatives"},
+    {Field::kDqddDv, "dqdd_dv", "d qdd / d qd (nv x nv)"},
+    {Field::kDqddDtau, "dqdd_dtau", "d qdd / d tau = D^-1 (nv x nv)"},
 };
 static_assert(std::size(kFields) == static_cast<std::size_t>(Field::kCount));
 
@@ -126,6 +131,11 @@ const py::object& PyData::view(Field f) {
     case Field::kLinkCom: v = stacked_view(d.link_com_W, owner); break;
     case Field::kLinkV: v = stacked_view(d.link_v_W, owner); break;
     case Field::kLinkComVel: v = stacked_view(d.link_com_vel_W, owner); break;
+    case Field::kDtauDq: v = matrix_view(d.dtau_dq, owner); break;
+    case Field::kDtauDv: v = matrix_view(d.dtau_dv, owner); break;
+    case Field::kDqddDq: v = matrix_view(d.dqdd_dq, owner); break;
+    case Field::kDqddDv: v = matrix_view(d.dqdd_dv, owner); break;
+    case Field::kDqddDtau: v = matrix_view(d.dqdd_dtau, owner); break;
     case Field::kCount: break;
   }
   return v;

@@ -210,3 +210,28 @@ def test_short_names_are_the_same_functions():
     assert eom.mass_matrix is eom.compute_mass_matrix
     assert eom.inverse_dynamics is eom.compute_inverse_dynamics
     assert eom.forward_dynamics is eom.compute_forward_dynamics
+
+
+@pytest.mark.parametrize("name,floating", CASES)
+def test_derivatives_are_the_finite_differences(name, floating, rng):
+    _, model = load(name, floating)
+    data, scratch = eom.Data(model), eom.Data(model)
+    q, qd, qdd = random_state(model, rng)
+    dq, dv = eom.compute_inverse_dynamics_derivatives(model, data, q, qd, qdd)
+    assert dq is data.dtau_dq and dv is data.dtau_dv  # views, as every result
+    dq, dv = dq.copy(), dv.copy()  # the forward dynamics' partials below overwrite them
+    h = 1e-6
+    fq, fv = np.zeros_like(dq), np.zeros_like(dv)
+    for k in range(model.nv):
+        e = np.zeros(model.nv)
+        e[k] = h
+        tau = lambda x, xd: eom.compute_inverse_dynamics(model, scratch, x, xd, qdd).copy()  # noqa: E731
+        fq[:, k] = (tau(eom.integrate(model, q, e), qd) - tau(eom.integrate(model, q, -e), qd)) / (2 * h)
+        fv[:, k] = (tau(q, qd + e) - tau(q, qd - e)) / (2 * h)
+    np.testing.assert_allclose(dq, fq, atol=1e-6 * max(1, np.abs(fq).max()))
+    np.testing.assert_allclose(dv, fv, atol=1e-6 * max(1, np.abs(fv).max()))
+    tau = eom.compute_inverse_dynamics(model, scratch, q, qd, qdd).copy()
+    a, b, Dinv = eom.compute_forward_dynamics_derivatives(model, data, q, qd, tau)
+    D = eom.compute_mass_matrix(model, scratch, q)
+    np.testing.assert_allclose(D @ a, -dq, atol=1e-8 * max(1, np.abs(dq).max()))  # at qdd = FD(tau): dqdd = -D^-1 dtau
+    np.testing.assert_allclose(D @ Dinv, np.eye(model.nv), atol=1e-9)

@@ -34,6 +34,7 @@ void finite_differences(const Model& model, const Eigen::VectorXd& q, const Eige
 double relative(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) { return (a - b).cwiseAbs().maxCoeff() / std::max(1.0, b.cwiseAbs().maxCoeff()); }
 
 void expect_partials_match(const Model& model, std::mt19937& rng, const std::string& what) {
+  if (model.nv == 0) return;  // a random tree of welded links: nothing to differentiate
   Data data(model), scratch(model);
   const Eigen::VectorXd q = test::random_configuration(rng, model, 1.0);
   const Eigen::VectorXd qd = test::random_vector(rng, model.nv);

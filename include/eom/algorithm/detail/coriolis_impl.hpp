@@ -6,12 +6,13 @@
 #include "eom/spatial/spatial.hpp"
 
 namespace eom {
+namespace detail {
 
+// After compute_velocities: per link, B(I, v) = 1/2 (v x* I - I v x + (I v) xbar*),
+// then subtree sums of I and B into composite_I_W and composite_B_W (the
+// Coriolis matrix's and the dynamics derivatives' common part)
 template <typename Scalar>
-const MatX<Scalar>& compute_coriolis_matrix(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
-                                            const VecRef<Scalar>& q, const VecRef<Scalar>& qd) {
-  compute_velocities(model, data, q, qd);
-  // per link: B(I, v); then backward pass: subtree sums of I and B
+void subtree_inertia_and_coriolis_factor(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data) {
   for (int i = 0; i < model.nlink; ++i) {
     const BodyInertia<Scalar>& I = data.link_I_W[i];
     const Mat6<Scalar> Im = I.matrix();
@@ -28,6 +29,15 @@ const MatX<Scalar>& compute_coriolis_matrix(const ModelTpl<Scalar>& model, DataT
     data.composite_I_W[parent] += data.composite_I_W[i];
     data.composite_B_W[parent] += data.composite_B_W[i];
   }
+}
+
+}  // namespace detail
+
+template <typename Scalar>
+const MatX<Scalar>& compute_coriolis_matrix(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
+                                            const VecRef<Scalar>& q, const VecRef<Scalar>& qd) {
+  compute_velocities(model, data, q, qd);
+  detail::subtree_inertia_and_coriolis_factor(model, data);
   // for velocity k of link i and each velocity j above it (only subtree(i) moves both):
   //   C_jk = S_j . (Ic_i dS_k + Bc_i S_k),  C_kj = (Ic_i S_k) . dS_j + (Bc_i^T S_k) . S_j
   for (int i = 0; i < model.nlink; ++i) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "eom/algorithm/derivatives.hpp"
+#include "eom/algorithm/detail/coriolis_impl.hpp"
 #include "eom/algorithm/detail/rnea_impl.hpp"
 #include "eom/spatial/spatial.hpp"
 
@@ -19,15 +20,9 @@ void inverse_dynamics_derivatives(const ModelTpl<Scalar>& model, DataTpl<Scalar>
   Vec6<Scalar> a_world = Vec6<Scalar>::Zero();
   if (gravity) a_world.template head<3>() = -model.gravity;
   const Vec6<Scalar> v_world = Vec6<Scalar>::Zero();
-  // per link: inertia and Coriolis factor, summed over subtrees (as compute_coriolis_matrix);
-  // psi and dpsi of each velocity
+  // subtree inertias and Coriolis factors B (as compute_coriolis_matrix); psi and dpsi of each velocity
+  subtree_inertia_and_coriolis_factor(model, data);
   for (int i = 0; i < model.nlink; ++i) {
-    const BodyInertia<Scalar>& I = data.link_I_W[i];
-    const Mat6<Scalar> Im = I.matrix();
-    const Vec6<Scalar>& v = data.link_v_W[i];
-    data.composite_I_W[i] = I;
-    data.composite_B_W[i] = force_cross_matrix<Scalar>(v) * Im - Im * motion_cross_matrix<Scalar>(v) +
-                            force_cross_bar_matrix<Scalar>(I.apply(v));  // 2 B(I, v)
     const int parent = model.link_parent[i];
     const Vec6<Scalar>& vp = parent >= 0 ? data.link_v_W[parent] : v_world;
     const Vec6<Scalar>& ap = parent >= 0 ? data.link_a_W[parent] : a_world;
@@ -39,16 +34,10 @@ void inverse_dynamics_derivatives(const ModelTpl<Scalar>& model, DataTpl<Scalar>
       data.joint_dpsi_W.col(k) = motion_cross<Scalar>(ap, S) + motion_cross<Scalar>(vp, psi);
     }
   }
-  for (int i = model.nlink - 1; i > 0; --i) {
-    const int parent = model.link_parent[i];
-    if (parent < 0) continue;
-    data.composite_I_W[parent] += data.composite_I_W[i];
-    data.composite_B_W[parent] += data.composite_B_W[i];
-  }
   // for each velocity k (link i) and each velocity j above it: the subtree of i is the deeper one
   for (int i = 0; i < model.nlink; ++i) {
     const BodyInertia<Scalar>& Ic = data.composite_I_W[i];
-    const Mat6<Scalar>& Mc = data.composite_B_W[i];
+    const Mat6<Scalar> Mc = Scalar(2) * data.composite_B_W[i];  // 2 B: d/dv of v x* I v
     const Vec6<Scalar>& F = data.link_f_W[i];
     const int v0 = model.joint_v_index[i];
     const int n = joint_nv(model.joint_type[i]);

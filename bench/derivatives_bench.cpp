@@ -1,0 +1,136 @@
+// The analytic partials of inverse and forward dynamics beside the dynamics
+// themselves and beside central finite differences by the same dynamics, in
+// one run. The table at the end: derivatives over ID (target <= 3) and over
+// FD (target <= 5), and finite differences over the analytic derivatives
+// (target >= 10).
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <random>
+
+#include "eom/eom.hpp"
+#include "eom/io/build_model.hpp"
+
+namespace {
+
+using eom::Data;
+using eom::Model;
+
+struct Reporter : benchmark::ConsoleReporter {
+  std::map<std::string, double> ns;
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs) {
+      std::string name = r.benchmark_name();
+      ns[name.substr(0, name.find("/min_time"))] = r.GetAdjustedRealTime();
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+};
+
+struct Case {
+  std::string name;
+  Model model;
+  std::unique_ptr<Data> data;
+  Eigen::VectorXd q, qd, qdd, tau, e, q_plus, q_minus, out;
+  Eigen::MatrixXd J, Jv;
+};
+
+// central differences: 2 nv evaluations along q's tangent directions, 2 nv along qd
+template <typename F>
+void finite_differences(Case& c, F f) {
+  const double h = 1e-6;
+  for (int k = 0; k < c.model.nv; ++k) {
+    c.e.setZero();
+    c.e[k] = h;
+    eom::integrate(c.model, c.q, c.e, 1.0, c.q_plus);
+    eom::integrate(c.model, c.q, c.e, -1.0, c.q_minus);
+    c.J.col(k) = f(c.q_plus, c.qd);
+    c.J.col(k) -= f(c.q_minus, c.qd);
+    c.J.col(k) /= 2 * h;
+    c.out = c.qd + c.e;
+    c.Jv.col(k) = f(c.q, c.out);
+    c.out = c.qd - c.e;
+    c.Jv.col(k) -= f(c.q, c.out);
+    c.Jv.col(k) /= 2 * h;
+  }
+  benchmark::DoNotOptimize(c.J.data());
+  benchmark::DoNotOptimize(c.Jv.data());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  struct Robot {
+    std::string name, file;
+    bool floating;
+  };
+  const std::string robots = EOM_ROBOTS_DIR;
+  std::vector<Robot> list = {{"biped", std::string(EOM_SOURCE_DIR) + "/examples/three_link.yaml", false}};
+  for (const auto& [name, floating] : std::vector<std::pair<std::string, bool>>{{"ur5", false}, {"panda", false}, {"solo12", true}, {"hyq", true}, {"icub", true}}) {
+    const std::string path = robots + "/" + name + ".urdf";
+    if (std::filesystem::exists(path)) list.push_back({name + (floating ? "_floating" : ""), path, floating});
+    else std::fprintf(stderr, "eom_bench_derivatives: %s is absent, %s skipped\n", path.c_str(), name.c_str());
+  }
+  std::vector<std::unique_ptr<Case>> cases;
+  for (const Robot& r : list) {
+    auto c = std::make_unique<Case>();
+    c->name = r.name;
+    eom::LoadOptions options;
+    options.floating_base = r.floating;
+    c->model = eom::load_model(r.file, options);
+    c->data = std::make_unique<Data>(c->model);
+    std::mt19937 rng(42);
+    std::uniform_real_distribution<double> u(-1, 1);
+    const int nq = c->model.nq, nv = c->model.nv;
+    c->q = eom::neutral_configuration(c->model);
+    for (int k = 0; k < nq; ++k) c->q[k] += 0.3 * u(rng);
+    eom::normalize_configuration(c->model, c->q);
+    c->qd = Eigen::VectorXd::NullaryExpr(nv, [&] { return u(rng); });
+    c->qdd = Eigen::VectorXd::NullaryExpr(nv, [&] { return u(rng); });
+    c->tau = eom::compute_inverse_dynamics(c->model, *c->data, c->q, c->qd, c->qdd);
+    c->e = c->q_plus = c->q_minus = c->out = Eigen::VectorXd::Zero(nv);
+    c->q_plus.resize(nq);
+    c->q_minus.resize(nq);
+    c->J = c->Jv = Eigen::MatrixXd::Zero(nv, nv);
+    Case* x = c.get();
+    const auto add = [&](const std::string& what, void (*fn)(Case*)) {
+      benchmark::RegisterBenchmark((x->name + "/" + what).c_str(), [x, fn](benchmark::State& st) {
+        for (auto _ : st) {
+          fn(x);
+          benchmark::ClobberMemory();
+        }
+      })->MinTime(0.05);
+    };
+    add("ID", [](Case* s) { eom::compute_inverse_dynamics(s->model, *s->data, s->q, s->qd, s->qdd); });
+    add("ID_derivatives", [](Case* s) { eom::compute_inverse_dynamics_derivatives(s->model, *s->data, s->q, s->qd, s->qdd); });
+    add("ID_finite_differences", [](Case* s) {
+      finite_differences(*s, [s](const Eigen::VectorXd& q, const Eigen::VectorXd& qd) -> const Eigen::VectorXd& {
+        return eom::compute_inverse_dynamics(s->model, *s->data, q, qd, s->qdd);
+      });
+    });
+    add("FD", [](Case* s) { eom::compute_forward_dynamics_tau(s->model, *s->data, s->q, s->qd, s->tau); });
+    add("FD_derivatives", [](Case* s) { eom::compute_forward_dynamics_derivatives(s->model, *s->data, s->q, s->qd, s->tau); });
+    add("FD_finite_differences", [](Case* s) {
+      finite_differences(*s, [s](const Eigen::VectorXd& q, const Eigen::VectorXd& qd) -> const Eigen::VectorXd& {
+        return eom::compute_forward_dynamics_tau(s->model, *s->data, q, qd, s->tau);
+      });
+    });
+    cases.push_back(std::move(c));
+  }
+  benchmark::Initialize(&argc, argv);
+  Reporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  std::printf("\nus per call; deriv/ID: the analytic partials over one inverse dynamics (target <= 3), deriv/FD over one\n"
+              "forward dynamics (<= 5); FDiff/deriv: central differences by eom's own ID or FD over the analytic partials (>= 10)\n\n");
+  std::printf("%-16s %3s %8s %10s %8s %9s | %8s %10s %8s %9s\n", "model", "nv", "ID", "ID deriv", "/ID", "FDiff x", "FD", "FD deriv",
+              "/FD", "FDiff x");
+  for (const auto& c : cases) {
+    const auto us = [&](const char* what) { return reporter.ns[c->name + "/" + what] / 1000; };
+    std::printf("%-16s %3d %8.3f %10.3f %8.2f %9.1f | %8.3f %10.3f %8.2f %9.1f\n", c->name.c_str(), c->model.nv, us("ID"),
+                us("ID_derivatives"), us("ID_derivatives") / us("ID"), us("ID_finite_differences") / us("ID_derivatives"), us("FD"),
+                us("FD_derivatives"), us("FD_derivatives") / us("FD"), us("FD_finite_differences") / us("FD_derivatives"));
+  }
+  return 0;
+}
