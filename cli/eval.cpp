@@ -123,12 +123,6 @@ std::vector<std::tuple<const char*, const Eigen::MatrixXd*, const char*>> deriva
   return out;
 }
 
-std::vector<std::pair<const char*, const Eigen::MatrixXd*>> derivative_terms(const EvalResult& r) {
-  std::vector<std::pair<const char*, const Eigen::MatrixXd*>> out;
-  for (const auto& [key, m, what] : derivative_list(r)) out.emplace_back(key, m);
-  return out;
-}
-
 void print_result(const EvalOptions& o, const EvalResult& r) {
   if (o.format == "json") {
     const int p = o.precision;
@@ -163,7 +157,7 @@ void print_result(const EvalOptions& o, const EvalResult& r) {
     matrix("B", r.B);
     if (r.tau.size() > 0) vector("tau", r.tau);
     if (r.qdd.size() > 0) vector("qdd", r.qdd);
-    for (const auto& [key, m] : derivative_terms(r)) matrix(key, *m);
+    for (const auto& [key, m, what] : derivative_list(r)) matrix(key, *m);
     if (!r.contacts.empty()) {
       text("contacts", r.contacts);
       text("contact_rows", r.contact_rows);
@@ -356,7 +350,7 @@ void check_finite(const EvalResult& r) {
     require_finite(*value, name);
   }
   require_finite(Eigen::Vector2d(r.T, r.U), "the energy T, U");
-  for (const auto& [key, m] : derivative_terms(r)) require_finite(*m, key);
+  for (const auto& [key, m, what] : derivative_list(r)) require_finite(*m, key);
 }
 
 void run_eval(EvalOptions& o) {

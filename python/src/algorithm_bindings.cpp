@@ -8,13 +8,6 @@ namespace eom::python {
 
 namespace {
 
-Eigen::Matrix4d homogeneous(const Transform<double>& X) {
-  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
-  T.topLeftCorner<3, 3>() = X.R;
-  T.topRightCorner<3, 1>() = X.p;
-  return T;
-}
-
 ConstraintOptions constraint_options(double kp, double kd) {
   ConstraintOptions o;
   o.baumgarte_kp = kp;

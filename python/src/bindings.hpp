@@ -47,7 +47,6 @@ enum class Field {
 struct PyData {
   explicit PyData(const Model& model);
   std::shared_ptr<Data> data;
-  int nq, nv, nlink, ncontact_row;  // of the model it was made for
   std::array<py::object, static_cast<std::size_t>(Field::kCount)> views;
   /// The read-only NumPy view of a field (cached).
   const py::object& view(Field f);
@@ -58,6 +57,14 @@ struct PyData {
 /// Inputs must be finite: a NaN in gives NaNs out, silently, deep inside.
 inline void check_finite(const char* function, const char* argument, const VecIn& v) {
   if (!v.allFinite()) report_not_finite(function, argument, v);
+}
+
+/// X as a 4x4 homogeneous matrix.
+inline Eigen::Matrix4d homogeneous(const Transform<double>& X) {
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  T.topLeftCorner<3, 3>() = X.R;
+  T.topRightCorner<3, 1>() = X.p;
+  return T;
 }
 
 /// A Data view typed as an array, so that help() shows numpy.ndarray.

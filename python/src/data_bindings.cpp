@@ -58,12 +58,9 @@ constexpr FieldInfo kFields[] = {
 };
 static_assert(std::size(kFields) == static_cast<std::size_t>(Field::kCount));
 
-py::array matrix_view(const Eigen::MatrixXd& x, const py::handle& owner) { return readonly_view(x.data(), x.rows(), x.cols(), owner); }
+template <typename M>  // MatrixXd, Mat6X, Mat3X: column-major
+py::array matrix_view(const M& x, const py::handle& owner) { return readonly_view(x.data(), x.rows(), x.cols(), owner); }
 py::array vector_view(const Eigen::VectorXd& x, const py::handle& owner) { return readonly_view(x.data(), x.size(), -1, owner); }
-template <int R, int C>
-py::array fixed_rows_view(const Eigen::Matrix<double, R, Eigen::Dynamic>& x, const py::handle& owner) {
-  return readonly_view(x.data(), x.rows(), x.cols(), owner);
-}
 // (nlink x rows x cols) over a std::vector of column-major fixed-size matrices
 template <typename M>
 py::array stacked_view(const std::vector<M>& items, const py::handle& owner) {
@@ -92,8 +89,7 @@ py::array readonly_view(const double* data, Eigen::Index rows, Eigen::Index cols
   return a;
 }
 
-PyData::PyData(const Model& model)
-    : data(std::make_shared<Data>(model)), nq(model.nq), nv(model.nv), nlink(model.nlink), ncontact_row(model.ncontact_row) {}
+PyData::PyData(const Model& model) : data(std::make_shared<Data>(model)) {}
 
 const py::object& PyData::view(Field f) {
   py::object& v = views[static_cast<std::size_t>(f)];
@@ -109,13 +105,13 @@ const py::object& PyData::view(Field f) {
     case Field::kG: v = vector_view(d.G, owner); break;
     case Field::kTau: v = vector_view(d.tau, owner); break;
     case Field::kQdd: v = vector_view(d.qdd, owner); break;
-    case Field::kJ: v = fixed_rows_view<6, Eigen::Dynamic>(d.J, owner); break;
-    case Field::kJointS: v = fixed_rows_view<6, Eigen::Dynamic>(d.joint_S_W, owner); break;
-    case Field::kJointdS: v = fixed_rows_view<6, Eigen::Dynamic>(d.joint_dS_W, owner); break;
-    case Field::kP: v = fixed_rows_view<3, Eigen::Dynamic>(d.P, owner); break;
-    case Field::kPdot: v = fixed_rows_view<3, Eigen::Dynamic>(d.Pdot, owner); break;
-    case Field::kContactP: v = fixed_rows_view<3, Eigen::Dynamic>(d.contact_p_W, owner); break;
-    case Field::kContactV: v = fixed_rows_view<3, Eigen::Dynamic>(d.contact_v_W, owner); break;
+    case Field::kJ: v = matrix_view(d.J, owner); break;
+    case Field::kJointS: v = matrix_view(d.joint_S_W, owner); break;
+    case Field::kJointdS: v = matrix_view(d.joint_dS_W, owner); break;
+    case Field::kP: v = matrix_view(d.P, owner); break;
+    case Field::kPdot: v = matrix_view(d.Pdot, owner); break;
+    case Field::kContactP: v = matrix_view(d.contact_p_W, owner); break;
+    case Field::kContactV: v = matrix_view(d.contact_v_W, owner); break;
     case Field::kContactJ: v = matrix_view(d.contact_J, owner); break;
     case Field::kContactJdqd: v = vector_view(d.contact_Jdqd, owner); break;
     case Field::kContactForce: v = vector_view(d.contact_force, owner); break;
@@ -125,7 +121,7 @@ const py::object& PyData::view(Field f) {
     case Field::kContactVPlus: v = vector_view(d.contact_v_plus, owner); break;
     case Field::kResetQ: v = vector_view(d.reset_q, owner); break;
     case Field::kResetQd: v = vector_view(d.reset_qd, owner); break;
-    case Field::kContactAnchor: v = fixed_rows_view<3, Eigen::Dynamic>(d.contact_anchor_W, owner); break;
+    case Field::kContactAnchor: v = matrix_view(d.contact_anchor_W, owner); break;
     case Field::kLinkR: v = stacked_view(d.link_R_WL, owner); break;
     case Field::kLinkP: v = stacked_view(d.link_p_WL, owner); break;
     case Field::kLinkCom: v = stacked_view(d.link_com_W, owner); break;
@@ -148,11 +144,15 @@ void report_not_finite(const char* function, const char* argument, const VecIn& 
 }
 
 void check_fits(const char* function, const Model& model, const PyData& data) {
-  if (data.nq != model.nq || data.nv != model.nv || data.nlink != model.nlink || data.ncontact_row != model.ncontact_row) {
+  // the sizes Data was made with, read off its arrays
+  const Data& d = *data.data;
+  const auto nq = d.reset_q.size(), nv = d.D.rows(), ncontact_row = d.contact_J.rows();
+  const auto nlink = static_cast<Eigen::Index>(d.link_R_WL.size());
+  if (nq != model.nq || nv != model.nv || nlink != model.nlink || ncontact_row != model.ncontact_row) {
     throw ArgumentError(fmt::format("{}: data was made for another model (nq {}, nv {}, {} links, {} contact rows; {} has {}, {}, {}, "
                                     "{}): make it with eom.Data(model)",
-                                    function, data.nq, data.nv, data.nlink, data.ncontact_row, model.name, model.nq, model.nv,
-                                    model.nlink, model.ncontact_row));
+                                    function, nq, nv, nlink, ncontact_row, model.name, model.nq, model.nv, model.nlink,
+                                    model.ncontact_row));
   }
 }
 
@@ -166,7 +166,9 @@ before eom.add_contact changed the model must be made again.)");
   data.def(py::init<const Model&>(), py::arg("model"))
       .def_property_readonly("T", [](const PyData& d) { return d.data->T; }, "kinetic energy, J (compute_kinetic_energy)")
       .def_property_readonly("U", [](const PyData& d) { return d.data->U; }, "potential energy, J (compute_potential_energy)")
-      .def("__repr__", [](const PyData& d) { return fmt::format("<eom.Data for nq={}, nv={}, {} links>", d.nq, d.nv, d.nlink); });
+      .def("__repr__", [](const PyData& d) {
+        return fmt::format("<eom.Data for nq={}, nv={}, {} links>", d.data->reset_q.size(), d.data->D.rows(), d.data->link_R_WL.size());
+      });
   for (const FieldInfo& f : kFields) {
     const Field field = f.field;
     data.def_property_readonly(f.name, [field](PyData& d) { return d.view(field); }, f.doc);

@@ -30,13 +30,6 @@ py::array stacked(const std::vector<V>& items, std::vector<py::ssize_t> shape) {
   return out;
 }
 
-Eigen::Matrix4d homogeneous(const Transform<double>& X) {
-  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
-  T.topLeftCorner<3, 3>() = X.R;
-  T.topRightCorner<3, 1>() = X.p;
-  return T;
-}
-
 }  // namespace
 
 int link_argument(const Model& model, const py::handle& link) {

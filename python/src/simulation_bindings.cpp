@@ -121,7 +121,8 @@ void set_gains(HybridSystem& s, int domain, const py::dict& gains) {
     const std::string k = key.cast<std::string>();
     const auto vector = [&](Eigen::VectorXd& v, Eigen::Index size, const char* what) {
       Eigen::VectorXd x = value.cast<Eigen::VectorXd>();
-      if (x.size() != size) throw ArgumentError(fmt::format("{} needs {} values, one per input; {} given", what, size, x.size()));
+      // empty: none (no PD gains on an HZD controller, no torque limit)
+      if (x.size() != size && x.size() != 0) throw ArgumentError(fmt::format("{} needs {} values, one per input (or none); {} given", what, size, x.size()));
       v = x;
     };
     const auto positive = [&](double& v, bool strictly) {
@@ -148,17 +149,7 @@ py::list gain_state(const HybridSystem& s) {
 
 void restore_gains(HybridSystem& s, const py::list& gains) {
   if (gains.size() != s.domains.size()) throw ArgumentError("a pickled eom.HybridSystem whose gains do not fit its domains");
-  for (std::size_t k = 0; k < s.domains.size(); ++k) {
-    Controller& c = s.domains[k].controller;
-    const py::dict g = gains[k].cast<py::dict>();
-    c.epsilon = g["epsilon"].cast<double>();
-    c.hzd_kp = g["hzd_kp"].cast<double>();
-    c.hzd_kd = g["hzd_kd"].cast<double>();
-    c.kp = g["kp"].cast<Eigen::VectorXd>();
-    c.kd = g["kd"].cast<Eigen::VectorXd>();
-    c.reference = g["reference"].cast<Eigen::VectorXd>();
-    c.torque_limit = g["torque_limit"].cast<Eigen::VectorXd>();
-  }
+  for (std::size_t k = 0; k < s.domains.size(); ++k) set_gains(s, static_cast<int>(k), gains[k].cast<py::dict>());
 }
 
 Eigen::MatrixXd rows_of(const std::vector<Eigen::VectorXd>& items, Eigen::Index width) {

@@ -7,6 +7,8 @@ import subprocess
 import numpy as np
 import pytest
 
+import eom
+
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 EXAMPLES = os.path.join(ROOT, "examples")
 ROBOTS = os.environ.get("EOM_ROBOTS_DIR", os.path.join(ROOT, "..", "shared", "robots"))
@@ -38,7 +40,7 @@ def numbers(v):
 def random_state(model, rng):
     """A random configuration (unit quaternions for free joints) and rates."""
     q = rng.uniform(-1.2, 1.2, model.nq)
-    q, _ = __import__("eom").normalize_configuration(model, q)
+    q, _ = eom.normalize_configuration(model, q)
     return q, rng.uniform(-1, 1, model.nv), rng.uniform(-1, 1, model.nv)
 
 
