@@ -5,6 +5,8 @@
 #include <numbers>
 #include <random>
 
+#include "eom/spatial/body_inertia.hpp"
+#include "eom/spatial/coriolis_factor.hpp"
 #include "eom/spatial/spatial.hpp"
 #include "support/matrix_near.hpp"
 
@@ -64,6 +66,33 @@ TEST(Spatial, InertiaGivesMomentumAndEnergy) {
   EXPECT_MATRIX_NEAR(momentum.head<3>(), Vec3<double>(m * vc), 1e-14);
   EXPECT_MATRIX_NEAR(momentum.tail<3>(), Vec3<double>(Ic * w + c.cross(m * vc)), 1e-14);
   EXPECT_NEAR(0.5 * twist.dot(momentum), 0.5 * m * vc.squaredNorm() + 0.5 * w.dot(Ic * w), 1e-14);
+}
+
+TEST(Spatial, CompactCoriolisFactorIsTheSixBySixOne) {
+  // B(I, v) = 1/2 (v x* I - I v x + (I v) xbar*) (Echeandia and Wensing 2021, eq. 17), in 12 numbers
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int t = 0; t < 20; ++t) {
+    Mat3<double> A = Mat3<double>::NullaryExpr([&] { return u(rng); });
+    const BodyInertia<double> I = BodyInertia<double>::from_com(
+        1 + u(rng), Vec3<double>(u(rng), u(rng), u(rng)), Mat3<double>(A * A.transpose()));
+    const Vec6<double> v = random6(rng), m = random6(rng);
+    const Mat6<double> Im = I.matrix();
+    const Mat6<double> B6 =
+        (force_cross_matrix(v) * Im - Im * motion_cross_matrix(v) + force_cross_bar_matrix<double>(I.apply(v))) / 2;
+    const CoriolisFactor<double> B = CoriolisFactor<double>::of(I, v);
+    EXPECT_MATRIX_NEAR(B.matrix(), B6, 1e-14);
+    EXPECT_MATRIX_NEAR(B.apply(m), Vec6<double>(B6 * m), 1e-14);
+    EXPECT_MATRIX_NEAR(B.apply_transpose(m), Vec6<double>(B6.transpose() * m), 1e-14);
+    // B + B^T = dI/dt = v x* I - I v x, and B v = v x* I v
+    EXPECT_MATRIX_NEAR(Mat6<double>(B6 + B6.transpose()), Mat6<double>(force_cross_matrix(v) * Im - Im * motion_cross_matrix(v)),
+                       1e-14);
+    EXPECT_MATRIX_NEAR(B.apply(v), force_cross<double>(v, I.apply(v)), 1e-14);
+    // sums keep the form
+    CoriolisFactor<double> sum = B;
+    sum += CoriolisFactor<double>::of(I, m);
+    EXPECT_MATRIX_NEAR(sum.matrix(), Mat6<double>(B6 + CoriolisFactor<double>::of(I, m).matrix()), 1e-14);
+  }
 }
 
 }  // namespace

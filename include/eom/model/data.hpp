@@ -6,6 +6,7 @@
 
 #include "eom/model/model.hpp"
 #include "eom/spatial/body_inertia.hpp"
+#include "eom/spatial/coriolis_factor.hpp"
 #include "eom/spatial/types.hpp"
 
 namespace eom {
@@ -32,7 +33,7 @@ struct DataTpl {
 
   // inertias and recursions
   std::vector<BodyInertia<Scalar>> composite_I_W; // inertia of the subtree rooted at link (nlink)
-  std::vector<Mat6<Scalar>> composite_B_W; // Coriolis factor of the subtree        (nlink)
+  std::vector<CoriolisFactor<Scalar>> composite_B_W; // Coriolis factor of the subtree (nlink)
   std::vector<Vec6<Scalar>> link_a_W;      // spatial acceleration (RNEA)           (nlink)
   std::vector<Vec6<Scalar>> link_f_W;      // force transmitted by the joint (RNEA) (nlink)
   // articulated-body algorithm (forward dynamics), numeric scalars

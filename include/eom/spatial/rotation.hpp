@@ -28,6 +28,49 @@ Mat3<S> axis_angle_rotation(const Vec3<S>& axis, const S& theta) {
   return c * Mat3<S>::Identity() + (S(1) - c) * axis * axis.transpose() + s * skew(axis);
 }
 
+/// 0, 1, 2 for the axis +x, +y, +z; 3, 4, 5 for -x, -y, -z; -1 for any other
+/// (and for scalars that are not numbers, whose axes are not compared).
+template <typename S>
+int unit_axis(const Vec3<S>& axis) {
+  if constexpr (std::is_arithmetic_v<S>) {
+    for (int a = 0; a < 3; ++a) {
+      if (axis[(a + 1) % 3] != S(0) || axis[(a + 2) % 3] != S(0)) continue;
+      if (axis[a] == S(1)) return a;
+      if (axis[a] == S(-1)) return a + 3;
+    }
+  }
+  return -1;
+}
+
+/// out = R * (rotation by theta about unit axis `unit`, as unit_axis numbers
+/// it): the axis column is kept and the other two turn (12 products instead of
+/// Rodrigues' matrix and a 3x3 product).
+template <typename S>
+void rotate_about_unit_axis(const Mat3<S>& R, int unit, const S& theta, Mat3<S>& out) {
+  using std::cos;
+  using std::sin;
+  const int a = unit % 3, b = (a + 1) % 3, c = (a + 2) % 3;
+  const S co = cos(theta), si = unit < 3 ? S(sin(theta)) : S(-sin(theta));
+  out.col(a) = R.col(a);
+  out.col(b) = co * R.col(b) + si * R.col(c);
+  out.col(c) = co * R.col(c) - si * R.col(b);
+}
+
+/// R I R^T for a symmetric I, computing the upper triangle once.
+template <typename S>
+Mat3<S> rotate_symmetric(const Mat3<S>& R, const Mat3<S>& I) {
+  Mat3<S> RI;
+  RI.noalias() = R * I;
+  Mat3<S> out;
+  for (int c = 0; c < 3; ++c) {
+    for (int r = 0; r <= c; ++r) {
+      out(r, c) = RI.row(r).dot(R.row(c));
+      out(c, r) = out(r, c);
+    }
+  }
+  return out;
+}
+
 /// URDF's fixed-axis roll-pitch-yaw: R = Rz(yaw) Ry(pitch) Rx(roll).
 template <typename S>
 Mat3<S> rpy_rotation(const S& roll, const S& pitch, const S& yaw) {

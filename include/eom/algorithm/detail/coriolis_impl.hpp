@@ -8,20 +8,14 @@
 namespace eom {
 namespace detail {
 
-// After compute_velocities: per link, B(I, v) = 1/2 (v x* I - I v x + (I v) xbar*),
+// After compute_velocities: per link, B(I, v) (spatial/coriolis_factor.hpp),
 // then subtree sums of I and B into composite_I_W and composite_B_W (the
 // Coriolis matrix's and the dynamics derivatives' common part)
 template <typename Scalar>
 void subtree_inertia_and_coriolis_factor(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data) {
   for (int i = 0; i < model.nlink; ++i) {
-    const BodyInertia<Scalar>& I = data.link_I_W[i];
-    const Mat6<Scalar> Im = I.matrix();
-    const Vec6<Scalar>& v = data.link_v_W[i];
-    data.composite_I_W[i] = I;
-    data.composite_B_W[i] =
-        (force_cross_matrix<Scalar>(v) * Im - Im * motion_cross_matrix<Scalar>(v) +
-         force_cross_bar_matrix<Scalar>(I.apply(v))) /
-        Scalar(2);
+    data.composite_I_W[i] = data.link_I_W[i];
+    data.composite_B_W[i] = CoriolisFactor<Scalar>::of(data.link_I_W[i], data.link_v_W[i]);
   }
   for (int i = model.nlink - 1; i > 0; --i) {
     const int parent = model.link_parent[i];
@@ -42,14 +36,14 @@ const MatX<Scalar>& compute_coriolis_matrix(const ModelTpl<Scalar>& model, DataT
   //   C_jk = S_j . (Ic_i dS_k + Bc_i S_k),  C_kj = (Ic_i S_k) . dS_j + (Bc_i^T S_k) . S_j
   for (int i = 0; i < model.nlink; ++i) {
     const BodyInertia<Scalar>& Ic = data.composite_I_W[i];
-    const Mat6<Scalar>& Bc = data.composite_B_W[i];
+    const CoriolisFactor<Scalar>& Bc = data.composite_B_W[i];
     const int v0 = model.joint_v_index[i];
     const int n = joint_nv(model.joint_type[i]);
     for (int k = v0; k < v0 + n; ++k) {
       const Vec6<Scalar> S = data.joint_S_W.col(k);
-      const Vec6<Scalar> down = Ic.apply(data.joint_dS_W.col(k)) + Bc * S;
+      const Vec6<Scalar> down = Ic.apply(data.joint_dS_W.col(k)) + Bc.apply(S);
       const Vec6<Scalar> IcS = Ic.apply(S);
-      const Vec6<Scalar> BcS = Bc.transpose() * S;
+      const Vec6<Scalar> BcS = Bc.apply_transpose(S);
       data.C(k, k) = S.dot(down);
       for (int j = data.velocity_parent[k]; j >= 0; j = data.velocity_parent[j]) {
         data.C(j, k) = data.joint_S_W.col(j).dot(down);

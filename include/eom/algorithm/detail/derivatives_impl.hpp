@@ -37,17 +37,17 @@ void inverse_dynamics_derivatives(const ModelTpl<Scalar>& model, DataTpl<Scalar>
   // for each velocity k (link i) and each velocity j above it: the subtree of i is the deeper one
   for (int i = 0; i < model.nlink; ++i) {
     const BodyInertia<Scalar>& Ic = data.composite_I_W[i];
-    const Mat6<Scalar> Mc = Scalar(2) * data.composite_B_W[i];  // 2 B: d/dv of v x* I v
+    const CoriolisFactor<Scalar>& Bc = data.composite_B_W[i];  // 2 B is d/dv of v x* I v
     const Vec6<Scalar>& F = data.link_f_W[i];
     const int v0 = model.joint_v_index[i];
     const int n = joint_nv(model.joint_type[i]);
     for (int k = v0; k < v0 + n; ++k) {
       const Vec6<Scalar> S = data.joint_S_W.col(k);
       const Vec6<Scalar> psi = data.joint_psi_W.col(k), dpsi = data.joint_dpsi_W.col(k);
-      const Vec6<Scalar> y = Ic.apply(dpsi) + Mc * psi;                                  // d F_i / d q_k
+      const Vec6<Scalar> y = Ic.apply(dpsi) + Scalar(2) * Bc.apply(psi);                                 // d F_i / d q_k
       const Vec6<Scalar> z = y + force_cross<Scalar>(S, F);                               // ... seen from above i
-      const Vec6<Scalar> u = Ic.apply(psi + data.joint_dS_W.col(k)) + Mc * S;          // d F_i / d qd_k
-      const Vec6<Scalar> alpha = Ic.apply(S), beta = Mc.transpose() * S;
+      const Vec6<Scalar> u = Ic.apply(psi + data.joint_dS_W.col(k)) + Scalar(2) * Bc.apply(S);         // d F_i / d qd_k
+      const Vec6<Scalar> alpha = Ic.apply(S), beta = Scalar(2) * Bc.apply_transpose(S);
       data.dtau_dq(k, k) = S.dot(y);
       data.dtau_dv(k, k) = S.dot(u);
       for (int j = data.velocity_parent[k]; j >= 0; j = data.velocity_parent[j]) {

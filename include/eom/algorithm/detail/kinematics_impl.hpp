@@ -30,8 +30,16 @@ void compute_forward_kinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& 
     const int vi = model.joint_v_index[i];
     switch (model.joint_type[i]) {
       case JointType::kRevolute: {
-        const Vec3<Scalar> axis_W = R_WJ * model.joint_axis[i];
-        R_WL.noalias() = R_WJ * axis_angle_rotation<Scalar>(model.joint_axis[i], q[qi]);
+        Vec3<Scalar> axis_W;
+        const int unit = unit_axis(model.joint_axis[i]);
+        if (unit >= 0) {
+          // about +-x, y or z (most URDF joints): two columns of R_WJ turn, the axis column stays
+          rotate_about_unit_axis(R_WJ, unit, q[qi], R_WL);
+          axis_W = unit < 3 ? Vec3<Scalar>(R_WL.col(unit)) : Vec3<Scalar>(-R_WL.col(unit - 3));
+        } else {
+          axis_W.noalias() = R_WJ * model.joint_axis[i];
+          R_WL.noalias() = R_WJ * axis_angle_rotation<Scalar>(model.joint_axis[i], q[qi]);
+        }
         p_WL = p_WJ;
         data.joint_S_W.col(vi).template head<3>() = p_WJ.cross(axis_W);
         data.joint_S_W.col(vi).template tail<3>() = axis_W;
@@ -67,8 +75,8 @@ void compute_forward_kinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& 
 
     // centre of mass and spatial inertia in the world
     data.link_com_W[i] = p_WL + R_WL * model.link_com[i];
-    data.link_I_W[i] = BodyInertia<Scalar>::from_com(
-        model.link_mass[i], data.link_com_W[i], R_WL * model.link_inertia[i] * R_WL.transpose());
+    data.link_I_W[i] = BodyInertia<Scalar>::from_com(model.link_mass[i], data.link_com_W[i],
+                                                      rotate_symmetric(R_WL, model.link_inertia[i]));
   }
   for (std::size_t b = 0; b < model.body_link.size(); ++b) {
     data.P.col(b) = data.link_com_W[model.body_link[b]];

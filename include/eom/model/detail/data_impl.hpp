@@ -21,7 +21,7 @@ DataTpl<Scalar>::DataTpl(const ModelTpl<Scalar>& model)
       joint_dS_W(Mat6X<Scalar>::Zero(6, model.nv)),
       Pdot(Mat3X<Scalar>::Zero(3, static_cast<Eigen::Index>(model.body_link.size()))),
       composite_I_W(model.nlink),
-      composite_B_W(model.nlink, Mat6<Scalar>::Zero()),
+      composite_B_W(model.nlink),
       link_a_W(model.nlink, Vec6<Scalar>::Zero()),
       link_f_W(model.nlink, Vec6<Scalar>::Zero()),
       articulated_I_W(model.nlink, Mat6<Scalar>::Zero()),
