@@ -102,3 +102,9 @@ endif()
 add_executable(eom_bench_derivatives derivatives_bench.cpp)
 target_link_libraries(eom_bench_derivatives PRIVATE eom::eom benchmark::benchmark)
 target_compile_definitions(eom_bench_derivatives PRIVATE EOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EOM_ROBOTS_DIR="${EOM_ROBOTS_DIR}")
+
+# what each speed change bought: the frozen baseline (bench/baseline/) beside the library
+add_executable(eom_bench_steps steps_bench.cpp)
+target_include_directories(eom_bench_steps PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(eom_bench_steps PRIVATE eom::eom benchmark::benchmark)
+target_compile_definitions(eom_bench_steps PRIVATE EOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EOM_ROBOTS_DIR="${EOM_ROBOTS_DIR}")

@@ -28,11 +28,20 @@ struct BodyInertia {
   }
 
   /// The momentum I m of a motion m = (v, w): (m v - h x w, h x v + I_O w).
-  Vec6<S> apply(const Vec6<S>& motion) const {
-    const Vec3<S> v = motion.template head<3>(), w = motion.template tail<3>();
+  /// Written out entry by entry: Eigen's expressions over 3-blocks of a 6-vector
+  /// cost four times as much here (this is the mass matrix's inner product).
+  Vec6<S> apply(const Vec6<S>& m) const { return apply(m.data()); }
+  /// The same, for six contiguous numbers (a column of a 6 x n matrix, read in place).
+  Vec6<S> apply(const S* m) const {
+    const Vec3<S>& h = first_moment;
+    const Mat3<S>& I = rotational;
     Vec6<S> out;
-    out.template head<3>() = mass * v - first_moment.cross(w);
-    out.template tail<3>() = first_moment.cross(v) + rotational * w;
+    out[0] = mass * m[0] - (h[1] * m[5] - h[2] * m[4]);
+    out[1] = mass * m[1] - (h[2] * m[3] - h[0] * m[5]);
+    out[2] = mass * m[2] - (h[0] * m[4] - h[1] * m[3]);
+    out[3] = (h[1] * m[2] - h[2] * m[1]) + I(0, 0) * m[3] + I(0, 1) * m[4] + I(0, 2) * m[5];
+    out[4] = (h[2] * m[0] - h[0] * m[2]) + I(1, 0) * m[3] + I(1, 1) * m[4] + I(1, 2) * m[5];
+    out[5] = (h[0] * m[1] - h[1] * m[0]) + I(2, 0) * m[3] + I(2, 1) * m[4] + I(2, 2) * m[5];
     return out;
   }
 

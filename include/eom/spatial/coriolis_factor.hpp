@@ -47,17 +47,25 @@ struct CoriolisFactor {
 
   /// B m for a motion m = (u, w): (w x p, Q w).
   Vec6<S> apply(const Vec6<S>& m) const {
+    const Vec3<S>& p = momentum;
+    const Mat3<S>& Q = angular;
     Vec6<S> out;
-    out.template head<3>() = Vec3<S>(m.template tail<3>()).cross(momentum);
-    out.template tail<3>() = angular * m.template tail<3>();
+    out[0] = m[4] * p[2] - m[5] * p[1];
+    out[1] = m[5] * p[0] - m[3] * p[2];
+    out[2] = m[3] * p[1] - m[4] * p[0];
+    for (int r = 0; r < 3; ++r) out[3 + r] = Q(r, 0) * m[3] + Q(r, 1) * m[4] + Q(r, 2) * m[5];
     return out;
   }
 
   /// B^T m: (0, p x u + Q^T w).
   Vec6<S> apply_transpose(const Vec6<S>& m) const {
+    const Vec3<S>& p = momentum;
+    const Mat3<S>& Q = angular;
     Vec6<S> out;
-    out.template head<3>().setZero();
-    out.template tail<3>() = momentum.cross(Vec3<S>(m.template head<3>())) + angular.transpose() * m.template tail<3>();
+    out[0] = out[1] = out[2] = S(0);
+    out[3] = p[1] * m[2] - p[2] * m[1] + Q(0, 0) * m[3] + Q(1, 0) * m[4] + Q(2, 0) * m[5];
+    out[4] = p[2] * m[0] - p[0] * m[2] + Q(0, 1) * m[3] + Q(1, 1) * m[4] + Q(2, 1) * m[5];
+    out[5] = p[0] * m[1] - p[1] * m[0] + Q(0, 2) * m[3] + Q(1, 2) * m[4] + Q(2, 2) * m[5];
     return out;
   }
 

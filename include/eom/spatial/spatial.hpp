@@ -11,25 +11,37 @@
 
 namespace eom {
 
-/// m1 x m2: the rate of change of motion m2 moving with velocity m1.
+/// a . b for six contiguous numbers a (a column of a 6 x n matrix, read in place).
+template <typename S>
+S dot6(const S* a, const Vec6<S>& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] + a[4] * b[4] + a[5] * b[5];
+}
+
+/// m1 x m2: the rate of change of motion m2 moving with velocity m1,
+/// (w1 x v2 + v1 x w2, w1 x w2). Entry by entry, as BodyInertia::apply.
 template <typename S>
 Vec6<S> motion_cross(const Vec6<S>& m1, const Vec6<S>& m2) {
   Vec6<S> out;
-  const Vec3<S> v1 = m1.template head<3>(), w1 = m1.template tail<3>();
-  const Vec3<S> v2 = m2.template head<3>(), w2 = m2.template tail<3>();
-  out.template head<3>() = w1.cross(v2) + v1.cross(w2);
-  out.template tail<3>() = w1.cross(w2);
+  out[0] = m1[4] * m2[2] - m1[5] * m2[1] + m1[1] * m2[5] - m1[2] * m2[4];
+  out[1] = m1[5] * m2[0] - m1[3] * m2[2] + m1[2] * m2[3] - m1[0] * m2[5];
+  out[2] = m1[3] * m2[1] - m1[4] * m2[0] + m1[0] * m2[4] - m1[1] * m2[3];
+  out[3] = m1[4] * m2[5] - m1[5] * m2[4];
+  out[4] = m1[5] * m2[3] - m1[3] * m2[5];
+  out[5] = m1[3] * m2[4] - m1[4] * m2[3];
   return out;
 }
 
-/// m x* f: the rate of change of force f moving with velocity m.
+/// m x* f: the rate of change of force f moving with velocity m,
+/// (w x f, w x n + v x f).
 template <typename S>
 Vec6<S> force_cross(const Vec6<S>& m, const Vec6<S>& f) {
   Vec6<S> out;
-  const Vec3<S> v = m.template head<3>(), w = m.template tail<3>();
-  const Vec3<S> fl = f.template head<3>(), n = f.template tail<3>();
-  out.template head<3>() = w.cross(fl);
-  out.template tail<3>() = w.cross(n) + v.cross(fl);
+  out[0] = m[4] * f[2] - m[5] * f[1];
+  out[1] = m[5] * f[0] - m[3] * f[2];
+  out[2] = m[3] * f[1] - m[4] * f[0];
+  out[3] = m[4] * f[5] - m[5] * f[4] + m[1] * f[2] - m[2] * f[1];
+  out[4] = m[5] * f[3] - m[3] * f[5] + m[2] * f[0] - m[0] * f[2];
+  out[5] = m[3] * f[4] - m[4] * f[3] + m[0] * f[1] - m[1] * f[0];
   return out;
 }
 

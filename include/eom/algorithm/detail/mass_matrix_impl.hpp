@@ -2,6 +2,7 @@
 #pragma once
 
 #include "eom/algorithm/mass_matrix.hpp"
+#include "eom/spatial/spatial.hpp"
 
 namespace eom {
 
@@ -21,14 +22,15 @@ void composite_rigid_body(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data) 
   // D_jk = S_j^T Ic_i S_k for velocity k of link i and every velocity j at or
   // above it (velocity_parent walks up the tree); only those entries are
   // non-zero, and every one of them is written
+  // (the columns are read in place: copying each into a Vec6 first costs 15%)
   for (int i = 0; i < model.nlink; ++i) {
     const int v0 = model.joint_v_index[i];
     const int n = joint_nv(model.joint_type[i]);
     for (int k = v0; k < v0 + n; ++k) {
-      const Vec6<Scalar> F = data.composite_I_W[i].apply(data.joint_S_W.col(k));
-      data.D(k, k) = data.joint_S_W.col(k).dot(F);
+      const Vec6<Scalar> F = data.composite_I_W[i].apply(data.joint_S_W.data() + 6 * k);
+      data.D(k, k) = dot6(data.joint_S_W.data() + 6 * k, F);
       for (int j = data.velocity_parent[k]; j >= 0; j = data.velocity_parent[j]) {
-        data.D(j, k) = data.joint_S_W.col(j).dot(F);
+        data.D(j, k) = dot6(data.joint_S_W.data() + 6 * j, F);
         data.D(k, j) = data.D(j, k);
       }
     }

@@ -1,0 +1,164 @@
+// What each change of issue 14 bought, in one run: the mass matrix D and the
+// Coriolis matrix C as eom computed them before (bench/baseline/, frozen),
+// after each step, and as the library computes them now. Every variant's
+// numbers are checked against the library's before timing.
+//   D: before  Rodrigues' matrix per revolute joint, general R I R^T
+//      now     +-x/y/z axes turn two columns; R I R^T by symmetry
+//   C: before  the same kinematics, B(I, v) as a 6x6 matrix (two 6x6 products a link)
+//      compact B as 12 numbers (spatial/coriolis_factor.hpp), old kinematics
+//      now     compact B and the new kinematics
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <random>
+
+#include "baseline/before_issue14.hpp"
+#include "eom/eom.hpp"
+#include "eom/io/build_model.hpp"
+#include "eom/io/model_spec.hpp"
+
+namespace {
+
+using namespace eom;
+
+struct Case {
+  std::string name;
+  Model model;
+  std::unique_ptr<Data> data;
+  Eigen::VectorXd q, qd;
+  std::vector<bench::baseline::Factor6> B6;
+  std::vector<CoriolisFactor<double>> B;
+};
+
+std::unique_ptr<Case> make_case(const std::string& name, Model model) {
+  auto c = std::make_unique<Case>();
+  c->name = name;
+  c->model = lump_fixed_links(model);  // as eom_bench_dynamics times it
+  c->data = std::make_unique<Data>(c->model);
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> u(-1, 1);
+  c->q = Eigen::VectorXd::NullaryExpr(c->model.nq, [&] { return u(rng); });
+  normalize_configuration(c->model, c->q);
+  c->qd = Eigen::VectorXd::NullaryExpr(c->model.nv, [&] { return u(rng); });
+  c->B6.resize(c->model.nlink);
+  c->B.resize(c->model.nlink);
+  return c;
+}
+
+struct Variant {
+  const char* quantity;
+  const char* step;
+  std::function<void(Case&)> run;
+};
+
+const std::vector<Variant>& variants() {
+  namespace base = bench::baseline;
+  static const std::vector<Variant> all = {
+      {"D", "before",
+       [](Case& c) {
+         base::forward_kinematics(c.model, *c.data, c.q);
+         base::composite_rigid_body(c.model, *c.data);
+       }},
+      {"D", "now", [](Case& c) { compute_mass_matrix(c.model, *c.data, c.q); }},
+      {"C", "before",
+       [](Case& c) {
+         base::forward_kinematics(c.model, *c.data, c.q);
+         base::velocities(c.model, *c.data, c.qd);
+         base::coriolis_matrix(c.model, *c.data, c.B6, base::factor6);
+       }},
+      {"C", "compact",
+       [](Case& c) {
+         base::forward_kinematics(c.model, *c.data, c.q);
+         base::velocities(c.model, *c.data, c.qd);
+         base::coriolis_matrix(c.model, *c.data, c.B, CoriolisFactor<double>::of);
+       }},
+      {"C", "now", [](Case& c) { compute_coriolis_matrix(c.model, *c.data, c.q, c.qd); }},
+  };
+  return all;
+}
+
+struct Reporter : benchmark::ConsoleReporter {
+  std::map<std::string, double> ns;
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs) {
+      if (r.iterations > 0) ns[r.run_name.function_name] = r.GetAdjustedRealTime();
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+};
+
+std::string robots_dir() {
+  const char* env = std::getenv("EOM_ROBOTS_DIR");
+  return env ? env : EOM_ROBOTS_DIR;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::unique_ptr<Case>> cases;
+  cases.push_back(make_case("biped", load_model(EOM_SOURCE_DIR "/examples/three_link.yaml")));
+  const std::vector<std::pair<std::string, bool>> robots = {
+      {"double_pendulum", false}, {"ur5", false},     {"z1", false},  {"panda", false},
+      {"solo12", true},           {"anymal_b", true}, {"hyq", true},  {"icub", true}};
+  for (const auto& [robot, floating] : robots) {
+    const std::string path = robots_dir() + "/" + robot + ".urdf";
+    if (!std::filesystem::exists(path)) {
+      std::fprintf(stderr, "SKIPPED %s: %s not found (set EOM_ROBOTS_DIR)\n", robot.c_str(), path.c_str());
+      continue;
+    }
+    ModelSpec spec = read_model_spec(path);
+    if (floating) add_floating_base(spec);
+    cases.push_back(make_case(robot + (floating ? "_floating" : ""), build_model(spec)));
+  }
+
+  for (const auto& c : cases) {
+    // the same numbers first
+    const Eigen::MatrixXd D = compute_mass_matrix(c->model, *c->data, c->q);
+    const Eigen::MatrixXd C = compute_coriolis_matrix(c->model, *c->data, c->q, c->qd);
+    for (const Variant& v : variants()) {
+      v.run(*c);
+      const Eigen::MatrixXd& got = v.quantity[0] == 'D' ? c->data->D : c->data->C;
+      const Eigen::MatrixXd& expected = v.quantity[0] == 'D' ? D : C;
+      const double error = (got - expected).cwiseAbs().maxCoeff() / (1 + expected.cwiseAbs().maxCoeff());
+      if (error > 1e-12) {
+        std::fprintf(stderr, "%s %s %s differs from the library by %.2g -- CHECK THIS\n", c->name.c_str(), v.quantity,
+                     v.step, error);
+      }
+      Case* cp = c.get();
+      const Variant* vp = &v;
+      benchmark::RegisterBenchmark((c->name + "/" + v.quantity + "/" + v.step).c_str(),
+                                   [cp, vp](benchmark::State& st) {
+                                     for (auto _ : st) {
+                                       vp->run(*cp);
+                                       benchmark::ClobberMemory();
+                                     }
+                                   })
+          ->MinTime(0.05);
+    }
+  }
+  benchmark::Initialize(&argc, argv);
+  Reporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+
+  std::printf("\nbefore: eom before issue 14 (bench/baseline/); each step's time and its ratio to before\n\n");
+  std::printf("%-18s %3s %-2s %10s %10s %8s %10s %8s\n", "model", "nv", "", "before us", "compact us", "ratio",
+              "now us", "ratio");
+  for (const auto& c : cases) {
+    for (const char* quantity : {"D", "C"}) {
+      const auto time = [&](const char* step) {
+        const auto it = reporter.ns.find(c->name + "/" + quantity + "/" + step);
+        return it == reporter.ns.end() ? -1.0 : it->second / 1000;
+      };
+      const double before = time("before"), compact = time("compact"), now = time("now");
+      if (before <= 0 || now <= 0) continue;
+      char compact_cells[32] = "         -        -";
+      if (compact > 0) std::snprintf(compact_cells, sizeof compact_cells, "%10.3f %8.2f", compact, compact / before);
+      std::printf("%-18s %3d %-2s %10.3f %s %10.3f %8.2f\n", c->name.c_str(), c->model.nv, quantity, before,
+                  compact_cells, now, now / before);
+    }
+  }
+  return 0;
+}
