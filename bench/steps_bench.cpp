@@ -2,11 +2,14 @@
 // Coriolis matrix C as eom computed them before (bench/baseline/, frozen),
 // after each step, and as the library computes them now. Every variant's
 // numbers are checked against the library's before timing.
-//   D: before  Rodrigues' matrix per revolute joint, general R I R^T
-//      now     +-x/y/z axes turn two columns; R I R^T by symmetry
-//   C: before  the same kinematics, B(I, v) as a 6x6 matrix (two 6x6 products a link)
-//      compact B as 12 numbers (spatial/coriolis_factor.hpp), old kinematics
-//      now     compact B and the new kinematics
+//   D: before      Rodrigues' matrix per revolute joint, general R I R^T,
+//                  spatial products as Eigen expressions over 3-blocks
+//      kinematics  +-x/y/z axes turn two columns; R I R^T by symmetry
+//      now         and the products written out, motion axes read in place
+//   C: before      the same kinematics and products, B(I, v) as a 6x6 matrix
+//                  (two 6x6 products a link)
+//      compact     B as 12 numbers (spatial/coriolis_factor.hpp)
+//      now         and the new kinematics and products
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -60,6 +63,11 @@ const std::vector<Variant>& variants() {
       {"D", "before",
        [](Case& c) {
          base::forward_kinematics(c.model, *c.data, c.q);
+         base::composite_rigid_body(c.model, *c.data);
+       }},
+      {"D", "kinematics",
+       [](Case& c) {
+         compute_forward_kinematics(c.model, *c.data, c.q);
          base::composite_rigid_body(c.model, *c.data);
        }},
       {"D", "now", [](Case& c) { compute_mass_matrix(c.model, *c.data, c.q); }},
@@ -143,21 +151,25 @@ int main(int argc, char** argv) {
   Reporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
 
-  std::printf("\nbefore: eom before issue 14 (bench/baseline/); each step's time and its ratio to before\n\n");
-  std::printf("%-18s %3s %-2s %10s %10s %8s %10s %8s\n", "model", "nv", "", "before us", "compact us", "ratio",
-              "now us", "ratio");
+  std::printf("\nbefore: eom before issue 14 (bench/baseline/); each later step's time and its ratio to before\n\n");
+  std::printf("%-18s %3s %-2s %10s   %-11s %8s %6s   %-11s %8s %6s\n", "model", "nv", "", "before us", "step", "us",
+              "ratio", "step", "us", "ratio");
   for (const auto& c : cases) {
     for (const char* quantity : {"D", "C"}) {
       const auto time = [&](const char* step) {
         const auto it = reporter.ns.find(c->name + "/" + quantity + "/" + step);
         return it == reporter.ns.end() ? -1.0 : it->second / 1000;
       };
-      const double before = time("before"), compact = time("compact"), now = time("now");
-      if (before <= 0 || now <= 0) continue;
-      char compact_cells[32] = "         -        -";
-      if (compact > 0) std::snprintf(compact_cells, sizeof compact_cells, "%10.3f %8.2f", compact, compact / before);
-      std::printf("%-18s %3d %-2s %10.3f %s %10.3f %8.2f\n", c->name.c_str(), c->model.nv, quantity, before,
-                  compact_cells, now, now / before);
+      const double before = time("before");
+      if (before <= 0) continue;
+      std::string cells;
+      for (const Variant& v : variants()) {
+        if (std::string(v.quantity) != quantity || std::string(v.step) == "before" || time(v.step) <= 0) continue;
+        char cell[64];
+        std::snprintf(cell, sizeof cell, "   %-11s %8.3f %6.2f", v.step, time(v.step), time(v.step) / before);
+        cells += cell;
+      }
+      std::printf("%-18s %3d %-2s %10.3f%s\n", c->name.c_str(), c->model.nv, quantity, before, cells.c_str());
     }
   }
   return 0;

@@ -1,8 +1,9 @@
 // The mass and Coriolis matrices as eom computed them before issue 14, frozen
 // here on purpose (not shared with the library) so that eom_bench_steps can
 // show what each later change bought: forward kinematics with Rodrigues'
-// matrix for every revolute joint and a general R I R^T, and the Coriolis
-// factor B(I, v) as a 6x6 matrix built from two 6x6 products per link.
+// matrix for every revolute joint and a general R I R^T, spatial products as
+// Eigen expressions over 3-blocks, and the Coriolis factor B(I, v) as a 6x6
+// matrix built from two 6x6 products per link.
 #pragma once
 
 #include <type_traits>
@@ -12,6 +13,23 @@
 #include "eom/spatial/spatial.hpp"
 
 namespace eom::bench::baseline {
+
+// the spatial products as Eigen expressions over 3-blocks, as they were
+inline Vec6<double> apply(const BodyInertia<double>& I, const Vec6<double>& motion) {
+  const Vec3<double> v = motion.head<3>(), w = motion.tail<3>();
+  Vec6<double> out;
+  out.head<3>() = I.mass * v - I.first_moment.cross(w);
+  out.tail<3>() = I.first_moment.cross(v) + I.rotational * w;
+  return out;
+}
+inline Vec6<double> motion_cross(const Vec6<double>& m1, const Vec6<double>& m2) {
+  Vec6<double> out;
+  const Vec3<double> v1 = m1.head<3>(), w1 = m1.tail<3>();
+  const Vec3<double> v2 = m2.head<3>(), w2 = m2.tail<3>();
+  out.head<3>() = w1.cross(v2) + v1.cross(w2);
+  out.tail<3>() = w1.cross(w2);
+  return out;
+}
 
 inline void forward_kinematics(const Model& model, Data& data, const Eigen::VectorXd& q) {
   using Scalar = double;
@@ -92,7 +110,7 @@ inline void velocities(const Model& model, Data& data, const Eigen::VectorXd& qd
     const int v0 = model.joint_v_index[i];
     const int n = joint_nv(model.joint_type[i]);
     for (int k = v0; k < v0 + n; ++k) v += data.joint_S_W.col(k) * qd[k];
-    for (int k = v0; k < v0 + n; ++k) data.joint_dS_W.col(k) = motion_cross<double>(v, data.joint_S_W.col(k));
+    for (int k = v0; k < v0 + n; ++k) data.joint_dS_W.col(k) = motion_cross(v, data.joint_S_W.col(k));
     data.link_com_vel_W[i] = v.head<3>() + v.tail<3>().cross(data.link_com_W[i]);
   }
 }
@@ -108,7 +126,7 @@ inline void composite_rigid_body(const Model& model, Data& data) {
     const int v0 = model.joint_v_index[i];
     const int n = joint_nv(model.joint_type[i]);
     for (int k = v0; k < v0 + n; ++k) {
-      const Vec6<double> F = data.composite_I_W[i].apply(data.joint_S_W.col(k));
+      const Vec6<double> F = apply(data.composite_I_W[i], data.joint_S_W.col(k));
       data.D(k, k) = data.joint_S_W.col(k).dot(F);
       for (int j = data.velocity_parent[k]; j >= 0; j = data.velocity_parent[j]) {
         data.D(j, k) = data.joint_S_W.col(j).dot(F);
@@ -127,7 +145,7 @@ struct Factor6 {
 inline Factor6 factor6(const BodyInertia<double>& I, const Vec6<double>& v) {
   const Mat6<double> Im = I.matrix();
   return {(force_cross_matrix<double>(v) * Im - Im * motion_cross_matrix<double>(v) +
-           force_cross_bar_matrix<double>(I.apply(v))) /
+           force_cross_bar_matrix<double>(apply(I, v))) /
           2.0};
 }
 
@@ -154,8 +172,8 @@ void coriolis_matrix(const Model& model, Data& data, std::vector<Factor>& Bc, Ma
     const int n = joint_nv(model.joint_type[i]);
     for (int k = v0; k < v0 + n; ++k) {
       const Vec6<double> S = data.joint_S_W.col(k);
-      const Vec6<double> down = Ic.apply(data.joint_dS_W.col(k)) + Bc[i].apply(S);
-      const Vec6<double> IcS = Ic.apply(S);
+      const Vec6<double> down = apply(Ic, data.joint_dS_W.col(k)) + Bc[i].apply(S);
+      const Vec6<double> IcS = apply(Ic, S);
       const Vec6<double> BcS = Bc[i].apply_transpose(S);
       data.C(k, k) = S.dot(down);
       for (int j = data.velocity_parent[k]; j >= 0; j = data.velocity_parent[j]) {
