@@ -1,7 +1,9 @@
 #include "eom/algorithm/detail/derivatives_impl.hpp"
 
+#include "eom/algorithm/check.hpp"
+#include "eom/algorithm/detail/mass_matrix_factor_impl.hpp"
+#include "eom/algorithm/detail/mass_matrix_impl.hpp"
 #include "eom/algorithm/forward_dynamics.hpp"
-#include "eom/algorithm/mass_matrix.hpp"
 
 namespace eom {
 
@@ -9,23 +11,26 @@ EOM_INSTANTIATE_DERIVATIVES(double)
 
 void compute_forward_dynamics_derivatives(const Model& model, Data& data, const VecRef<double>& q, const VecRef<double>& qd,
                                           const VecRef<double>& tau) {
-  compute_forward_dynamics_tau(model, data, q, qd, tau);
-  compute_inverse_dynamics_derivatives(model, data, q, qd, VecRef<double>(data.qdd));
-  // D qdd + C qd + G = tau: d qdd = -D^-1 (d tau_ID), d qdd / d tau = D^-1
-  compute_mass_matrix(model, data, q);
-  factor_mass_matrix(model, data);
-  for (int k = 0; k < model.nv; ++k) {
-    data.scratch_v = -data.dtau_dq.col(k);
-    solve_mass_matrix(model, data, data.scratch_v);
-    data.dqdd_dq.col(k) = data.scratch_v;
-    data.scratch_v = -data.dtau_dv.col(k);
-    solve_mass_matrix(model, data, data.scratch_v);
-    data.dqdd_dv.col(k) = data.scratch_v;
-    data.scratch_v.setZero();
-    data.scratch_v[k] = 1;
-    solve_mass_matrix(model, data, data.scratch_v);
-    data.dqdd_dtau.col(k) = data.scratch_v;
-  }
+  detail::check_size("compute_forward_dynamics_derivatives", "tau", tau.size(), "nv", model.nv);
+  // kinematics once; D and its factor along the tree; qdd = D^-1 (tau - C qd - G)
+  compute_velocities(model, data, q, qd);
+  detail::composite_rigid_body(model, data);
+  detail::factor_mass_matrix("compute_forward_dynamics_derivatives", model, data);
+  detail::rnea_pass<double>(model, data, q, qd, nullptr, true, data.qdd, true);
+  data.qdd = tau - data.qdd;
+  detail::solve_mass_matrix(data, data.qdd);
+  // D qdd + C qd + G = tau: d qdd = -D^-1 (d tau_ID), d qdd / d tau = D^-1, all 3 nv columns in one solve
+  const VecRef<double> qdd(data.qdd);
+  detail::inverse_dynamics_derivatives<double>(model, data, q, qd, &qdd, true, true);
+  const int nv = model.nv;
+  auto& B = data.dqdd_rhs;
+  B.leftCols(nv) = -data.dtau_dq;
+  B.middleCols(nv, nv) = -data.dtau_dv;
+  B.rightCols(nv).setIdentity();
+  detail::solve_mass_matrix_rows(data, B);
+  data.dqdd_dq = B.leftCols(nv);
+  data.dqdd_dv = B.middleCols(nv, nv);
+  data.dqdd_dtau = B.rightCols(nv);
 }
 
 }  // namespace eom

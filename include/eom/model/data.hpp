@@ -51,6 +51,7 @@ struct DataTpl {
   Mat6X<Scalar> joint_dpsi_W;  // a_parent x S + v_parent x psi           (6 x nv)
   MatX<Scalar> dtau_dq, dtau_dv;               // inverse dynamics          (nv x nv)
   MatX<Scalar> dqdd_dq, dqdd_dv, dqdd_dtau;    // forward dynamics          (nv x nv)
+  Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> dqdd_rhs;  // their solve (nv x 3 nv)
   // energies
   Scalar T = Scalar(0);  // kinetic energy, J
   Scalar U = Scalar(0);  // potential energy, J (zero at the world origin)

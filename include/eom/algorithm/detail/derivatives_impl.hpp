@@ -11,12 +11,14 @@ namespace eom {
 namespace detail {
 
 // The sweep behind the inverse dynamics' partials: qdd == nullptr is qdd = 0;
-// gravity false drops it (then dtau_dq holds the partials of C qd).
+// gravity false drops it (then dtau_dq holds the partials of C qd);
+// velocities_done: compute_velocities already ran at (q, qd).
 template <typename Scalar>
 void inverse_dynamics_derivatives(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const VecRef<Scalar>& q,
-                                  const VecRef<Scalar>& qd, const VecRef<Scalar>* qdd, bool gravity) {
+                                  const VecRef<Scalar>& qd, const VecRef<Scalar>* qdd, bool gravity,
+                                  bool velocities_done = false) {
   // v, a (with gravity), and in link_f_W the force each joint transmits
-  rnea_pass<Scalar>(model, data, q, qd, qdd, gravity, data.tau);
+  rnea_pass<Scalar>(model, data, q, qd, qdd, gravity, data.tau, velocities_done);
   Vec6<Scalar> a_world = Vec6<Scalar>::Zero();
   if (gravity) a_world.template head<3>() = -model.gravity;
   const Vec6<Scalar> v_world = Vec6<Scalar>::Zero();

@@ -74,5 +74,22 @@ void solve_mass_matrix(const DataTpl<Scalar>& data, Vector&& b) {
   }
 }
 
+// D X = B in place for many right-hand sides at once, B row-major: every
+// step of solve_mass_matrix becomes one contiguous (vectorised) row update.
+template <typename Scalar>
+void solve_mass_matrix_rows(const DataTpl<Scalar>& data,
+                            Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>& B) {
+  const MatX<Scalar>& H = data.D_factor;
+  const std::vector<int>& parent = data.velocity_parent;
+  const std::vector<int>& order = data.velocity_tree_order;
+  for (auto t = order.rbegin(); t != order.rend(); ++t) {
+    for (int i = parent[*t]; i >= 0; i = parent[i]) B.row(i) -= H(*t, i) * B.row(*t);
+  }
+  for (Eigen::Index k = 0; k < B.rows(); ++k) B.row(k) /= H(k, k);
+  for (const int k : order) {
+    for (int i = parent[k]; i >= 0; i = parent[i]) B.row(k) -= H(k, i) * B.row(i);
+  }
+}
+
 }  // namespace detail
 }  // namespace eom

@@ -39,6 +39,7 @@ DataTpl<Scalar>::DataTpl(const ModelTpl<Scalar>& model)
       dqdd_dq(MatX<Scalar>::Zero(model.nv, model.nv)),
       dqdd_dv(MatX<Scalar>::Zero(model.nv, model.nv)),
       dqdd_dtau(MatX<Scalar>::Zero(model.nv, model.nv)),
+      dqdd_rhs(MatX<Scalar>::Zero(model.nv, 3 * model.nv)),
       D(MatX<Scalar>::Zero(model.nv, model.nv)),
       C(MatX<Scalar>::Zero(model.nv, model.nv)),
       Cqd(VecX<Scalar>::Zero(model.nv)),
