@@ -24,11 +24,12 @@ foreach(peer IN ITEMS dart mujoco kdl)
     include_directories(${orocos_kdl_INCLUDE_DIRS})
   endif()
   if(found)
-    list(APPEND peer_sources peers/${peer}_peer.cpp)
+    set(${peer}_peer_source peers/${peer}_peer.cpp)
   else()
     message(STATUS "benchmarks: ${peer} not found, its column stays empty")
-    list(APPEND peer_sources peers/missing_${peer}_peer.cpp)
+    set(${peer}_peer_source peers/missing_${peer}_peer.cpp)
   endif()
+  list(APPEND peer_sources ${${peer}_peer_source})
 endforeach()
 
 # generated code for the robots up to 9 dof (and one floating quadruped)
@@ -99,8 +100,14 @@ if(TARGET eom_python)
 endif()
 
 # the analytic partials beside ID, FD and finite differences
-add_executable(eom_bench_derivatives derivatives_bench.cpp)
+# beside MuJoCo's finite-difference derivatives (mjd_transitionFD) where MuJoCo is installed
+add_executable(eom_bench_derivatives derivatives_bench.cpp ${mujoco_peer_source})
+target_include_directories(eom_bench_derivatives PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eom_bench_derivatives PRIVATE eom::eom benchmark::benchmark)
+if(MUJOCO_LIBRARY AND MUJOCO_INCLUDE_DIR)
+  target_include_directories(eom_bench_derivatives PRIVATE ${MUJOCO_INCLUDE_DIR})
+  target_link_libraries(eom_bench_derivatives PRIVATE ${MUJOCO_LIBRARY})
+endif()
 target_compile_definitions(eom_bench_derivatives PRIVATE EOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EOM_ROBOTS_DIR="${EOM_ROBOTS_DIR}")
 
 # what each speed change bought: the frozen baseline (bench/baseline/) beside the library

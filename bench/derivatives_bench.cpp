@@ -12,6 +12,7 @@
 
 #include "eom/eom.hpp"
 #include "eom/io/build_model.hpp"
+#include "peers/peer.hpp"
 
 namespace {
 
@@ -35,6 +36,7 @@ struct Case {
   std::unique_ptr<Data> data;
   Eigen::VectorXd q, qd, qdd, tau, e, q_plus, q_minus, out;
   Eigen::MatrixXd J, Jv;
+  std::unique_ptr<eom::bench::TransitionPeer> mujoco;
 };
 
 // central differences: 2 nv evaluations along q's tangent directions, 2 nv along qd
@@ -117,6 +119,25 @@ int main(int argc, char** argv) {
         return eom::compute_forward_dynamics_tau(s->model, *s->data, q, qd, s->tau);
       });
     });
+    // MuJoCo's finite-difference derivatives of a step, checked against eom's partials where it shares the coordinates
+    try {
+      x->mujoco = eom::bench::make_mujoco_transition_peer(x->model, {x->q, x->qd, x->qdd, x->tau});
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s: MuJoCo could not load the model: %s\n", x->name.c_str(), e.what());
+    }
+    if (x->mujoco) {
+      x->mujoco->run();
+      eom::compute_forward_dynamics_derivatives(x->model, *x->data, x->q, x->qd, x->tau);
+      const Eigen::MatrixXd dq = x->mujoco->dqdd_dq(), dv = x->mujoco->dqdd_dv();
+      if (dq.size() > 0) {
+        const double scale = 1 + x->data->dqdd_dq.cwiseAbs().maxCoeff() + x->data->dqdd_dv.cwiseAbs().maxCoeff();
+        const double error = std::max((dq - x->data->dqdd_dq).cwiseAbs().maxCoeff(), (dv - x->data->dqdd_dv).cwiseAbs().maxCoeff()) / scale;
+        // MuJoCo differentiates a whole step (velocity then position) by differences: agreement to its truncation error
+        std::fprintf(stderr, "%s: MuJoCo's d qacc / d (q, v) from mjd_transitionFD and eom's partials differ by %.1e (relative)%s\n",
+                     x->name.c_str(), error, error > 1e-3 ? " -- CHECK THIS" : "");
+      }
+      add("MuJoCo_transitionFD", [](Case* s) { s->mujoco->run(); });
+    }
     cases.push_back(std::move(c));
   }
   benchmark::Initialize(&argc, argv);
@@ -124,13 +145,21 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&reporter);
   std::printf("\nus per call; deriv/ID: the analytic partials over one inverse dynamics (target <= 3), deriv/FD over one\n"
               "forward dynamics (<= 5); FDiff/deriv: central differences by eom's own ID or FD over the analytic partials (>= 10)\n\n");
-  std::printf("%-16s %3s %8s %10s %8s %9s | %8s %10s %8s %9s\n", "model", "nv", "ID", "ID deriv", "/ID", "FDiff x", "FD", "FD deriv",
-              "/FD", "FDiff x");
+  std::printf("MuJoCo x: MuJoCo's mjd_transitionFD (centred) over eom's forward-dynamics partials (>= 10)\n\n");
+  std::printf("%-16s %3s %8s %10s %8s %9s | %8s %10s %8s %9s %10s %9s\n", "model", "nv", "ID", "ID deriv", "/ID", "FDiff x", "FD",
+              "FD deriv", "/FD", "FDiff x", "MuJoCo us", "MuJoCo x");
   for (const auto& c : cases) {
-    const auto us = [&](const char* what) { return reporter.ns[c->name + "/" + what] / 1000; };
-    std::printf("%-16s %3d %8.3f %10.3f %8.2f %9.1f | %8.3f %10.3f %8.2f %9.1f\n", c->name.c_str(), c->model.nv, us("ID"),
+    const auto us = [&](const char* what) {
+      const auto it = reporter.ns.find(c->name + "/" + what);
+      return it == reporter.ns.end() ? -1.0 : it->second / 1000;
+    };
+    char mujoco[32] = "         -         -";
+    if (us("MuJoCo_transitionFD") > 0) {
+      std::snprintf(mujoco, sizeof mujoco, "%10.3f %9.1f", us("MuJoCo_transitionFD"), us("MuJoCo_transitionFD") / us("FD_derivatives"));
+    }
+    std::printf("%-16s %3d %8.3f %10.3f %8.2f %9.1f | %8.3f %10.3f %8.2f %9.1f %s\n", c->name.c_str(), c->model.nv, us("ID"),
                 us("ID_derivatives"), us("ID_derivatives") / us("ID"), us("ID_finite_differences") / us("ID_derivatives"), us("FD"),
-                us("FD_derivatives"), us("FD_derivatives") / us("FD"), us("FD_finite_differences") / us("FD_derivatives"));
+                us("FD_derivatives"), us("FD_derivatives") / us("FD"), us("FD_finite_differences") / us("FD_derivatives"), mujoco);
   }
   return 0;
 }

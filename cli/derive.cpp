@@ -41,7 +41,7 @@ std::set<std::string> parse_only(const std::string& text) {
     const auto& known = selectable_terms();
     if (std::find(known.begin(), known.end(), t) == known.end()) {
       throw InputError({"--only", 0}, "unknown term '" + t + "'" + did_you_mean(t, known) +
-                                          "; the terms are P, Pdot, T, U, D, C, Cqd, G, B, tau");
+                                          "; the terms are P, Pdot, T, U, D, C, Cqd, G, B, tau and the partials dG_dq, dCqd_dq, dCqd_dv, dtau_dq, dtau_dv");
     }
     only.insert(t);
   }
@@ -56,7 +56,7 @@ void run_derive(DeriveOptions& o) {
   if (is_energy_file(o.model)) {  // the energy route, as `eom lagrange`
     if (o.regressor || o.form != "lagrange") throw InputError({o.model, 0}, "--regressor, --form craig and --form recursive need a model file, not an energy file");
     Equations eq = lagrange_equations(read_energy_yaml(o.model), parse_keep(o.keep, nullptr), overrides);
-    if (only.count("tau") != 0) add_inverse_dynamics(eq);
+    add_requested_terms(eq, only);
     select_terms(eq, only);
     write_output(o.output, write_equations(eq, o.format, o.model, o.name));
     return;
@@ -76,11 +76,10 @@ void run_derive(DeriveOptions& o) {
                           "; eom impact evaluates it at any state");
     }
     if (!only.empty()) {
-      std::set<std::string> needed = only;
-      if (only.count("tau") != 0) needed.insert({"D", "Cqd", "G"});
       Equations body;
-      within_budget(o.budget, {o.model, 0}, "the closed forms", "use --form recursive", [&] { body = derive_equations(model, needed); });
-      if (only.count("tau") != 0) add_inverse_dynamics(body);
+      within_budget(o.budget, {o.model, 0}, "the closed forms", "use --form recursive",
+                    [&] { body = derive_equations(model, terms_needed(only)); });
+      add_requested_terms(body, only);
       select_terms(body, only);
       for (const std::string& t : eq.order) {
         body.order.push_back(t);
@@ -102,7 +101,8 @@ void run_derive(DeriveOptions& o) {
   if (o.form == "recursive") {
     for (const std::string& t : only) {
       if (t != "D" && t != "Cqd" && t != "G" && t != "B" && t != "tau") {
-        throw InputError({"--only", 0}, "the recursive form gives D, Cqd, G, B and tau, not '" + t + "'");
+        throw InputError({"--only", 0}, "the recursive form gives D, Cqd, G, B and tau, not '" + t + "'" +
+                                            (t[0] == 'd' ? " (the partials are closed forms of the Lagrange form)" : ""));
       }
     }
     if (o.regressor && !only.empty()) throw InputError({"--only", 0}, "goes with the terms of the recursive form, not with --regressor");
@@ -115,8 +115,7 @@ void run_derive(DeriveOptions& o) {
   if ((o.regressor || o.form == "craig") && !only.empty()) {
     throw InputError({"--only", 0}, "goes with the Lagrange form, not with --regressor or --form craig");
   }
-  std::set<std::string> needed = only;
-  if (only.count("tau") != 0) needed.insert({"D", "Cqd", "G"});
+  const std::set<std::string> needed = terms_needed(only);
   Equations eq;
   const std::string what = o.regressor ? "the regressor" : "the closed forms";
   within_budget(o.budget, {o.model, 0}, what + " of " + model.model.name,
@@ -129,7 +128,7 @@ void run_derive(DeriveOptions& o) {
                        : o.form == "craig" ? derive_craig(model, o.partials)
                                            : derive_equations(model, needed);
                 });
-  if (only.count("tau") != 0) add_inverse_dynamics(eq);
+  add_requested_terms(eq, only);
   select_terms(eq, only);
   const AngleScope scope(*model.angles);
   write_output(o.output, write_equations(eq, o.format, o.model, o.name));
@@ -167,7 +166,7 @@ Run add_derive(CLI::App& app) {
   add_equation_output_options(sub, o->format, o->output);
   add_function_name_option(sub, o->name);
   sub->add_option("--keep-symbolic", o->keep, "Parameters left as symbols: m_leg,l_leg, all or none (default: the model file's 'symbolic:', else none)");
-  sub->add_option("--only", o->only, "Terms to derive, e.g. D,C,G, or tau (D qdd + C qd + G, with qdd named q1ddot...) (default: all but tau)");
+  sub->add_option("--only", o->only, "Terms to derive, e.g. D,C,G, or tau (D qdd + C qd + G, with qdd named q1ddot...), or partials dG_dq, dCqd_dq, dCqd_dv, dtau_dq, dtau_dv (default: all but tau and the partials)");
   sub->add_option("--form", o->form,
                   "lagrange (default: D, C, G, B expanded), craig (M, centrifugal, Coriolis, G), or recursive (D, "
                   "Cqd, G as a sequence of intermediate variables, Newton-Euler style: linear in the links, for big arms)")

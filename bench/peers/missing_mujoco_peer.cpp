@@ -3,4 +3,5 @@
 
 namespace eom::bench {
 std::unique_ptr<Peer> make_mujoco_peer(const Model&, const State&) { return nullptr; }
+std::unique_ptr<TransitionPeer> make_mujoco_transition_peer(const Model&, const State&) { return nullptr; }
 }  // namespace eom::bench

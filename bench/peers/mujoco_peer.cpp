@@ -121,6 +121,8 @@ class MujocoPeer : public Peer {
     const Eigen::VectorXd qvel = M_ * s.v, qacc = M_ * s.a;
     // tau_eom = M_^T f  =>  f = M_^-T tau_eom
     const Eigen::VectorXd f = M_.transpose().fullPivLu().solve(s.tau);
+    f_ = f;
+    fixed_base_ = rotation_blocks.empty();
     for (int k = 0; k < nv_; ++k) {
       d_->qvel[k] = qvel[k];
       d_->qacc[k] = qacc[k];
@@ -193,6 +195,15 @@ class MujocoPeer : public Peer {
     }
   }
 
+  // one step's transition matrix A by centred differences (no actuators, no sensors: B, C, D stay empty)
+  void transition(Eigen::MatrixXd& A) {
+    mju_copy(d_->qfrc_applied, f_.data(), nv_);
+    mjd_transitionFD(m_, d_, 1e-6, 1, A.data(), nullptr, nullptr, nullptr);
+  }
+  const Eigen::MatrixXd& velocity_map() const { return M_; }
+  double timestep() const { return m_->opt.timestep; }
+  bool fixed_base() const { return fixed_base_; }
+
   Eigen::MatrixXd result(Quantity k) const override {
     if (k == Quantity::kMassMatrix) {
       Eigen::MatrixXd full(nv_, nv_);
@@ -211,14 +222,43 @@ class MujocoPeer : public Peer {
   mjData* d_ = nullptr;
   mjData* d_rest_ = nullptr;
   Eigen::MatrixXd M_;  // eom velocities -> MuJoCo qvel
-  Eigen::VectorXd out_, w_, Dw_;
+  Eigen::VectorXd out_, w_, Dw_, f_;
+  bool fixed_base_ = true;
   std::string inexact_;
+};
+
+class MujocoTransition : public TransitionPeer {
+ public:
+  MujocoTransition(const Model& model, const State& s)
+      : peer_(model, s), nv_(model.nv), A_(Eigen::MatrixXd::Zero(2 * model.nv, 2 * model.nv)) {}
+  void run() override { peer_.transition(A_); }
+  // MuJoCo's A is row-major; qvel+ = qvel + h qacc, so its velocity rows are [h dqacc/dq, I + h dqacc/dv]
+  Eigen::MatrixXd dqdd_dq() const override { return block(0, false); }
+  Eigen::MatrixXd dqdd_dv() const override { return block(nv_, true); }
+
+ private:
+  Eigen::MatrixXd block(int column, bool identity) const {
+    if (!peer_.fixed_base()) return {};
+    const Eigen::MatrixXd At = A_.transpose();  // A_ holds the row-major matrix column-major
+    Eigen::MatrixXd b = At.block(nv_, column, nv_, nv_);
+    if (identity) b -= Eigen::MatrixXd::Identity(nv_, nv_);
+    b /= peer_.timestep();
+    const Eigen::MatrixXd& P = peer_.velocity_map();  // a permutation for fixed bases: qvel = P v
+    return P.transpose() * b * P;
+  }
+  MujocoPeer peer_;
+  int nv_;
+  Eigen::MatrixXd A_;
 };
 
 }  // namespace
 
 std::unique_ptr<Peer> make_mujoco_peer(const Model& model, const State& state) {
   return std::make_unique<MujocoPeer>(model, state);
+}
+
+std::unique_ptr<TransitionPeer> make_mujoco_transition_peer(const Model& model, const State& state) {
+  return std::make_unique<MujocoTransition>(model, state);
 }
 
 }  // namespace eom::bench

@@ -71,6 +71,19 @@ std::unique_ptr<Peer> make_eom_peer(const Model& model, const State& state);
 std::unique_ptr<Peer> make_dart_peer(const Model& model, const State& state);
 std::unique_ptr<Peer> make_mujoco_peer(const Model& model, const State& state);
 std::unique_ptr<Peer> make_kdl_peer(const Model& model, const State& state);
+/// MuJoCo's finite-difference derivatives of one time step (mjd_transitionFD,
+/// centred: 4 nv steps), the peer of eom's analytic forward-dynamics partials.
+class TransitionPeer {
+ public:
+  virtual ~TransitionPeer() = default;
+  virtual void run() = 0;
+  /// d qacc / d q and d qacc / d v read off the last A (its velocity rows are
+  /// I + h d qacc/d(q, v)), in eom's order; only for fixed bases, whose
+  /// coordinates MuJoCo shares (empty matrices otherwise).
+  virtual Eigen::MatrixXd dqdd_dq() const = 0;
+  virtual Eigen::MatrixXd dqdd_dv() const = 0;
+};
+std::unique_ptr<TransitionPeer> make_mujoco_transition_peer(const Model& model, const State& state);
 // the header `eom codegen` wrote for this case at build time, if any
 std::unique_ptr<Peer> make_codegen_peer(const std::string& case_name, const Model& model, const State& state);
 

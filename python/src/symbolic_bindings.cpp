@@ -58,8 +58,7 @@ std::string derive_json(const DeriveRequest& r, std::vector<std::string>& notes)
     eq = derive_recursive(model, only, r.regressor);
   } else {
     if ((r.regressor || r.form == "craig") && !only.empty()) throw ArgumentError("only goes with the Lagrange form, not with regressor or craig");
-    std::set<std::string> needed = only;
-    if (only.count("tau") != 0) needed.insert({"D", "Cqd", "G"});
+    const std::set<std::string> needed = terms_needed(only);
     try {
       const WorkBudget cap(r.budget);
       eq = r.base_parameters ? derive_base_parameters(model)
@@ -71,7 +70,7 @@ std::string derive_json(const DeriveRequest& r, std::vector<std::string>& notes)
                                           "seconds): use form='recursive', or raise budget",
                                           model.model.name, r.budget));
     }
-    if (only.count("tau") != 0) add_inverse_dynamics(eq);
+    add_requested_terms(eq, only);
     select_terms(eq, only);
   }
   const AngleScope scope(*model.angles);

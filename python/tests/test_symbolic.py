@@ -44,6 +44,28 @@ def test_closed_forms_equal_the_numbers(rng):
         np.testing.assert_allclose(np.array(G, dtype=float).ravel(), eom.compute_gravity(model, data, q), atol=1e-11)
 
 
+@pytest.mark.parametrize("path", [example("three_link.yaml"), example("two_link_arm.yaml")])
+def test_closed_form_partials_equal_the_analytic_ones(path, rng):
+    # eom derive --only dtau_dq,...: GiNaC's derivatives of the closed forms = the recursive partials
+    terms = ["dtau_dq", "dtau_dv", "dG_dq", "dCqd_dq", "dCqd_dv"]
+    eq = eom.derive(path, only=terms)
+    model = eom.load_model(path)
+    data = eom.Data(model)
+    f = sympy.lambdify(eq.q + eq.qd + eq.qdd, [eq[t] for t in terms], "numpy")
+    n = model.nv
+    for _ in range(3):
+        q, qd, qdd = rng.uniform(-2, 2, n), rng.uniform(-1, 1, n), rng.uniform(-1, 1, n)
+        closed = [np.array(m, dtype=float) for m in f(*q, *qd, *qdd)]
+        dq, dv = (x.copy() for x in eom.compute_inverse_dynamics_derivatives(model, data, q, qd, qdd))
+        np.testing.assert_allclose(closed[0], dq, atol=1e-11)
+        np.testing.assert_allclose(closed[1], dv, atol=1e-11)
+        np.testing.assert_allclose(closed[2], eom.compute_gravity_derivatives(model, data, q), atol=1e-11)
+        cq, cv = (x.copy() for x in eom.compute_coriolis_vector_derivatives(model, data, q, qd))
+        np.testing.assert_allclose(closed[3], cq, atol=1e-11)
+        np.testing.assert_allclose(closed[4], cv, atol=1e-11)
+        assert np.abs(dq).max() > 0.1  # a state where the partials are not zero
+
+
 def test_kept_symbols_and_the_recursive_form_of_a_urdf_robot(rng):
     arm = eom.derive(example("two_link_arm.yaml"), only=["D"], keep_symbolic=["m2", "l1"])
     assert {str(s) for s in arm.parameters} == {"m2", "l1"}

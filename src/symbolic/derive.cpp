@@ -2,6 +2,7 @@
 // symbols as TrigPolys, then the same algorithms as the numeric path.
 #include "eom/symbolic/derive.hpp"
 
+#include "eom/algorithm/check.hpp"
 #include "eom/algorithm/contact.hpp"
 #include "eom/algorithm/coriolis.hpp"
 #include "eom/algorithm/energy.hpp"
@@ -27,13 +28,68 @@ const std::vector<std::string>& standard_term_order() {
   return order;
 }
 
+const std::vector<std::string>& partial_terms() {
+  static const std::vector<std::string> terms = {"dG_dq", "dCqd_dq", "dCqd_dv", "dtau_dq", "dtau_dv"};
+  return terms;
+}
+
 const std::vector<std::string>& selectable_terms() {
   static const std::vector<std::string> terms = [] {
     std::vector<std::string> t = standard_term_order();
     t.push_back("tau");
+    for (const std::string& p : partial_terms()) t.push_back(p);
     return t;
   }();
   return terms;
+}
+
+namespace {
+
+// the term a partial differentiates ("dtau_dq" -> "tau") and by what ("q" or "v")
+std::pair<std::string, std::string> partial_of(const std::string& partial) {
+  const std::size_t bar = partial.find('_');
+  return {partial.substr(1, bar - 1), partial.substr(bar + 2)};
+}
+
+}  // namespace
+
+std::set<std::string> terms_needed(const std::set<std::string>& only) {
+  std::set<std::string> needed;
+  for (const std::string& t : only) {
+    const bool partial = std::find(partial_terms().begin(), partial_terms().end(), t) != partial_terms().end();
+    const std::string base = partial ? partial_of(t).first : t;
+    if (base == "tau") {
+      needed.insert({"D", "Cqd", "G"});
+    } else {
+      needed.insert(base);
+    }
+  }
+  return needed;
+}
+
+void add_requested_terms(Equations& eq, const std::set<std::string>& only) {
+  bool tau = only.count("tau") != 0;
+  for (const std::string& p : partial_terms()) tau = tau || (only.count(p) != 0 && partial_of(p).first == "tau");
+  if (tau && eq.terms.count("tau") == 0) add_inverse_dynamics(eq);
+  for (const std::string& p : partial_terms()) {
+    if (only.count(p) == 0) continue;
+    if (eq.q.size() != eq.qd.size()) {
+      throw ArgumentError("the closed-form partial " + p + " needs a model whose q has no quaternion (nq = nv); "
+                          "eom eval --derivatives evaluates it for floating bases");
+    }
+    const auto [term, by] = partial_of(p);
+    const ExMatrix& f = eq.terms.at(term);
+    const std::vector<GiNaC::symbol>& x = by == "q" ? eq.q : eq.qd;
+    const int n = static_cast<int>(x.size());
+    ExMatrix out(f.rows, n);
+    for (int i = 0; i < f.rows; ++i) {
+      for (int k = 0; k < n; ++k) out(i, k) = f(i, 0).diff(x[static_cast<std::size_t>(k)]).expand();
+    }
+    eq.order.push_back(p);
+    eq.descriptions[p] = "d " + term + " / d " + (by == "q" ? std::string("q") : std::string("qd")) + " (column k: by " +
+                         (by == "q" ? std::string("q_k") : std::string("qd_k")) + ")";
+    eq.terms[p] = out;
+  }
 }
 
 void add_inverse_dynamics(Equations& eq) {
@@ -66,8 +122,11 @@ void select_terms(Equations& eq, const std::set<std::string>& only) {
     }
   }
   eq.order = order;
-  // accelerations are arguments only where tau is printed
-  if (eq.terms.count("tau") == 0 && eq.terms.count("Y") == 0) eq.qdd.clear();
+  // accelerations are arguments only where tau (or its partials, or Y) is printed
+  if (eq.terms.count("tau") == 0 && eq.terms.count("Y") == 0 && eq.terms.count("dtau_dq") == 0 &&
+      eq.terms.count("dtau_dv") == 0) {
+    eq.qdd.clear();
+  }
 }
 
 GiNaC::lst Equations::point(const std::vector<double>& q_values,

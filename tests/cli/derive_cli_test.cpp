@@ -272,6 +272,9 @@ INSTANTIATE_TEST_SUITE_P(
     Cases, SymbolicBadInput,
     ::testing::Values(
         BadRun{"unknown_term", "derive " + kBiped + " --only D,X", "--only: error: unknown term 'X'"},
+        BadRun{"unknown_partial", "derive " + kBiped + " --only dtau_dx", "unknown term 'dtau_dx' (did you mean 'dtau_dq'?)"},
+        BadRun{"recursive_partial", "derive " + kBiped + " --form recursive --only dG_dq",
+               "--only: error: the recursive form gives D, Cqd, G, B and tau, not 'dG_dq' (the partials are closed forms of the Lagrange form)"},
         BadRun{"unknown_kept", "derive " + kBiped + " --keep-symbolic m_lg", "did you mean 'm_leg'?"},
         BadRun{"unknown_format", "derive " + kBiped + " --format word", "--format"},
         BadRun{"coordinate_twice", "lagrange " + kBadEnergy, "bad_energy.yaml:1: error: coordinate 'a' is named twice"},

@@ -90,6 +90,20 @@ const std::vector<std::string>& selectable_terms();
 /// the terms D, Cqd and G.
 void add_inverse_dynamics(Equations& eq);
 
+/// The partial derivatives `--only` may also name, each of one term by q or qd:
+/// dG_dq, dCqd_dq, dCqd_dv, dtau_dq, dtau_dv.
+const std::vector<std::string>& partial_terms();
+
+/// The terms to derive for `only`: the standard terms it names, and those
+/// tau and the partials are made from (D, Cqd, G).
+std::set<std::string> terms_needed(const std::set<std::string>& only);
+
+/// After deriving terms_needed(only): adds tau and the partials `only` names.
+/// A partial's column k is d/dq_k (or d/dqd_k) of the term; that is the
+/// derivative along integrate()'s tangents only when q has no quaternion, so
+/// partials of a model with nq != nv are refused (ArgumentError).
+void add_requested_terms(Equations& eq, const std::set<std::string>& only);
+
 /// Keeps only the terms in `only` (all when it is empty), in output order.
 void select_terms(Equations& eq, const std::set<std::string>& only);
 
