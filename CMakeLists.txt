@@ -94,6 +94,7 @@ add_library(eom
   src/plot/svg_plot.cpp
   src/plot/animation.cpp
   src/codegen/traced.cpp
+  src/codegen/traced_instances.cpp
   src/codegen/codegen.cpp
   src/simulation/ode_integrator.cpp
   src/simulation/controller.cpp

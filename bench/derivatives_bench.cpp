@@ -13,6 +13,11 @@
 #include "eom/eom.hpp"
 #include "eom/io/build_model.hpp"
 #include "peers/peer.hpp"
+// `eom codegen --derivatives` headers written at build time
+#include "biped.hpp"
+#if EOM_BENCH_SOLO12_HEADER
+#include "solo12_floating.hpp"
+#endif
 
 namespace {
 
@@ -37,6 +42,8 @@ struct Case {
   Eigen::VectorXd q, qd, qdd, tau, e, q_plus, q_minus, out;
   Eigen::MatrixXd J, Jv;
   std::unique_ptr<eom::bench::TransitionPeer> mujoco;
+  void (*generated)(const double*, const double*, const double*, double*, double*) = nullptr;
+  Eigen::MatrixXd gen_dq, gen_dv;
 };
 
 // central differences: 2 nv evaluations along q's tangent directions, 2 nv along qd
@@ -119,6 +126,23 @@ int main(int argc, char** argv) {
         return eom::compute_forward_dynamics_tau(s->model, *s->data, q, qd, s->tau);
       });
     });
+    // the generated partials, checked against the library's first
+    if (x->name == "biped") x->generated = &eom_generated::biped::inverse_dynamics_derivatives;
+#if EOM_BENCH_SOLO12_HEADER
+    if (x->name == "solo12_floating") x->generated = &eom_generated::solo12_floating::inverse_dynamics_derivatives;
+#endif
+    if (x->generated) {
+      x->gen_dq = x->gen_dv = Eigen::MatrixXd::Zero(nv, nv);
+      x->generated(x->q.data(), x->qd.data(), x->qdd.data(), x->gen_dq.data(), x->gen_dv.data());
+      eom::compute_inverse_dynamics_derivatives(x->model, *x->data, x->q, x->qd, x->qdd);
+      const double error = std::max((x->gen_dq - x->data->dtau_dq).cwiseAbs().maxCoeff(),
+                                    (x->gen_dv - x->data->dtau_dv).cwiseAbs().maxCoeff()) /
+                           (1 + x->data->dtau_dq.cwiseAbs().maxCoeff());
+      if (error > 1e-10) std::fprintf(stderr, "%s: the generated partials differ by %.1e -- CHECK THIS\n", x->name.c_str(), error);
+      add("ID_derivatives_codegen", [](Case* s) {
+        s->generated(s->q.data(), s->qd.data(), s->qdd.data(), s->gen_dq.data(), s->gen_dv.data());
+      });
+    }
     // MuJoCo's finite-difference derivatives of a step, checked against eom's partials where it shares the coordinates
     try {
       x->mujoco = eom::bench::make_mujoco_transition_peer(x->model, {x->q, x->qd, x->qdd, x->tau});
@@ -145,9 +169,10 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&reporter);
   std::printf("\nus per call; deriv/ID: the analytic partials over one inverse dynamics (target <= 3), deriv/FD over one\n"
               "forward dynamics (<= 5); FDiff/deriv: central differences by eom's own ID or FD over the analytic partials (>= 10)\n\n");
-  std::printf("MuJoCo x: MuJoCo's mjd_transitionFD (centred) over eom's forward-dynamics partials (>= 10)\n\n");
-  std::printf("%-16s %3s %8s %10s %8s %9s | %8s %10s %8s %9s %10s %9s\n", "model", "nv", "ID", "ID deriv", "/ID", "FDiff x", "FD",
-              "FD deriv", "/FD", "FDiff x", "MuJoCo us", "MuJoCo x");
+  std::printf("MuJoCo x: MuJoCo's mjd_transitionFD (centred) over eom's forward-dynamics partials (>= 10)\n");
+  std::printf("codegen: the ID partials from `eom codegen --derivatives` (us; x: the library's time over it)\n\n");
+  std::printf("%-16s %3s %8s %10s %8s %9s | %8s %10s %8s %9s %10s %9s | %10s %6s\n", "model", "nv", "ID", "ID deriv", "/ID",
+              "FDiff x", "FD", "FD deriv", "/FD", "FDiff x", "MuJoCo us", "MuJoCo x", "codegen us", "x");
   for (const auto& c : cases) {
     const auto us = [&](const char* what) {
       const auto it = reporter.ns.find(c->name + "/" + what);
@@ -157,9 +182,15 @@ int main(int argc, char** argv) {
     if (us("MuJoCo_transitionFD") > 0) {
       std::snprintf(mujoco, sizeof mujoco, "%10.3f %9.1f", us("MuJoCo_transitionFD"), us("MuJoCo_transitionFD") / us("FD_derivatives"));
     }
-    std::printf("%-16s %3d %8.3f %10.3f %8.2f %9.1f | %8.3f %10.3f %8.2f %9.1f %s\n", c->name.c_str(), c->model.nv, us("ID"),
+    char generated[32] = "         -      -";
+    if (us("ID_derivatives_codegen") > 0) {
+      std::snprintf(generated, sizeof generated, "%10.3f %6.1f", us("ID_derivatives_codegen"),
+                    us("ID_derivatives") / us("ID_derivatives_codegen"));
+    }
+    std::printf("%-16s %3d %8.3f %10.3f %8.2f %9.1f | %8.3f %10.3f %8.2f %9.1f %s | %s\n", c->name.c_str(), c->model.nv, us("ID"),
                 us("ID_derivatives"), us("ID_derivatives") / us("ID"), us("ID_finite_differences") / us("ID_derivatives"), us("FD"),
-                us("FD_derivatives"), us("FD_derivatives") / us("FD"), us("FD_finite_differences") / us("FD_derivatives"), mujoco);
+                us("FD_derivatives"), us("FD_derivatives") / us("FD"), us("FD_finite_differences") / us("FD_derivatives"), mujoco,
+                generated);
   }
   return 0;
 }

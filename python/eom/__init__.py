@@ -53,10 +53,11 @@ from . import _eom
 __version__ = "0.1.0"
 
 
-def codegen(model, name):
+def codegen(model, name, derivatives=False):
     """eom codegen: a C++ header with the dynamics unrolled for `model`
-    (same as generate_dynamics_header)."""
-    return generate_dynamics_header(model, name)
+    (same as generate_dynamics_header); derivatives=True adds
+    inverse_dynamics_derivatives (eom codegen --derivatives)."""
+    return generate_dynamics_header(model, name, derivatives)
 
 
 # the short names: eom.mass_matrix is eom.compute_mass_matrix

@@ -98,13 +98,13 @@ void bind_symbolic(py::module_& m) {
       "(eom derive --format json as a string, the notes and warnings): eom.derive turns it into SymPy.");
   m.def(
       "generate_dynamics_header",
-      [](const Model& model, const std::string& name) {
+      [](const Model& model, const std::string& name, bool derivatives) {
         const py::gil_scoped_release release;
-        return generate_dynamics_header(model, name);
+        return generate_dynamics_header(model, name, nullptr, derivatives);
       },
-      py::arg("model"), py::arg("name"),
-      "eom codegen: a C++ header with mass_matrix, coriolis_vector, gravity and inverse_dynamics unrolled for this model, "
-      "in namespace eom_generated::<name>.");
+      py::arg("model"), py::arg("name"), py::arg("derivatives") = false,
+      "eom codegen: a C++ header with mass_matrix, coriolis_vector, gravity and inverse_dynamics (and with derivatives "
+      "inverse_dynamics_derivatives) unrolled for this model, in namespace eom_generated::<name>.");
 }
 
 }  // namespace eom::python

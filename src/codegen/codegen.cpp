@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "eom/algorithm/derivatives.hpp"
 #include "eom/codegen/local_frame_algorithms.hpp"
 #include "eom/codegen/traced.hpp"
 #include "eom/model/lump_fixed_links.hpp"
@@ -105,7 +106,8 @@ std::string function_body(const ExpressionGraph& g, const std::vector<std::pair<
 
 }  // namespace
 
-std::string generate_dynamics_header(const Model& full, const std::string& name, GeneratedCodeStats* stats) {
+std::string generate_dynamics_header(const Model& full, const std::string& name, GeneratedCodeStats* stats,
+                                     bool derivatives) {
   const Model model = lump_fixed_links(full);
   const int nq = model.nq, nv = model.nv;
   GeneratedCodeStats counts;
@@ -150,6 +152,22 @@ std::string generate_dynamics_header(const Model& full, const std::string& name,
         return vector_outputs("tau", local::inverse_dynamics(m, inputs("q", nq), inputs("v", nv), &a, true));
       },
       &counts.inverse_dynamics);
+  // the partials: the library's world-frame sweep itself, traced (see traced_instances.cpp)
+  const std::string dtau = !derivatives ? std::string() : trace(
+      [&](const ModelTpl<Traced>& m) {
+        DataTpl<Traced> data(m);
+        const VecX<Traced> q = inputs("q", nq), v = inputs("v", nv), a = inputs("a", nv);
+        compute_inverse_dynamics_derivatives(m, data, VecRef<Traced>(q), VecRef<Traced>(v), VecRef<Traced>(a));
+        std::vector<std::pair<std::string, int>> out;
+        for (int c = 0; c < nv; ++c) {
+          for (int r = 0; r < nv; ++r) {
+            out.push_back({fmt::format("dtau_dq[{}]", r + nv * c), data.dtau_dq(r, c).id()});
+            out.push_back({fmt::format("dtau_dv[{}]", r + nv * c), data.dtau_dv(r, c).id()});
+          }
+        }
+        return out;
+      },
+      &counts.inverse_dynamics_derivatives);
   if (stats) *stats = counts;
 
   std::string coordinates, velocities;
@@ -162,7 +180,8 @@ std::string generate_dynamics_header(const Model& full, const std::string& name,
     << "// Velocities  v (" << nv << "): " << velocities << "\n"
     << "// Units SI; D is column major; a free joint's quaternion (x y z w) must be unit.\n"
     << "// Operations: D " << counts.mass_matrix << ", C v " << counts.coriolis_vector << ", G " << counts.gravity
-    << ", inverse dynamics " << counts.inverse_dynamics << ".\n"
+    << ", inverse dynamics " << counts.inverse_dynamics
+    << (derivatives ? ", its partials " + std::to_string(counts.inverse_dynamics_derivatives) : std::string()) << ".\n"
     << "#pragma once\n\n#include <cmath>\n\n#include <Eigen/Core>\n\n"
     << "namespace eom_generated::" << name << " {\n\n"
     << "inline constexpr int nq = " << nq << ";\ninline constexpr int nv = " << nv << ";\n\n"
@@ -175,6 +194,11 @@ std::string generate_dynamics_header(const Model& full, const std::string& name,
     << "/// tau = D(q) a + C(q, v) v + G(q), by recursive Newton-Euler.\n"
     << "inline void inverse_dynamics(const double* q, const double* v, const double* a, double* tau) {\n" << tau
     << "}\n\n"
+    << (derivatives ? "/// d tau / d q and d tau / d v (nv x nv each, column major; d tau / d a is D). Column k of d tau / d q is\n"
+                      "/// the derivative along integrate()'s k-th tangent direction (a free joint: its body-frame twist).\n"
+                      "inline void inverse_dynamics_derivatives(const double* q, const double* v, const double* a, double* dtau_dq,\n"
+                      "                                         double* dtau_dv) {\n" + dtau + "}\n\n"
+                    : std::string())
     << "using Configuration = Eigen::Matrix<double, nq, 1>;\n"
     << "using Vector = Eigen::Matrix<double, nv, 1>;\n"
     << "using Matrix = Eigen::Matrix<double, nv, nv>;\n\n"
@@ -183,7 +207,13 @@ std::string generate_dynamics_header(const Model& full, const std::string& name,
     << "  coriolis_vector(q.data(), v.data(), c.data());\n  return c;\n}\n"
     << "inline Vector gravity(const Configuration& q) {\n  Vector g;\n  gravity(q.data(), g.data());\n  return g;\n}\n"
     << "inline Vector inverse_dynamics(const Configuration& q, const Vector& v, const Vector& a) {\n  Vector tau;\n"
-    << "  inverse_dynamics(q.data(), v.data(), a.data(), tau.data());\n  return tau;\n}\n\n"
+    << "  inverse_dynamics(q.data(), v.data(), a.data(), tau.data());\n  return tau;\n}\n"
+    << (derivatives
+            ? "inline void inverse_dynamics_derivatives(const Configuration& q, const Vector& v, const Vector& a, Matrix& dtau_dq,\n"
+              "                                         Matrix& dtau_dv) {\n"
+              "  inverse_dynamics_derivatives(q.data(), v.data(), a.data(), dtau_dq.data(), dtau_dv.data());\n}\n"
+            : "")
+    << "\n"
     << "}  // namespace eom_generated::" << name << "\n";
   return h.str();
 }

@@ -29,14 +29,24 @@ struct Generated {
   void (*Cqd)(const double*, const double*, double*);
   void (*G)(const double*, double*);
   void (*tau)(const double*, const double*, const double*, double*);
+  void (*dtau)(const double*, const double*, const double*, double*, double*);
 };
 #define EOM_GENERATED(ns)                                                                                      \
   Generated {                                                                                                  \
     ns::nq, ns::nv, static_cast<void (*)(const double*, double*)>(&ns::mass_matrix),                           \
         static_cast<void (*)(const double*, const double*, double*)>(&ns::coriolis_vector),                    \
         static_cast<void (*)(const double*, double*)>(&ns::gravity),                                           \
-        static_cast<void (*)(const double*, const double*, const double*, double*)>(&ns::inverse_dynamics) \
+        static_cast<void (*)(const double*, const double*, const double*, double*)>(&ns::inverse_dynamics),    \
+        nullptr                                                                                                \
   }
+// a header written with --derivatives
+#define EOM_GENERATED_WITH_DERIVATIVES(ns)                                                                           \
+  [] {                                                                                                               \
+    Generated g = EOM_GENERATED(ns);                                                                                 \
+    g.dtau = static_cast<void (*)(const double*, const double*, const double*, double*, double*)>(                   \
+        &ns::inverse_dynamics_derivatives);                                                                          \
+    return g;                                                                                                        \
+  }()
 
 void expect_agreement(const Generated& gen, const Model& model) {
   ASSERT_EQ(gen.nq, model.nq);
@@ -57,11 +67,20 @@ void expect_agreement(const Generated& gen, const Model& model) {
     EXPECT_MATRIX_NEAR(Cqd, compute_coriolis_vector(model, data, q, v), 1e-11 * scale);
     EXPECT_MATRIX_NEAR(G, compute_gravity(model, data, q), 1e-11 * scale);
     EXPECT_MATRIX_NEAR(tau, compute_inverse_dynamics(model, data, q, v, a), 1e-11 * scale);
+    // the partials, traced from the library's own sweep
+    if (gen.dtau == nullptr) continue;
+    Eigen::MatrixXd dq(model.nv, model.nv), dv(model.nv, model.nv);
+    gen.dtau(q.data(), v.data(), a.data(), dq.data(), dv.data());
+    compute_inverse_dynamics_derivatives(model, data, q, v, a);
+    const double dscale = 1 + data.dtau_dq.cwiseAbs().maxCoeff();
+    EXPECT_MATRIX_NEAR(dq, data.dtau_dq, 1e-11 * dscale);
+    EXPECT_MATRIX_NEAR(dv, data.dtau_dv, 1e-11 * dscale);
   }
 }
 
 TEST(Codegen, BipedAgreesWithLibrary) {
-  expect_agreement(EOM_GENERATED(eom_generated::biped_unrolled), load_model(EOM_SOURCE_DIR "/examples/three_link.yaml"));
+  expect_agreement(EOM_GENERATED_WITH_DERIVATIVES(eom_generated::biped_unrolled),
+                   load_model(EOM_SOURCE_DIR "/examples/three_link.yaml"));
   // and the Eigen overloads give the same
   namespace gen = eom_generated::biped_unrolled;
   gen::Configuration q = gen::Configuration::Constant(0.3);
@@ -74,7 +93,7 @@ TEST(Codegen, SharedRobotsAgreeWithLibrary) {
   expect_agreement(EOM_GENERATED(eom_generated::panda_unrolled), load_model(test::robots_dir() + "/panda.urdf"));
   ModelSpec spec = read_model_spec(test::robots_dir() + "/solo12.urdf");
   add_floating_base(spec);
-  expect_agreement(EOM_GENERATED(eom_generated::solo12_floating_unrolled), build_model(spec));
+  expect_agreement(EOM_GENERATED_WITH_DERIVATIVES(eom_generated::solo12_floating_unrolled), build_model(spec));
 #else
   GTEST_SKIP() << "no ../shared/robots at configure time: robot headers were not generated";
 #endif

@@ -32,6 +32,28 @@ TEST(Rotation, ClockwiseAxisGivesSeedLinkDirection) {
   EXPECT_MATRIX_NEAR(R * Vec3<double>::UnitY(), Vec3<double>(std::sin(theta), std::cos(theta), 0), 1e-15);
 }
 
+TEST(Rotation, UnitAxisTurnIsRodrigues) {
+  // forward kinematics' fast path for joints about +-x, +-y, +-z equals R * Rodrigues
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(-3, 3);
+  const Mat3<double> R = rpy_rotation(0.3, -0.5, 1.1);
+  for (int unit = 0; unit < 6; ++unit) {
+    const Vec3<double> axis = (unit < 3 ? 1.0 : -1.0) * Vec3<double>::Unit(unit % 3);
+    EXPECT_EQ(unit_axis(axis), unit);
+    for (int t = 0; t < 5; ++t) {
+      const double theta = u(rng);
+      Mat3<double> out;
+      rotate_about_unit_axis(R, unit, theta, out);
+      EXPECT_MATRIX_NEAR(out, Mat3<double>(R * axis_angle_rotation(axis, theta)), 1e-15);
+    }
+  }
+  EXPECT_EQ(unit_axis(Vec3<double>(0, 0.6, 0.8)), -1);
+  EXPECT_EQ(unit_axis(Vec3<double>(1e-17, 0, 1)), -1);
+  Mat3<double> A = Mat3<double>::NullaryExpr([&] { return u(rng); });
+  const Mat3<double> I = A * A.transpose();
+  EXPECT_MATRIX_NEAR(rotate_symmetric(R, I), Mat3<double>(R * I * R.transpose()), 1e-14);
+}
+
 TEST(Rotation, RpyIsZYXFixedAxes) {
   const double r = 0.3, p = -0.5, y = 1.1;
   const Mat3<double> expected = axis_angle_rotation<double>(Vec3<double>::UnitZ(), y) *

@@ -11,15 +11,18 @@ namespace eom {
 
 struct GeneratedCodeStats {
   int mass_matrix = 0, coriolis_vector = 0, gravity = 0, inverse_dynamics = 0;  // operations each
+  int inverse_dynamics_derivatives = 0;
 };
 
 /// The header for `model` (fixed-joint links lumped first) in namespace
 /// `eom_generated::<name>`: nq, nv, mass_matrix(q, D), coriolis_vector(q, v,
-/// Cqd), gravity(q, G), inverse_dynamics(q, v, a, tau) on raw arrays (D column
-/// major), and Eigen overloads. Constants within 1e-14 of 0 or +-1 (URDF
+/// Cqd), gravity(q, G), inverse_dynamics(q, v, a, tau) and, with
+/// `derivatives`, inverse_dynamics_derivatives(q, v, a, dtau_dq, dtau_dv) (the
+/// library's partials traced: about six times inverse dynamics' operations) on
+/// raw arrays (matrices column major), and Eigen overloads. Constants within 1e-14 of 0 or +-1 (URDF
 /// rotations from rpy, e.g. cos(pi/2)) are taken as exact. A free joint's
 /// quaternion must have unit norm. `name` must be a C++ identifier.
 std::string generate_dynamics_header(const Model& model, const std::string& name,
-                                     GeneratedCodeStats* stats = nullptr);
+                                     GeneratedCodeStats* stats = nullptr, bool derivatives = false);
 
 }  // namespace eom

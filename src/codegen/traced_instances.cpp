@@ -1,0 +1,12 @@
+// The data and the world-frame algorithms `eom codegen` traces directly (the
+// dynamics' partials), instantiated for the recording scalar Traced.
+#include "eom/algorithm/detail/derivatives_impl.hpp"
+#include "eom/algorithm/detail/kinematics_impl.hpp"
+#include "eom/codegen/traced.hpp"
+#include "eom/model/detail/data_impl.hpp"
+
+namespace eom {
+template struct DataTpl<Traced>;
+EOM_INSTANTIATE_KINEMATICS(Traced)
+EOM_INSTANTIATE_DERIVATIVES(Traced)
+}  // namespace eom
