@@ -55,6 +55,7 @@ add_library(eom_dynamics
   src/algorithm/constrained_dynamics.cpp
   src/algorithm/impact.cpp
   src/algorithm/derivatives.cpp
+  src/algorithm/impact_derivatives.cpp
   src/io/error.cpp
   src/io/text_file.cpp
   src/io/model_description.cpp

@@ -43,6 +43,7 @@ struct Case {
   Eigen::MatrixXd J, Jv;
   std::unique_ptr<eom::bench::TransitionPeer> mujoco;
   void (*generated)(const double*, const double*, const double*, double*, double*) = nullptr;
+  eom::ContactSet closed;  // the impact's contacts (biped: foot 2; legged robots: all four feet)
   Eigen::MatrixXd gen_dq, gen_dv;
 };
 
@@ -89,6 +90,14 @@ int main(int argc, char** argv) {
     eom::LoadOptions options;
     options.floating_base = r.floating;
     c->model = eom::load_model(r.file, options);
+    if (r.name == "biped") c->closed = c->model.contacts({"foot2"});
+    if (r.name == "solo12_floating" || r.name == "hyq_floating") {
+      const std::vector<std::string> feet = r.name == "solo12_floating"
+                                                ? std::vector<std::string>{"FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"}
+                                                : std::vector<std::string>{"lf_foot", "rf_foot", "lh_foot", "rh_foot"};
+      for (const std::string& f : feet) eom::add_contact(c->model, f, f, Eigen::Vector3d::Zero(), eom::ContactType::kPoint);
+      c->closed = c->model.contacts(feet);
+    }
     c->data = std::make_unique<Data>(c->model);
     std::mt19937 rng(42);
     std::uniform_real_distribution<double> u(-1, 1);
@@ -126,6 +135,16 @@ int main(int argc, char** argv) {
         return eom::compute_forward_dynamics_tau(s->model, *s->data, q, qd, s->tau);
       });
     });
+    // the impact map's partials beside central differences of the impact map
+    if (!x->closed.empty()) {
+      add("impact", [](Case* s) { eom::compute_impact(s->model, *s->data, s->q, s->qd, s->closed); });
+      add("impact_derivatives", [](Case* s) { eom::compute_impact_derivatives(s->model, *s->data, s->q, s->qd, s->closed); });
+      add("impact_finite_differences", [](Case* s) {
+        finite_differences(*s, [s](const Eigen::VectorXd& q, const Eigen::VectorXd& qd) -> const Eigen::VectorXd& {
+          return eom::compute_impact(s->model, *s->data, q, qd, s->closed);
+        });
+      });
+    }
     // the generated partials, checked against the library's first
     if (x->name == "biped") x->generated = &eom_generated::biped::inverse_dynamics_derivatives;
 #if EOM_BENCH_SOLO12_HEADER
@@ -191,6 +210,17 @@ int main(int argc, char** argv) {
                 us("ID_derivatives"), us("ID_derivatives") / us("ID"), us("ID_finite_differences") / us("ID_derivatives"), us("FD"),
                 us("FD_derivatives"), us("FD_derivatives") / us("FD"), us("FD_finite_differences") / us("FD_derivatives"), mujoco,
                 generated);
+  }
+  std::printf("\nthe impact map (biped: foot 2 strikes; quadrupeds: four feet): its partials over one impact, and central\n"
+              "differences by the impact map over the partials\n\n");
+  std::printf("%-16s %3s %10s %14s %8s %9s\n", "model", "nv", "impact us", "partials us", "/impact", "FDiff x");
+  for (const auto& c : cases) {
+    const auto it = reporter.ns.find(c->name + "/impact");
+    if (it == reporter.ns.end()) continue;
+    const double impact = it->second / 1000, partials = reporter.ns[c->name + "/impact_derivatives"] / 1000,
+                 differences = reporter.ns[c->name + "/impact_finite_differences"] / 1000;
+    std::printf("%-16s %3d %10.3f %14.3f %8.2f %9.1f\n", c->name.c_str(), c->model.nv, impact, partials, partials / impact,
+                differences / partials);
   }
   return 0;
 }

@@ -21,6 +21,7 @@ struct ImpactCliOptions {
   std::vector<std::string> contact, hold, release;
   std::string q, qd;
   bool relabel = false;
+  bool derivatives = false;
   double mu = -1;  // < 0: no friction check
   double restitution = 0;
   std::string format = "text";
@@ -157,6 +158,26 @@ void run_impact(ImpactCliOptions& o) {
     }
     out["relabelled"] = {{"q", values(data.reset_q)}, {"qd", values(data.reset_qd)}, {"contacts", relabelled_contacts}};
   }
+  if (o.derivatives) {
+    // the map's partials (docs/conventions.md#derivatives), from a workspace of their own
+    Data partials(model);
+    compute_impact_derivatives(model, partials, q, qd, closed, {o.restitution});
+    const auto rows = [](const Eigen::MatrixXd& m) {
+      nlohmann::json out = nlohmann::json::array();
+      for (Eigen::Index r = 0; r < m.rows(); ++r) {
+        out.push_back(std::vector<double>(m.cols()));
+        for (Eigen::Index c = 0; c < m.cols(); ++c) out.back()[static_cast<std::size_t>(c)] = m(r, c);
+      }
+      return out;
+    };
+    require_finite(partials.dqd_plus_dq, "dqd_plus_dq");
+    out["dqd_plus_dq"] = rows(partials.dqd_plus_dq);
+    out["dqd_plus_dqd_minus"] = rows(partials.dqd_plus_dqd_minus);
+    write_labelled(text, "dqd_plus_dq", "d qd+ / d q; columns: q's tangent directions, in velocity order",
+                   partials.dqd_plus_dq, p);
+    write_labelled(text, "dqd_plus_dqd_minus", "d qd+ / d qd-; columns: velocities", partials.dqd_plus_dqd_minus, p);
+    text << "\n";
+  }
   out["warnings"] = problems;
   for (const std::string& w : problems) report_after_commit("eom impact: warning: " + w);
   write_output(o.output, o.format == "json" ? out.dump(2) + "\n" : text.str());
@@ -178,6 +199,9 @@ Run add_impact(CLI::App& app) {
   sub->add_option("--q", o->q, "Configuration at the impact")->required();
   sub->add_option("--qd", o->qd, "Velocity just before the impact")->required();
   sub->add_flag("--relabel", o->relabel, "Then apply the model's relabel map (the legs swap roles)");
+  sub->add_flag("--derivatives", o->derivatives,
+                "Also the impact map's analytic partials dqd_plus_dq (along q's tangent directions) and "
+                "dqd_plus_dqd_minus");
   sub->add_option("--mu", o->mu, "Friction coefficient: warn when an impulse leaves the friction cone")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--restitution", o->restitution, "Restitution e in [0, 1] (default 0: plastic impact)");

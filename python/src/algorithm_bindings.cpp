@@ -305,6 +305,17 @@ void bind_algorithms(py::module_& m) {
         },
         arg("model"), arg("data"), arg("q"), arg("qd_minus"), arg("closed"), arg("restitution") = 0.0,
         "The impact map with the contacts `closed` held after it: data.qd_plus, data.contact_impulse (Lambda, N s).");
+  m.def("compute_impact_derivatives",
+        [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd_minus, const py::object& closed, double restitution) {
+          check_finite("compute_impact_derivatives", "q", q);
+          check_finite("compute_impact_derivatives", "qd_minus", qd_minus);
+          check_fits("compute_impact_derivatives", model, data);
+          compute_impact_derivatives(model, *data.data, q, qd_minus, contact_set_argument(model, closed),
+                                     impact_options(restitution));
+          return py::make_tuple(data.view(Field::kDqdPlusDq), data.view(Field::kDqdPlusDqdMinus));
+        },
+        arg("model"), arg("data"), arg("q"), arg("qd_minus"), arg("closed"), arg("restitution") = 0.0,
+        "Analytic partials of the impact map: (data.dqd_plus_dq, data.dqd_plus_dqd_minus); q along integrate's tangents.");
   m.def("compute_reset",
         [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd_minus, const py::object& closed, double restitution) {
           check_finite("compute_reset", "q", q);

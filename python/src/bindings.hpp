@@ -36,7 +36,7 @@ enum class Field {
   kContactP, kContactV, kContactJ, kContactJdqd, kContactForce, kContactImpulse,
   kQddDu, kQdPlus, kContactVPlus, kResetQ, kResetQd, kContactAnchor,
   kLinkR, kLinkP, kLinkCom, kLinkV, kLinkComVel,
-  kDtauDq, kDtauDv, kDqddDq, kDqddDv, kDqddDtau,
+  kDtauDq, kDtauDv, kDqddDq, kDqddDv, kDqddDtau, kDqdPlusDq, kDqdPlusDqdMinus,
   kCount
 };
 

@@ -55,6 +55,8 @@ constexpr FieldInfo kFields[] = {
     {Field::kDqddDq, "dqdd_dq", "d qdd / d q of the forward dynamics (nv x nv), compute_forward_dynamics_derivatives"},
     {Field::kDqddDv, "dqdd_dv", "d qdd / d qd (nv x nv)"},
     {Field::kDqddDtau, "dqdd_dtau", "d qdd / d tau = D^-1 (nv x nv)"},
+    {Field::kDqdPlusDq, "dqd_plus_dq", "d qd+ / d q of the impact map (nv x nv), compute_impact_derivatives"},
+    {Field::kDqdPlusDqdMinus, "dqd_plus_dqd_minus", "d qd+ / d qd- (nv x nv)"},
 };
 static_assert(std::size(kFields) == static_cast<std::size_t>(Field::kCount));
 
@@ -132,6 +134,8 @@ const py::object& PyData::view(Field f) {
     case Field::kDqddDq: v = matrix_view(d.dqdd_dq, owner); break;
     case Field::kDqddDv: v = matrix_view(d.dqdd_dv, owner); break;
     case Field::kDqddDtau: v = matrix_view(d.dqdd_dtau, owner); break;
+    case Field::kDqdPlusDq: v = matrix_view(d.dqd_plus_dq, owner); break;
+    case Field::kDqdPlusDqdMinus: v = matrix_view(d.dqd_plus_dqd_minus, owner); break;
     case Field::kCount: break;
   }
   return v;

@@ -164,6 +164,29 @@ def test_float64_inputs_are_used_in_place_and_lists_converted():
         eom.compute_mass_matrix(model, data, np.zeros((5, 1)))  # a matrix is not a vector
 
 
+def test_impact_map_partials_are_the_finite_differences_and_the_command_line():
+    path = example("three_link.yaml")
+    model = eom.load_model(path)
+    data, scratch = eom.Data(model), eom.Data(model)
+    q = np.array([0.2955, 0.9553, 3.3416, 2.7416, 0.1])
+    qd = np.array([0.7643, -0.2364, 0.7, -0.4, 0.1])
+    dq, dv = (x.copy() for x in eom.compute_impact_derivatives(model, data, q, qd, ["foot2"], restitution=0.3))
+    h = 1e-6
+    fq, fv = np.zeros_like(dq), np.zeros_like(dv)
+    for k in range(model.nv):
+        e = np.zeros(model.nv)
+        e[k] = h
+        f = lambda x, xd: eom.compute_impact(model, scratch, x, xd, ["foot2"], restitution=0.3).copy()  # noqa: E731
+        fq[:, k] = (f(eom.integrate(model, q, e), qd) - f(eom.integrate(model, q, -e), qd)) / (2 * h)
+        fv[:, k] = (f(q, qd + e) - f(q, qd - e)) / (2 * h)
+    np.testing.assert_allclose(dq, fq, atol=1e-6 * max(1, np.abs(fq).max()))
+    np.testing.assert_allclose(dv, fv, atol=1e-7)
+    ref = cli_json("impact", path, "--contact", "foot2", "--q", numbers(q), "--qd", numbers(qd), "--restitution", "0.3",
+                   "--derivatives")
+    np.testing.assert_allclose(ref["dqd_plus_dq"], dq, atol=1e-12)
+    np.testing.assert_allclose(ref["dqd_plus_dqd_minus"], dv, atol=1e-12)
+
+
 def test_contacts_constrained_dynamics_and_the_impact_equal_the_command_line():
     path = example("three_link.yaml")
     model = eom.load_model(path)

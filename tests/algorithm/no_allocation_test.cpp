@@ -58,6 +58,7 @@ void expect_no_allocation(Model model, std::mt19937& rng) {
     compute_constrained_dynamics(model, data, q, qd, u, all, {100, 20});
     compute_constrained_input_response(model, data, all);
     compute_impact(model, data, q, qd, all, {0.5});
+    compute_impact_derivatives(model, data, q, qd, all, {0.5});
     compute_reset(model, data, q, qd, all);
     integrate(model, q, qd, 0.01, q_next);
     difference(model, q, q_next, dq);

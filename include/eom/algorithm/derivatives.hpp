@@ -7,6 +7,7 @@
 // directions: column k is d/de of f(integrate(q, e_k e)) at e = 0, so they
 // have nv columns also for free joints (whose v is the body-frame twist).
 #pragma once
+#include "eom/algorithm/impact.hpp"
 #include "eom/algorithm/kinematics.hpp"
 #include "eom/model/data.hpp"
 #include "eom/model/model.hpp"
@@ -42,6 +43,18 @@ void compute_gravity_derivatives(const ModelTpl<Scalar>& model, DataTpl<Scalar>&
 template <typename Scalar>
 void compute_coriolis_vector_derivatives(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const VecRef<Scalar>& q,
                                          const VecRef<Scalar>& qd);
+
+/// The partials of the impact map qd+ = Delta(q, qd-) of compute_impact (same
+/// contacts, same restitution e): data.dqd_plus_dq (along integrate()'s
+/// tangents) and data.dqd_plus_dqd_minus (nv x nv); compute_impact's results
+/// stay in data. Differentiating [D -J^T; J 0] [qd+; Lambda] = [D qd-; -e J qd-]
+/// with w = qd+ - qd- and u = qd+ + e qd- held:
+///   D dqd+ - J^T dLambda = -d(D w)/dq + d(J^T Lambda)/dq,   J dqd+ = -d(J u)/dq,
+/// where d(D w)/dq is the inverse dynamics' partial at qd = 0, qdd = w without
+/// gravity, and the contact terms move each point and axis with the twists
+/// above it. Solved with compute_impact's factors. No allocation.
+void compute_impact_derivatives(const Model& model, Data& data, const VecRef<double>& q, const VecRef<double>& qd_minus,
+                                ContactSet closed, const ImpactOptions& options = {});
 
 extern template void compute_coriolis_vector_derivatives(const Model&, Data&, const VecRef<double>&, const VecRef<double>&);
 extern template void compute_inverse_dynamics_derivatives(const Model&, Data&, const VecRef<double>&, const VecRef<double>&,

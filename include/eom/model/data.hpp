@@ -52,6 +52,9 @@ struct DataTpl {
   MatX<Scalar> dtau_dq, dtau_dv;               // inverse dynamics          (nv x nv)
   MatX<Scalar> dqdd_dq, dqdd_dv, dqdd_dtau;    // forward dynamics          (nv x nv)
   Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> dqdd_rhs;  // their solve (nv x 3 nv)
+  MatX<Scalar> dqd_plus_dq, dqd_plus_dqd_minus;  // impact map (compute_impact_derivatives) (nv x nv)
+  MatX<Scalar> contact_dJu_dq;                   // d(J u)/dq of the impact's u      (ncontact_row x nv)
+  MatX<Scalar> derivative_scratch;               // (nv x 4)
   // energies
   Scalar T = Scalar(0);  // kinetic energy, J
   Scalar U = Scalar(0);  // potential energy, J (zero at the world origin)

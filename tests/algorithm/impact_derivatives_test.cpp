@@ -1,0 +1,106 @@
+// Tests the impact map's partials against five-point differences of
+// compute_impact (along integrate()'s tangents for q): the seed's biped
+// striking with foot 2, random fixed and floating trees with point contacts,
+// and floating solo12 landing on two and four feet; plastic and with
+// restitution.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "eom/eom.hpp"
+#include "eom/io/build_model.hpp"
+#include "support/random_model.hpp"
+#include "support/robots.hpp"
+
+namespace eom {
+namespace {
+
+double relative_error(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return (a - b).cwiseAbs().maxCoeff() / std::max(1.0, b.cwiseAbs().maxCoeff());
+}
+
+// false when the contact set loses rank at this state (compute_impact refuses it)
+bool expect_impact_partials_match(const Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                  ContactSet closed, double e, const std::string& what) {
+  Data data(model), scratch(model);
+  try {
+    compute_impact_derivatives(model, data, q, qd, closed, {e});
+  } catch (const ArgumentError&) {
+    return false;
+  }
+  const Eigen::VectorXd qd_plus = data.qd_plus;
+  EXPECT_TRUE(qd_plus.isApprox(compute_impact(model, scratch, q, qd, closed, {e}), 1e-12)) << what;
+  const double h = 1e-4;
+  const auto stencil = [&](const Eigen::VectorXd& a2, const Eigen::VectorXd& a1, const Eigen::VectorXd& b1,
+                           const Eigen::VectorXd& b2) -> Eigen::VectorXd { return (8 * (a1 - b1) - (a2 - b2)) / (12 * h); };
+  const auto impact_at = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& xd) -> Eigen::VectorXd {
+    return compute_impact(model, scratch, x, xd, closed, {e});
+  };
+  Eigen::MatrixXd fq(model.nv, model.nv), fv(model.nv, model.nv);
+  for (int k = 0; k < model.nv; ++k) {
+    Eigen::VectorXd d = Eigen::VectorXd::Zero(model.nv);
+    d[k] = h;
+    fq.col(k) = stencil(impact_at(integrate(model, q, 2 * d), qd), impact_at(integrate(model, q, d), qd),
+                        impact_at(integrate(model, q, -d), qd), impact_at(integrate(model, q, -2 * d), qd));
+    fv.col(k) = stencil(impact_at(q, qd + 2 * d), impact_at(q, qd + d), impact_at(q, qd - d), impact_at(q, qd - 2 * d));
+  }
+  EXPECT_LT(relative_error(data.dqd_plus_dq, fq), 1e-6) << what << " dqd+/dq";
+  EXPECT_LT(relative_error(data.dqd_plus_dqd_minus, fv), 1e-8) << what << " dqd+/dqd-";
+  EXPECT_GT(fq.cwiseAbs().maxCoeff(), 1e-3) << what << ": a state where the map depends on q";
+  return true;
+}
+
+TEST(ImpactDerivatives, SeedBipedFootStrike) {
+  const Model model = load_model(std::string(EOM_SOURCE_DIR) + "/examples/three_link.yaml");
+  std::mt19937 rng(21);
+  for (int trial = 0; trial < 4; ++trial) {
+    const Eigen::VectorXd q = test::random_configuration(rng, model, 1.0);
+    const Eigen::VectorXd qd = test::random_vector(rng, model.nv, 2.0);
+    for (const double e : {0.0, 0.5}) {
+      EXPECT_TRUE(expect_impact_partials_match(model, q, qd, model.contacts({"foot2"}), e, "biped foot2"));
+      EXPECT_TRUE(expect_impact_partials_match(model, q, qd, model.contacts({"foot1", "foot2"}), e, "biped both feet"));
+    }
+  }
+}
+
+TEST(ImpactDerivatives, RandomTreesWithPointContacts) {
+  std::mt19937 rng(22);
+  int checked = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    Model model = trial % 2 == 0 ? test::random_floating_model(rng, 3 + trial) : test::random_model(rng, 3 + trial);
+    if (model.nv == 0) continue;
+    std::uniform_int_distribution<int> pick(0, model.nlink - 1);
+    const int a = pick(rng), b = pick(rng);
+    add_contact(model, "c0", model.link_name[a], test::random_vector(rng, 3, 0.5), ContactType::kPoint);
+    add_contact(model, "c1", model.link_name[b], test::random_vector(rng, 3, 0.5), ContactType::kPoint);
+    const Eigen::VectorXd q = test::random_configuration(rng, model, 1.0);
+    const Eigen::VectorXd qd = test::random_vector(rng, model.nv, 2.0);
+    const std::string what = "tree of " + std::to_string(model.nlink) + (trial % 2 == 0 ? " floating" : " fixed");
+    if (expect_impact_partials_match(model, q, qd, model.contacts({"c0"}), 0.3, what + ", one contact")) ++checked;
+    if (a != b && expect_impact_partials_match(model, q, qd, model.contacts({"c0", "c1"}), 0.0, what + ", two")) ++checked;
+  }
+  EXPECT_GE(checked, 10);  // most sets have full rank
+}
+
+TEST(ImpactDerivatives, Solo12LandsOnTwoAndFourFeet) {
+  if (!std::filesystem::exists(test::robots_dir() + "/solo12.urdf")) {
+    GTEST_SKIP() << "no " << test::robots_dir() << "/solo12.urdf (the shared robots live in ../shared/robots)";
+  }
+  LoadOptions options;
+  options.floating_base = true;
+  Model model = load_urdf(test::robots_dir() + "/solo12.urdf", options);
+  for (const char* foot : {"FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"}) {
+    add_contact(model, foot, foot, Eigen::Vector3d::Zero(), ContactType::kPoint);
+  }
+  std::mt19937 rng(23);
+  for (int trial = 0; trial < 3; ++trial) {
+    const Eigen::VectorXd q = test::random_configuration(rng, model, 1.0);
+    const Eigen::VectorXd qd = test::random_vector(rng, model.nv, 2.0);
+    EXPECT_TRUE(expect_impact_partials_match(model, q, qd, model.contacts({"FL_FOOT", "HR_FOOT"}), 0.0, "solo12 two feet"));
+    EXPECT_TRUE(expect_impact_partials_match(model, q, qd, model.contacts({"FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"}),
+                                             0.2, "solo12 four feet"));
+  }
+}
+
+}  // namespace
+}  // namespace eom
