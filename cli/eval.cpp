@@ -104,6 +104,8 @@ struct EvalResult {
   Eigen::VectorXd contact_Jdqd, constrained_qdd, contact_force;
   // with --derivatives: partials along integrate()'s tangent directions (docs/conventions.md)
   Eigen::MatrixXd dG_dq, dCqd_dq, dCqd_dv, dtau_dq, dtau_dv, dqdd_dq, dqdd_dv, dqdd_du;
+  // with --contact too: the constrained dynamics' (lambda's rows: contact_rows)
+  Eigen::MatrixXd constrained_dqdd_dq, constrained_dqdd_dv, constrained_dqdd_du, dlambda_dq, dlambda_dv, dlambda_du;
 };
 
 // the partials --derivatives computed, with what each is
@@ -120,6 +122,12 @@ std::vector<std::tuple<const char*, const Eigen::MatrixXd*, const char*>> deriva
   add("dqdd_dq", r.dqdd_dq, "d qdd / d q of the forward dynamics at u; columns: q's tangent directions");
   add("dqdd_dv", r.dqdd_dv, "d qdd / d qd at u; columns: velocities");
   add("dqdd_du", r.dqdd_du, "d qdd / d u = D^-1 B; columns: inputs");
+  add("constrained_dqdd_dq", r.constrained_dqdd_dq, "d qdd / d q of the constrained dynamics at u; columns: q's tangent directions");
+  add("constrained_dqdd_dv", r.constrained_dqdd_dv, "d qdd / d qd of the constrained dynamics; columns: velocities");
+  add("constrained_dqdd_du", r.constrained_dqdd_du, "d qdd / d u of the constrained dynamics; columns: inputs");
+  add("dlambda_dq", r.dlambda_dq, "d lambda / d q; rows: contact_rows, columns: q's tangent directions");
+  add("dlambda_dv", r.dlambda_dv, "d lambda / d qd; rows: contact_rows, columns: velocities");
+  add("dlambda_du", r.dlambda_du, "d lambda / d u; rows: contact_rows, columns: inputs");
   return out;
 }
 
@@ -311,7 +319,11 @@ EvalResult eval_model(EvalOptions& o, const ParameterValues& overrides) {
   if (!contacts.empty()) {
     const ContactSet held = contact_set(model, "--contact", contacts);
     try {
-      compute_constrained_dynamics(model, data, r.q, r.qd, u, held);
+      if (o.derivatives) {
+        compute_constrained_dynamics_derivatives(model, data, r.q, r.qd, model.input_matrix * u, held);
+      } else {
+        compute_constrained_dynamics(model, data, r.q, r.qd, u, held);
+      }
     } catch (const ArgumentError& e) {
       throw InputError({"--contact", 0}, e.what());
     }
@@ -334,6 +346,21 @@ EvalResult eval_model(EvalOptions& o, const ParameterValues& overrides) {
       r.contact_force[k] = data.contact_force[rows[static_cast<std::size_t>(k)]];
     }
     r.constrained_qdd = data.qdd;
+    if (o.derivatives) {
+      r.constrained_dqdd_dq = data.dqdd_dq;
+      r.constrained_dqdd_dv = data.dqdd_dv;
+      r.constrained_dqdd_du = data.dqdd_dtau * model.input_matrix;
+      r.dlambda_dq.resize(m, model.nv);
+      r.dlambda_dv.resize(m, model.nv);
+      const Eigen::MatrixXd dlambda_dtau = data.dlambda_dtau * model.input_matrix;
+      r.dlambda_du.resize(m, model.nu);
+      for (Eigen::Index k = 0; k < m; ++k) {
+        const auto row = rows[static_cast<std::size_t>(k)];
+        r.dlambda_dq.row(k) = data.dlambda_dq.row(row);
+        r.dlambda_dv.row(k) = data.dlambda_dv.row(row);
+        r.dlambda_du.row(k) = dlambda_dtau.row(row);
+      }
+    }
   }
   return r;
 }

@@ -33,6 +33,7 @@ add_executable(eom_tests
   algorithm/contact_test.cpp
   algorithm/derivatives_test.cpp
   algorithm/impact_derivatives_test.cpp
+  algorithm/constrained_dynamics_derivatives_test.cpp
   algorithm/derivatives_autodiff_test.cpp
   io/fuzz_regressions_test.cpp
   symbolic/trig_poly_test.cpp

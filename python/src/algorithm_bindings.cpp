@@ -295,6 +295,21 @@ void bind_algorithms(py::module_& m) {
           return as_array(data.view(Field::kQddDu));
         },
         arg("model"), arg("data"), arg("active"), "After compute_constrained_dynamics at the same state: dqdd/du (nv x nu), data.qdd_du.");
+  m.def("compute_constrained_dynamics_derivatives",
+        [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd, const VecIn& tau, const py::object& active, double kp,
+           double kd) {
+          check_finite("compute_constrained_dynamics_derivatives", "q", q);
+          check_finite("compute_constrained_dynamics_derivatives", "qd", qd);
+          check_finite("compute_constrained_dynamics_derivatives", "tau", tau);
+          check_fits("compute_constrained_dynamics_derivatives", model, data);
+          compute_constrained_dynamics_derivatives(model, *data.data, q, qd, tau, contact_set_argument(model, active),
+                                                   constraint_options(kp, kd));
+          return py::make_tuple(data.view(Field::kDqddDq), data.view(Field::kDqddDv), data.view(Field::kDqddDtau),
+                                data.view(Field::kDlambdaDq), data.view(Field::kDlambdaDv), data.view(Field::kDlambdaDtau));
+        },
+        arg("model"), arg("data"), arg("q"), arg("qd"), arg("tau"), arg("active"), arg("baumgarte_kp") = 0.0, arg("baumgarte_kd") = 0.0,
+        "Analytic partials of compute_constrained_dynamics_tau: (data.dqdd_dq, dqdd_dv, dqdd_dtau, dlambda_dq, dlambda_dv, "
+        "dlambda_dtau); q along integrate's tangents, lambda rows as data.contact_force (0 on rows not held).");
   m.def("compute_impact",
         [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd_minus, const py::object& closed, double restitution) {
           check_finite("compute_impact", "q", q);

@@ -37,6 +37,7 @@ enum class Field {
   kQddDu, kQdPlus, kContactVPlus, kResetQ, kResetQd, kContactAnchor,
   kLinkR, kLinkP, kLinkCom, kLinkV, kLinkComVel,
   kDtauDq, kDtauDv, kDqddDq, kDqddDv, kDqddDtau, kDqdPlusDq, kDqdPlusDqdMinus,
+  kDlambdaDq, kDlambdaDv, kDlambdaDtau, kContactDaDq, kContactDaDv,
   kCount
 };
 

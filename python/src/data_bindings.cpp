@@ -57,6 +57,11 @@ constexpr FieldInfo kFields[] = {
     {Field::kDqddDtau, "dqdd_dtau", "d qdd / d tau = D^-1 (nv x nv)"},
     {Field::kDqdPlusDq, "dqd_plus_dq", "d qd+ / d q of the impact map (nv x nv), compute_impact_derivatives"},
     {Field::kDqdPlusDqdMinus, "dqd_plus_dqd_minus", "d qd+ / d qd- (nv x nv)"},
+    {Field::kDlambdaDq, "dlambda_dq", "d lambda / d q of the contact forces (ncontact_row x nv), compute_constrained_dynamics_derivatives"},
+    {Field::kDlambdaDv, "dlambda_dv", "d lambda / d qd (ncontact_row x nv)"},
+    {Field::kDlambdaDtau, "dlambda_dtau", "d lambda / d tau (ncontact_row x nv)"},
+    {Field::kContactDaDq, "contact_da_dq", "d(J qdd + dJ/dt qd) / d q of the held rows (ncontact_row x nv)"},
+    {Field::kContactDaDv, "contact_da_dv", "d(J qdd + dJ/dt qd) / d qd of the held rows (ncontact_row x nv)"},
 };
 static_assert(std::size(kFields) == static_cast<std::size_t>(Field::kCount));
 
@@ -136,6 +141,11 @@ const py::object& PyData::view(Field f) {
     case Field::kDqddDtau: v = matrix_view(d.dqdd_dtau, owner); break;
     case Field::kDqdPlusDq: v = matrix_view(d.dqd_plus_dq, owner); break;
     case Field::kDqdPlusDqdMinus: v = matrix_view(d.dqd_plus_dqd_minus, owner); break;
+    case Field::kDlambdaDq: v = matrix_view(d.dlambda_dq, owner); break;
+    case Field::kDlambdaDv: v = matrix_view(d.dlambda_dv, owner); break;
+    case Field::kDlambdaDtau: v = matrix_view(d.dlambda_dtau, owner); break;
+    case Field::kContactDaDq: v = matrix_view(d.contact_da_dq, owner); break;
+    case Field::kContactDaDv: v = matrix_view(d.contact_da_dv, owner); break;
     case Field::kCount: break;
   }
   return v;

@@ -187,6 +187,44 @@ def test_impact_map_partials_are_the_finite_differences_and_the_command_line():
     np.testing.assert_allclose(ref["dqd_plus_dqd_minus"], dv, atol=1e-12)
 
 
+def test_constrained_dynamics_partials_are_the_finite_differences_and_the_command_line():
+    path = example("three_link.yaml")
+    model = eom.load_model(path)
+    data, scratch = eom.Data(model), eom.Data(model)
+    q = np.array([0.2955, 0.9553, 3.3416, 2.7416, 0.1])
+    qd = np.array([0.7643, -0.2364, 0.7, -0.4, 0.1])
+    u = np.array([3.0, -2.0])
+    tau = model.input_matrix @ u
+    out = [x.copy() for x in eom.compute_constrained_dynamics_derivatives(model, data, q, qd, tau, ["foot1"])]
+    dq, dv, dtau, ldq, ldv, ldtau = out
+    rows = slice(2 * model.contact_index("foot1"), 2 * model.contact_index("foot1") + 2)
+
+    def f(x, xd, t=tau):
+        qdd = eom.compute_constrained_dynamics_tau(model, scratch, x, xd, t, ["foot1"]).copy()
+        return np.concatenate([qdd, scratch.contact_force[rows]])
+
+    h = 1e-6
+    fq, fv, ft = (np.zeros((model.nv + 2, model.nv)) for _ in range(3))
+    for k in range(model.nv):
+        e = np.zeros(model.nv)
+        e[k] = h
+        fq[:, k] = (f(eom.integrate(model, q, e), qd) - f(eom.integrate(model, q, -e), qd)) / (2 * h)
+        fv[:, k] = (f(q, qd + e) - f(q, qd - e)) / (2 * h)
+        ft[:, k] = (f(q, qd, tau + e) - f(q, qd, tau - e)) / (2 * h)
+    for analytic, numeric in ((np.vstack([dq, ldq[rows]]), fq), (np.vstack([dv, ldv[rows]]), fv),
+                              (np.vstack([dtau, ldtau[rows]]), ft)):
+        np.testing.assert_allclose(analytic, numeric, atol=1e-6 * max(1, np.abs(numeric).max()))
+    assert np.abs(fq).max() > 1
+    ref = cli_json("eval", path, "--contact", "foot1", "--q", numbers(q), "--qd", numbers(qd), "--u", numbers(u),
+                   "--derivatives")
+    np.testing.assert_allclose(ref["constrained_dqdd_dq"], dq, atol=1e-12)
+    np.testing.assert_allclose(ref["constrained_dqdd_dv"], dv, atol=1e-12)
+    np.testing.assert_allclose(ref["constrained_dqdd_du"], dtau @ model.input_matrix, atol=1e-12)
+    np.testing.assert_allclose(ref["dlambda_dq"], ldq[rows], atol=1e-10)
+    np.testing.assert_allclose(ref["dlambda_dv"], ldv[rows], atol=1e-10)
+    np.testing.assert_allclose(ref["dlambda_du"], ldtau[rows] @ model.input_matrix, atol=1e-12)
+
+
 def test_contacts_constrained_dynamics_and_the_impact_equal_the_command_line():
     path = example("three_link.yaml")
     model = eom.load_model(path)

@@ -5,12 +5,7 @@
 // restitution.
 #include <gtest/gtest.h>
 
-#include <filesystem>
-
-#include "eom/eom.hpp"
-#include "eom/io/build_model.hpp"
-#include "support/random_model.hpp"
-#include "support/robots.hpp"
+#include "support/contact_models.hpp"
 
 namespace eom {
 namespace {
@@ -67,31 +62,22 @@ TEST(ImpactDerivatives, RandomTreesWithPointContacts) {
   std::mt19937 rng(22);
   int checked = 0;
   for (int trial = 0; trial < 12; ++trial) {
-    Model model = trial % 2 == 0 ? test::random_floating_model(rng, 3 + trial) : test::random_model(rng, 3 + trial);
+    const test::TreeWithContacts tree = test::random_tree_with_contacts(rng, trial);
+    const Model& model = tree.model;
     if (model.nv == 0) continue;
-    std::uniform_int_distribution<int> pick(0, model.nlink - 1);
-    const int a = pick(rng), b = pick(rng);
-    add_contact(model, "c0", model.link_name[a], test::random_vector(rng, 3, 0.5), ContactType::kPoint);
-    add_contact(model, "c1", model.link_name[b], test::random_vector(rng, 3, 0.5), ContactType::kPoint);
     const Eigen::VectorXd q = test::random_configuration(rng, model, 1.0);
     const Eigen::VectorXd qd = test::random_vector(rng, model.nv, 2.0);
-    const std::string what = "tree of " + std::to_string(model.nlink) + (trial % 2 == 0 ? " floating" : " fixed");
+    const std::string& what = tree.name;
     if (expect_impact_partials_match(model, q, qd, model.contacts({"c0"}), 0.3, what + ", one contact")) ++checked;
-    if (a != b && expect_impact_partials_match(model, q, qd, model.contacts({"c0", "c1"}), 0.0, what + ", two")) ++checked;
+    if (tree.distinct && expect_impact_partials_match(model, q, qd, model.contacts({"c0", "c1"}), 0.0, what + ", two")) ++checked;
   }
   EXPECT_GE(checked, 10);  // most sets have full rank
 }
 
 TEST(ImpactDerivatives, Solo12LandsOnTwoAndFourFeet) {
-  if (!std::filesystem::exists(test::robots_dir() + "/solo12.urdf")) {
-    GTEST_SKIP() << "no " << test::robots_dir() << "/solo12.urdf (the shared robots live in ../shared/robots)";
-  }
-  LoadOptions options;
-  options.floating_base = true;
-  Model model = load_urdf(test::robots_dir() + "/solo12.urdf", options);
-  for (const char* foot : {"FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"}) {
-    add_contact(model, foot, foot, Eigen::Vector3d::Zero(), ContactType::kPoint);
-  }
+  const std::optional<Model> solo12 = test::solo12_on_its_feet();
+  if (!solo12) GTEST_SKIP() << "no " << test::robots_dir() << "/solo12.urdf (the shared robots live in ../shared/robots)";
+  const Model& model = *solo12;
   std::mt19937 rng(23);
   for (int trial = 0; trial < 3; ++trial) {
     const Eigen::VectorXd q = test::random_configuration(rng, model, 1.0);

@@ -57,6 +57,7 @@ void expect_no_allocation(Model model, std::mt19937& rng) {
     compute_constrained_dynamics(model, data, q, qd, u, ContactSet{0});
     compute_constrained_dynamics(model, data, q, qd, u, all, {100, 20});
     compute_constrained_input_response(model, data, all);
+    compute_constrained_dynamics_derivatives(model, data, q, qd, qdd, all, {100, 20});
     compute_impact(model, data, q, qd, all, {0.5});
     compute_impact_derivatives(model, data, q, qd, all, {0.5});
     compute_reset(model, data, q, qd, all);

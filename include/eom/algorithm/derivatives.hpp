@@ -7,6 +7,7 @@
 // directions: column k is d/de of f(integrate(q, e_k e)) at e = 0, so they
 // have nv columns also for free joints (whose v is the body-frame twist).
 #pragma once
+#include "eom/algorithm/constrained_dynamics.hpp"
 #include "eom/algorithm/impact.hpp"
 #include "eom/algorithm/kinematics.hpp"
 #include "eom/model/data.hpp"
@@ -55,6 +56,23 @@ void compute_coriolis_vector_derivatives(const ModelTpl<Scalar>& model, DataTpl<
 /// above it. Solved with compute_impact's factors. No allocation.
 void compute_impact_derivatives(const Model& model, Data& data, const VecRef<double>& q, const VecRef<double>& qd_minus,
                                 ContactSet closed, const ImpactOptions& options = {});
+
+/// The partials of the constrained dynamics of compute_constrained_dynamics_tau
+/// (same contacts held, same Baumgarte gains and anchors): data.dqdd_dq,
+/// dqdd_dv, dqdd_dtau (nv x nv) of the accelerations and data.dlambda_dq,
+/// dlambda_dv, dlambda_dtau (ncontact_row x nv, 0 on the rows not held) of the
+/// contact forces; its results (qdd, contact_force) stay in data. Differentiating
+/// [D -J^T; J 0] [qdd; lambda] = [tau - C qd - G; a_c - dJ/dt qd] with qdd and
+/// lambda held:
+///   D dqdd - J^T dlambda = -d tau_ID / dx + d(J^T lambda)/dq,
+///   J dqdd = -d(J qdd + dJ/dt qd)/dx + d a_c / dx,
+/// with tau_ID = D qdd + C qd + G the inverse dynamics at the solution, the
+/// rows' acceleration partials in data.contact_da_dq, contact_da_dv and
+/// d a_c = -kd d(J qd) - kp J dq. One KKT solve per column with the factors
+/// compute_constrained_dynamics left. d/du is dqdd_dtau B. No allocation.
+void compute_constrained_dynamics_derivatives(const Model& model, Data& data, const VecRef<double>& q,
+                                              const VecRef<double>& qd, const VecRef<double>& tau, ContactSet active,
+                                              const ConstraintOptions& options = {});
 
 extern template void compute_coriolis_vector_derivatives(const Model&, Data&, const VecRef<double>&, const VecRef<double>&);
 extern template void compute_inverse_dynamics_derivatives(const Model&, Data&, const VecRef<double>&, const VecRef<double>&,

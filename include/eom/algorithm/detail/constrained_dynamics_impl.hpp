@@ -53,13 +53,9 @@ const VecX<Scalar>& compute_constrained_dynamics_tau(const ModelTpl<Scalar>& mod
   detail::solve_contact_system(data, m);
   // qdd = D^-1 (tau - C qd - G + J^T lambda): one more solve
   data.contact_force.setZero();
+  for (int a = 0; a < m; ++a) data.contact_force[data.active_row[static_cast<std::size_t>(a)]] = data.contact_rhs[a];
   data.qdd = data.rhs;
-  for (int a = 0; a < m; ++a) {
-    const int row = data.active_row[static_cast<std::size_t>(a)];
-    data.qdd.noalias() += data.contact_J.row(row).transpose() * data.contact_rhs[a];
-    data.contact_force[row] = data.contact_rhs[a];
-  }
-  detail::solve_mass_matrix(data, data.qdd);
+  detail::solve_with_contact_forces(data, m, data.qdd);
   return data.qdd;
 }
 
@@ -76,23 +72,13 @@ const VecX<Scalar>& compute_constrained_dynamics(const ModelTpl<Scalar>& model, 
 template <typename Scalar>
 const MatX<Scalar>& compute_constrained_input_response(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, ContactSet active) {
   detail::check_contacts("compute_constrained_input_response", model, data, active);
-  int m = 0;
-  for (int c = 0; c < model.ncontact; ++c) {
-    if (active.contains(c)) m += contact_dim(model.contact_type[c]);
-  }
+  const int m = detail::active_rows(model, active);
   for (int i = 0; i < model.nu; ++i) {
-    // lambda_i = -(J D^-1 J^T)^-1 J D^-1 b_i, then D^-1 (b_i + J^T lambda_i)
+    // the KKT system with r1 = b_i, r2 = 0: lambda_i = -(J D^-1 J^T)^-1 J D^-1 b_i, then D^-1 (b_i + J^T lambda_i)
     auto column = data.qdd_du.col(i);
     column = model.input_matrix.col(i);
-    if (m > 0) {
-      data.rhs = column;
-      detail::project_on_contacts(data, m, data.rhs);
-      detail::solve_contact_system(data, m);
-      for (int a = 0; a < m; ++a) {
-        column.noalias() -= data.contact_J.row(data.active_row[static_cast<std::size_t>(a)]).transpose() * data.contact_rhs[a];
-      }
-    }
-    detail::solve_mass_matrix(data, column);
+    data.contact_rhs.head(m).setZero();
+    detail::solve_contact_kkt(data, m, column, data.rhs);
   }
   return data.qdd_du;
 }

@@ -101,5 +101,41 @@ void solve_contact_system(DataTpl<Scalar>& data, int m) {
   L.transpose().solveInPlace(x);
 }
 
+// x = D^-1 (x + J_a^T l) with l the first m entries of data.contact_rhs: the
+// last step of every solve with contacts (l a force, an impulse or their change).
+template <typename Scalar, typename Vector>
+void solve_with_contact_forces(DataTpl<Scalar>& data, int m, Vector&& x) {
+  for (int a = 0; a < m; ++a) {
+    x.noalias() += data.contact_J.row(data.active_row[static_cast<std::size_t>(a)]).transpose() * data.contact_rhs[a];
+  }
+  solve_mass_matrix(data, x);
+}
+
+// One column of the KKT system [D -J_a^T; J_a 0] [x; l] = [r1; r2]: x holds r1
+// on entry and the solution on exit, data.contact_rhs[0..m) r2 and then l:
+//   l = (J D^-1 J^T)^-1 (r2 - J D^-1 r1),  x = D^-1 (r1 + J^T l).
+// work: an nv vector of scratch.
+template <typename Scalar, typename X, typename Work>
+void solve_contact_kkt(DataTpl<Scalar>& data, int m, X&& x, Work&& work) {
+  if (m > 0) {
+    work = x;
+    solve_factor_transposed(data, work);
+    work.array() *= data.scratch_v.array();
+    data.contact_rhs.head(m).noalias() -= data.contact_Y.leftCols(m).transpose() * work;
+    solve_contact_system(data, m);
+  }
+  solve_with_contact_forces(data, m, x);
+}
+
+// The number of active rows that factor_contact_system counted for `active`.
+template <typename Scalar>
+int active_rows(const ModelTpl<Scalar>& model, ContactSet active) {
+  int m = 0;
+  for (int c = 0; c < model.ncontact; ++c) {
+    if (active.contains(c)) m += contact_dim(model.contact_type[c]);
+  }
+  return m;
+}
+
 }  // namespace detail
 }  // namespace eom

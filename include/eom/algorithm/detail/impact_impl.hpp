@@ -27,13 +27,9 @@ const VecX<Scalar>& compute_impact(const ModelTpl<Scalar>& model, DataTpl<Scalar
   }
   detail::solve_contact_system(data, m);
   data.contact_impulse.setZero();
+  for (int a = 0; a < m; ++a) data.contact_impulse[data.active_row[static_cast<std::size_t>(a)]] = data.contact_rhs[a];
   data.qd_plus.setZero();
-  for (int a = 0; a < m; ++a) {
-    const int row = data.active_row[static_cast<std::size_t>(a)];
-    data.qd_plus.noalias() += data.contact_J.row(row).transpose() * data.contact_rhs[a];
-    data.contact_impulse[row] = data.contact_rhs[a];
-  }
-  detail::solve_mass_matrix(data, data.qd_plus);
+  detail::solve_with_contact_forces(data, m, data.qd_plus);
   data.qd_plus += qd_minus;
   data.contact_v_plus.noalias() = data.contact_J * data.qd_plus;
   return data.qd_plus;

@@ -1,0 +1,129 @@
+// The contact terms of the impact map's and the constrained dynamics'
+// partials (detail/contact_derivatives.hpp). For the point p of contact c on
+// link i with twist V = (v, w) and spatial acceleration A = (a, alpha) about
+// the world origin: its velocity is pd = v + w x p and its acceleration
+// J qdd + dJ/dt qd = a + alpha x p + w x pd. Along tangent k, with "below"
+// the sums over k's joint and the joints under it on the way to i, and V_p
+// the twist of the link above k's joint:
+//   dp = s_k,  dV = S_k x V_below,  dA = S_k x A_below - (S_k x V_p) x V_below
+// (the latter by Jacobi's identity on d(V_j x S_j) = dV_j x S_j + V_j x dS_j);
+// and by qd_k: dV = S_k, dA = S_k x V_below + dS_k.
+#include "eom/algorithm/detail/contact_derivatives.hpp"
+
+#include "eom/model/add_contact.hpp"
+#include "eom/spatial/spatial.hpp"
+
+namespace eom {
+namespace detail {
+
+void add_contact_force_partials(const Model& model, Data& data, int c, const VecX<double>& lambda_rows, MatX<double>& R) {
+  const int link = model.contact_link[c];
+  const int row = model.contact_row[c];
+  const int dim = contact_dim(model.contact_type[c]);
+  const Vec3<double> p = data.contact_p_W.col(c);
+  Vec3<double> lambda = Vec3<double>::Zero();
+  for (int r = 0; r < dim; ++r) lambda[r] = lambda_rows[row + r];
+  Vec6<double> F;  // as a wrench about the world origin
+  F << lambda, p.cross(lambda);
+  for (int i = link; i >= 0; i = model.link_parent[i]) {
+    const int v0 = model.joint_v_index[i];
+    for (int k = v0; k < v0 + joint_nv(model.joint_type[i]); ++k) {
+      const Vec6<double> Sk = data.joint_S_W.col(k);
+      const Vec3<double> sk = Sk.head<3>() + Sk.tail<3>().cross(p);
+      // d(J^T lambda)_j / dq_k = S_j . (0, s_k x lambda) [+ (S_k x S_j) . F for j at or below k's joint]
+      Vec6<double> dF;
+      dF << Vec3<double>::Zero(), sk.cross(lambda);
+      bool at_or_below = true;
+      for (int l = link; l >= 0; l = model.link_parent[l]) {
+        const int u0 = model.joint_v_index[l];
+        for (int j = u0; j < u0 + joint_nv(model.joint_type[l]); ++j) {
+          const Vec6<double> Sj = data.joint_S_W.col(j);
+          double term = Sj.dot(dF);
+          if (at_or_below) term += motion_cross<double>(Sk, Sj).dot(F);
+          R(j, k) += term;
+        }
+        if (l == i) at_or_below = false;
+      }
+    }
+  }
+}
+
+void contact_velocity_partials(const Model& model, Data& data, int c, const VecRef<double>& u) {
+  const int link = model.contact_link[c];
+  const int row = model.contact_row[c];
+  const int dim = contact_dim(model.contact_type[c]);
+  const Vec3<double> p = data.contact_p_W.col(c);
+  data.contact_dJu_dq.middleRows(row, dim).setZero();
+  Vec6<double> V = Vec6<double>::Zero();  // the link's twist under u
+  for (int i = link; i >= 0; i = model.link_parent[i]) {
+    const int v0 = model.joint_v_index[i];
+    for (int k = v0; k < v0 + joint_nv(model.joint_type[i]); ++k) V += data.joint_S_W.col(k) * u[k];
+  }
+  const Vec3<double> w = V.tail<3>();
+  Vec6<double> below = Vec6<double>::Zero();
+  for (int i = link; i >= 0; i = model.link_parent[i]) {
+    const int v0 = model.joint_v_index[i];
+    const int n = joint_nv(model.joint_type[i]);
+    for (int k = v0; k < v0 + n; ++k) below += data.joint_S_W.col(k) * u[k];
+    for (int k = v0; k < v0 + n; ++k) {
+      const Vec6<double> Sk = data.joint_S_W.col(k);
+      const Vec3<double> sk = Sk.head<3>() + Sk.tail<3>().cross(p);
+      const Vec6<double> dV = motion_cross<double>(Sk, below);
+      const Vec3<double> dv = dV.head<3>() + dV.tail<3>().cross(p) + w.cross(sk);
+      for (int r = 0; r < dim; ++r) data.contact_dJu_dq(row + r, k) = dv[r];
+    }
+  }
+}
+
+void contact_acceleration_partials(const Model& model, Data& data, int c, const VecRef<double>& qd,
+                                   const VecRef<double>& qdd) {
+  const int link = model.contact_link[c];
+  const int row = model.contact_row[c];
+  const int dim = contact_dim(model.contact_type[c]);
+  const Vec3<double> p = data.contact_p_W.col(c);
+  data.contact_dJu_dq.middleRows(row, dim).setZero();
+  data.contact_da_dq.middleRows(row, dim).setZero();
+  data.contact_da_dv.middleRows(row, dim).setZero();
+  const Vec6<double>& V = data.link_v_W[link];
+  Vec6<double> A = Vec6<double>::Zero();  // without gravity
+  for (int i = link; i >= 0; i = model.link_parent[i]) {
+    const int v0 = model.joint_v_index[i];
+    for (int k = v0; k < v0 + joint_nv(model.joint_type[i]); ++k) {
+      A += data.joint_S_W.col(k) * qdd[k] + data.joint_dS_W.col(k) * qd[k];
+    }
+  }
+  const Vec3<double> w = V.tail<3>(), alpha = A.tail<3>();
+  const Vec3<double> pd = V.head<3>() + w.cross(p);
+  Vec6<double> V_below = Vec6<double>::Zero(), A_below = Vec6<double>::Zero();
+  for (int i = link; i >= 0; i = model.link_parent[i]) {
+    const int v0 = model.joint_v_index[i];
+    const int n = joint_nv(model.joint_type[i]);
+    for (int k = v0; k < v0 + n; ++k) {
+      V_below += data.joint_S_W.col(k) * qd[k];
+      A_below += data.joint_S_W.col(k) * qdd[k] + data.joint_dS_W.col(k) * qd[k];
+    }
+    const int parent = model.link_parent[i];
+    const Vec6<double> V_p = parent >= 0 ? data.link_v_W[parent] : Vec6<double>::Zero();
+    for (int k = v0; k < v0 + n; ++k) {
+      const Vec6<double> Sk = data.joint_S_W.col(k);
+      const Vec3<double> sk = Sk.head<3>() + Sk.tail<3>().cross(p);
+      // along q's tangent k
+      const Vec6<double> dV = motion_cross<double>(Sk, V_below);
+      const Vec6<double> dA = motion_cross<double>(Sk, A_below) - motion_cross<double>(motion_cross<double>(Sk, V_p), V_below);
+      const Vec3<double> dw = dV.tail<3>();
+      const Vec3<double> dpd = dV.head<3>() + dw.cross(p) + w.cross(sk);
+      const Vec3<double> da = dA.head<3>() + dA.tail<3>().cross(p) + alpha.cross(sk) + dw.cross(pd) + w.cross(dpd);
+      // by qd_k
+      const Vec6<double> dA_v = motion_cross<double>(Sk, V_below) + data.joint_dS_W.col(k);
+      const Vec3<double> da_v = dA_v.head<3>() + dA_v.tail<3>().cross(p) + Sk.tail<3>().cross(pd) + w.cross(sk);
+      for (int r = 0; r < dim; ++r) {
+        data.contact_dJu_dq(row + r, k) = dpd[r];
+        data.contact_da_dq(row + r, k) = da[r];
+        data.contact_da_dv(row + r, k) = da_v[r];
+      }
+    }
+  }
+}
+
+}  // namespace detail
+}  // namespace eom
