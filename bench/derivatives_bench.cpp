@@ -144,6 +144,16 @@ int main(int argc, char** argv) {
           return eom::compute_impact(s->model, *s->data, q, qd, s->closed);
         });
       });
+      // and with the same contacts held, the constrained dynamics' (the differences give qdd's partials only, not lambda's)
+      add("constrained", [](Case* s) { eom::compute_constrained_dynamics_tau(s->model, *s->data, s->q, s->qd, s->tau, s->closed); });
+      add("constrained_derivatives", [](Case* s) {
+        eom::compute_constrained_dynamics_derivatives(s->model, *s->data, s->q, s->qd, s->tau, s->closed);
+      });
+      add("constrained_finite_differences", [](Case* s) {
+        finite_differences(*s, [s](const Eigen::VectorXd& q, const Eigen::VectorXd& qd) -> const Eigen::VectorXd& {
+          return eom::compute_constrained_dynamics_tau(s->model, *s->data, q, qd, s->tau, s->closed);
+        });
+      });
     }
     // the generated partials, checked against the library's first
     if (x->name == "biped") x->generated = &eom_generated::biped::inverse_dynamics_derivatives;
@@ -211,16 +221,19 @@ int main(int argc, char** argv) {
                 us("FD_derivatives"), us("FD_derivatives") / us("FD"), us("FD_finite_differences") / us("FD_derivatives"), mujoco,
                 generated);
   }
-  std::printf("\nthe impact map (biped: foot 2 strikes; quadrupeds: four feet): its partials over one impact, and central\n"
-              "differences by the impact map over the partials\n\n");
-  std::printf("%-16s %3s %10s %14s %8s %9s\n", "model", "nv", "impact us", "partials us", "/impact", "FDiff x");
+  std::printf("\nthe impact map and the constrained dynamics (biped: foot 2 strikes, or is held; quadrupeds: four feet):\n"
+              "their partials over one evaluation, and central differences by the same function over the partials\n\n");
+  std::printf("%-16s %3s | %10s %14s %8s %9s | %10s %14s %8s %9s\n", "model", "nv", "impact us", "partials us", "/impact",
+              "FDiff x", "held us", "partials us", "/held", "FDiff x");
   for (const auto& c : cases) {
     const auto it = reporter.ns.find(c->name + "/impact");
     if (it == reporter.ns.end()) continue;
-    const double impact = it->second / 1000, partials = reporter.ns[c->name + "/impact_derivatives"] / 1000,
-                 differences = reporter.ns[c->name + "/impact_finite_differences"] / 1000;
-    std::printf("%-16s %3d %10.3f %14.3f %8.2f %9.1f\n", c->name.c_str(), c->model.nv, impact, partials, partials / impact,
-                differences / partials);
+    const auto us = [&](const char* what) { return reporter.ns[c->name + "/" + what] / 1000; };
+    std::printf("%-16s %3d | %10.3f %14.3f %8.2f %9.1f | %10.3f %14.3f %8.2f %9.1f\n", c->name.c_str(), c->model.nv,
+                us("impact"), us("impact_derivatives"), us("impact_derivatives") / us("impact"),
+                us("impact_finite_differences") / us("impact_derivatives"), us("constrained"), us("constrained_derivatives"),
+                us("constrained_derivatives") / us("constrained"),
+                us("constrained_finite_differences") / us("constrained_derivatives"));
   }
   return 0;
 }

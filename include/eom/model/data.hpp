@@ -57,6 +57,8 @@ struct DataTpl {
   // constrained dynamics (compute_constrained_dynamics_derivatives): dqdd_* above, and
   MatX<Scalar> dlambda_dq, dlambda_dv, dlambda_dtau;  // of the contact forces, 0 on inactive rows (ncontact_row x nv)
   MatX<Scalar> contact_da_dq, contact_da_dv;          // of the rows' acceleration J qdd + dJ/dt qd (ncontact_row x nv)
+  MatX<Scalar> dlambda_rhs;                           // their solve: the rows' side, then dlambda (ncontact_row x 3 nv)
+  MatX<Scalar> contact_Dinv_Jt;                       // D^-1 J^T of the held rows             (nv x ncontact_row)
   MatX<Scalar> derivative_scratch;               // (nv x 4)
   // energies
   Scalar T = Scalar(0);  // kinetic energy, J

@@ -127,6 +127,30 @@ void solve_contact_kkt(DataTpl<Scalar>& data, int m, X&& x, Work&& work) {
   solve_with_contact_forces(data, m, x);
 }
 
+// The KKT system for many columns at once: R1 (nv x n, row-major) holds the
+// upper right-hand sides and then x, R2 (m x n) the lower ones and then l:
+//   X = D^-1 R1 row-wise, l = (J D^-1 J^T)^-1 (R2 - J X), x = X + D^-1 J^T l,
+// with D^-1 J^T = L^-1 diag^-1/2 Y from the contact system's half solves (into
+// data.contact_Dinv_Jt).
+template <typename Scalar, typename Upper, typename Lower>
+void solve_contact_kkt_columns(DataTpl<Scalar>& data, int m, Upper&& R1, Lower&& R2) {
+  solve_mass_matrix_rows(data, R1);
+  if (m == 0) return;
+  for (int a = 0; a < m; ++a) {
+    R2.row(a).noalias() -= data.contact_J.row(data.active_row[static_cast<std::size_t>(a)]) * R1;
+  }
+  const auto L = data.contact_inverse_inertia.topLeftCorner(m, m).template triangularView<Eigen::Lower>();
+  L.solveInPlace(R2);
+  L.transpose().solveInPlace(R2);
+  auto W = data.contact_Dinv_Jt.leftCols(m);
+  for (int a = 0; a < m; ++a) {
+    auto w = W.col(a);
+    w = data.contact_Y.col(a).cwiseProduct(data.scratch_v);
+    solve_factor(data, w);
+  }
+  R1.noalias() += W * R2;
+}
+
 // The number of active rows that factor_contact_system counted for `active`.
 template <typename Scalar>
 int active_rows(const ModelTpl<Scalar>& model, ContactSet active) {

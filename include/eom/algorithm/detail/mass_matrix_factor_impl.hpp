@@ -61,24 +61,30 @@ void solve_factor_transposed(const DataTpl<Scalar>& data, Vector&& b) {
   }
 }
 
-// D x = b in place, with the factor above: L^T y = b, then diag, then L x = y.
+// x = L^-1 b in place (roots first).
 template <typename Scalar, typename Vector>
-void solve_mass_matrix(const DataTpl<Scalar>& data, Vector&& b) {
+void solve_factor(const DataTpl<Scalar>& data, Vector&& b) {
   const MatX<Scalar>& H = data.D_factor;
   const std::vector<int>& parent = data.velocity_parent;
-  const std::vector<int>& order = data.velocity_tree_order;
-  solve_factor_transposed(data, b);
-  for (Eigen::Index k = 0; k < b.size(); ++k) b[k] /= H(k, k);
-  for (const int k : order) {
+  for (const int k : data.velocity_tree_order) {
     for (int i = parent[k]; i >= 0; i = parent[i]) b[k] -= H(k, i) * b[i];
   }
 }
 
-// D X = B in place for many right-hand sides at once, B row-major: every
-// step of solve_mass_matrix becomes one contiguous (vectorised) row update.
-template <typename Scalar>
-void solve_mass_matrix_rows(const DataTpl<Scalar>& data,
-                            Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>& B) {
+// D x = b in place, with the factor above: L^T y = b, then diag, then L x = y.
+template <typename Scalar, typename Vector>
+void solve_mass_matrix(const DataTpl<Scalar>& data, Vector&& b) {
+  const MatX<Scalar>& H = data.D_factor;
+  solve_factor_transposed(data, b);
+  for (Eigen::Index k = 0; k < b.size(); ++k) b[k] /= H(k, k);
+  solve_factor(data, b);
+}
+
+// D X = B in place for many right-hand sides at once, B row-major (or a
+// block of one): every step of solve_mass_matrix becomes one contiguous
+// (vectorised) row update.
+template <typename Scalar, typename Rows>
+void solve_mass_matrix_rows(const DataTpl<Scalar>& data, Rows&& B) {
   const MatX<Scalar>& H = data.D_factor;
   const std::vector<int>& parent = data.velocity_parent;
   const std::vector<int>& order = data.velocity_tree_order;

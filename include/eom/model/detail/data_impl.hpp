@@ -48,6 +48,8 @@ DataTpl<Scalar>::DataTpl(const ModelTpl<Scalar>& model)
       dlambda_dtau(MatX<Scalar>::Zero(model.ncontact_row, model.nv)),
       contact_da_dq(MatX<Scalar>::Zero(model.ncontact_row, model.nv)),
       contact_da_dv(MatX<Scalar>::Zero(model.ncontact_row, model.nv)),
+      dlambda_rhs(MatX<Scalar>::Zero(model.ncontact_row, 3 * model.nv)),
+      contact_Dinv_Jt(MatX<Scalar>::Zero(model.nv, model.ncontact_row)),
       derivative_scratch(MatX<Scalar>::Zero(model.nv, 4)),
       D(MatX<Scalar>::Zero(model.nv, model.nv)),
       C(MatX<Scalar>::Zero(model.nv, model.nv)),
