@@ -2,6 +2,9 @@
 // constraint Jacobian J and its bias dJ/dt qd, in one pass.
 #pragma once
 
+#include <string>
+
+#include "eom/algorithm/check.hpp"
 #include "eom/algorithm/kinematics.hpp"
 
 namespace eom {
@@ -27,7 +30,18 @@ extern template void anchor_contacts(const Model&, Data&);
 namespace detail {
 /// Throws ArgumentError when data was made before contacts were added to
 /// model, or `set` names a contact the model does not have.
-void check_contacts(const char* function, const Model& model, const Data& data, ContactSet set);
+template <typename Scalar>
+void check_contacts(const char* function, const ModelTpl<Scalar>& model, const DataTpl<Scalar>& data, ContactSet set) {
+  if (data.contact_J.rows() != model.ncontact_row) {
+    throw ArgumentError(std::string(function) + ": data has " + std::to_string(data.contact_J.rows()) +
+                        " contact rows, the model " + std::to_string(model.ncontact_row) +
+                        ": make Data again after adding contacts");
+  }
+  if (model.ncontact < ContactSet::kMaxContacts && (set.bits() >> model.ncontact) != 0) {
+    throw ArgumentError(std::string(function) + ": the contact set names a contact beyond model.ncontact = " +
+                        std::to_string(model.ncontact));
+  }
+}
 }  // namespace detail
 
 }  // namespace eom

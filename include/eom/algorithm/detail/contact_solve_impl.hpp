@@ -6,6 +6,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <type_traits>
 
 #include "eom/algorithm/contact.hpp"
 #include "eom/algorithm/detail/mass_matrix_factor_impl.hpp"
@@ -16,9 +17,7 @@ namespace detail {
 
 // Which contact makes the active set lose rank, in the user's names (error
 // path only: allocates).
-template <typename Scalar>
-[[noreturn]] void throw_redundant(const char* function, const ModelTpl<Scalar>& model, const DataTpl<Scalar>& data,
-                                  ContactSet active) {
+[[noreturn]] inline void throw_redundant_named(const char* function, const Model& model, const Data& data, ContactSet active) {
   std::vector<int> rows;
   std::string before;
   Eigen::Index rank = 0;
@@ -26,9 +25,9 @@ template <typename Scalar>
     if (!active.contains(c)) continue;
     const int dim = contact_dim(model.contact_type[c]);
     for (int r = 0; r < dim; ++r) rows.push_back(model.contact_row[c] + r);
-    MatX<Scalar> J(static_cast<Eigen::Index>(rows.size()), model.nv);
+    MatX<double> J(static_cast<Eigen::Index>(rows.size()), model.nv);
     for (std::size_t k = 0; k < rows.size(); ++k) J.row(static_cast<Eigen::Index>(k)) = data.contact_J.row(rows[k]);
-    Eigen::FullPivLU<MatX<Scalar>> lu(J);
+    Eigen::FullPivLU<MatX<double>> lu(J);
     lu.setThreshold(1e-9);
     const Eigen::Index now = lu.rank();
     if (now < rank + dim) {
@@ -46,6 +45,16 @@ template <typename Scalar>
   }
   throw ArgumentError(std::string(function) + ": the active contacts' inverse inertia J D^-1 J^T is nearly singular: their "
                       "rows are nearly dependent at this configuration (say, two feet of coinciding legs)");
+}
+
+template <typename Scalar>
+[[noreturn]] void throw_redundant(const char* function, const ModelTpl<Scalar>& model, const DataTpl<Scalar>& data,
+                                  ContactSet active) {
+  if constexpr (std::is_same_v<Scalar, double>) {
+    throw_redundant_named(function, model, data, active);
+  } else {  // other scalars (automatic differentiation) say less
+    throw ArgumentError(std::string(function) + ": the active contacts' Jacobian loses rank here; leave a redundant contact out");
+  }
 }
 
 // Steps above; returns m, the number of active rows (data.active_row[0..m)).
