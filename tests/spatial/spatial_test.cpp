@@ -48,7 +48,15 @@ TEST(Rotation, UnitAxisTurnIsRodrigues) {
     }
   }
   EXPECT_EQ(unit_axis(Vec3<double>(0, 0.6, 0.8)), -1);
-  EXPECT_EQ(unit_axis(Vec3<double>(1e-17, 0, 1)), -1);
+  EXPECT_EQ(unit_axis(Vec3<double>(1e-12, 0, 1)), -1);
+  // an exporter's cos(pi/2) is round-off: the fast path equals Rodrigues about the axis as written
+  for (const Vec3<double>& written : {Vec3<double>(0, -1, 6.12323e-17), Vec3<double>(1.22465e-16, 0, -1)}) {
+    const int unit = unit_axis(written);
+    ASSERT_GE(unit, 0);
+    Mat3<double> out;
+    rotate_about_unit_axis(R, unit, 1.3, out);
+    EXPECT_MATRIX_NEAR(out, Mat3<double>(R * axis_angle_rotation(written, 1.3)), 1e-15);
+  }
   Mat3<double> A = Mat3<double>::NullaryExpr([&] { return u(rng); });
   const Mat3<double> I = A * A.transpose();
   EXPECT_MATRIX_NEAR(rotate_symmetric(R, I), Mat3<double>(R * I * R.transpose()), 1e-14);

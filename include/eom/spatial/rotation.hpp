@@ -30,13 +30,17 @@ Mat3<S> axis_angle_rotation(const Vec3<S>& axis, const S& theta) {
 
 /// 0, 1, 2 for the axis +x, +y, +z; 3, 4, 5 for -x, -y, -z; -1 for any other
 /// (and for scalars that are not numbers, whose axes are not compared).
+/// Components within 1e-15 count as exact: exporters write cos(pi/2) as
+/// 6.12e-17 (iCub's "0 -1 6.12323e-17"), a tilt below double round-off.
 template <typename S>
 int unit_axis(const Vec3<S>& axis) {
   if constexpr (std::is_arithmetic_v<S>) {
+    constexpr S kRoundOff = S(1e-15);
+    using std::abs;
     for (int a = 0; a < 3; ++a) {
-      if (axis[(a + 1) % 3] != S(0) || axis[(a + 2) % 3] != S(0)) continue;
-      if (axis[a] == S(1)) return a;
-      if (axis[a] == S(-1)) return a + 3;
+      if (!(abs(axis[(a + 1) % 3]) <= kRoundOff && abs(axis[(a + 2) % 3]) <= kRoundOff)) continue;
+      if (abs(axis[a] - S(1)) <= kRoundOff) return a;
+      if (abs(axis[a] + S(1)) <= kRoundOff) return a + 3;
     }
   }
   return -1;
