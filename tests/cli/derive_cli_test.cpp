@@ -267,6 +267,15 @@ TEST_P(SymbolicBadInput, ExitTwoOneLineNoOutput) { test::expect_clean_failure(Ge
 const std::string kBadEnergy = test::write_temp_file("bad_energy.yaml", "coordinates: [a, a]\nkinetic_energy: adot^2\npotential_energy: 0\n");
 const std::string kVelocityU = test::write_temp_file("velocity_u.yaml", "coordinates: [a]\nkinetic_energy: adot^2\npotential_energy: adot\n");
 const std::string kBadExpr = test::write_temp_file("bad_expr.yaml", "coordinates: [a]\nkinetic_energy: adot^2 +* 2\npotential_energy: 0\n");
+// a body with a leg: with --floating-base its root gets a free joint (nq = nv + 1)
+const std::string kHopper = test::write_temp_file(
+    "hopper.urdf",
+    "<robot name=\"hopper\">\n"
+    "  <link name=\"body\"><inertial><mass value=\"2\"/><inertia ixx=\"0.1\" iyy=\"0.1\" izz=\"0.1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>\n"
+    "  <link name=\"leg\"><inertial><origin xyz=\"0 0 -0.2\"/><mass value=\"0.5\"/><inertia ixx=\"0.01\" iyy=\"0.01\" izz=\"0.01\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>\n"
+    "  <joint name=\"hip\" type=\"revolute\"><parent link=\"body\"/><child link=\"leg\"/><axis xyz=\"0 1 0\"/>"
+    "<limit effort=\"10\" velocity=\"10\" lower=\"-1\" upper=\"1\"/></joint>\n"
+    "</robot>\n");
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, SymbolicBadInput,
@@ -275,6 +284,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadRun{"unknown_partial", "derive " + kBiped + " --only dtau_dx", "unknown term 'dtau_dx' (did you mean 'dtau_dq'?)"},
         BadRun{"recursive_partial", "derive " + kBiped + " --form recursive --only dG_dq",
                "--only: error: the recursive form gives D, Cqd, G, B and tau, not 'dG_dq' (the partials are closed forms of the Lagrange form)"},
+        BadRun{"floating_partial", "derive " + kHopper + " --floating-base --only dtau_dq",
+               "hopper.urdf:2: error: link 'body' has a free (floating-base) joint: closed-form equations need one coordinate per velocity"},
         BadRun{"unknown_kept", "derive " + kBiped + " --keep-symbolic m_lg", "did you mean 'm_leg'?"},
         BadRun{"unknown_format", "derive " + kBiped + " --format word", "--format"},
         BadRun{"coordinate_twice", "lagrange " + kBadEnergy, "bad_energy.yaml:1: error: coordinate 'a' is named twice"},
