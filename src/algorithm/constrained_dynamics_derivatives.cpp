@@ -16,9 +16,7 @@ void compute_constrained_dynamics_derivatives(const Model& model, Data& data, co
   const int nv = model.nv;
   const int m = detail::active_rows(model, active);
   const auto row_of = [&](int a) { return data.active_row[static_cast<std::size_t>(a)]; };
-  MatX<double>& X = data.derivative_scratch;
-  X.col(0) = data.qdd;
-  const VecRef<double> qdd(X.col(0));
+  const VecRef<double> qdd(data.qdd);  // the sweep below writes data.tau, never qdd
   // the velocities are those compute_contact_kinematics left at (q, qd)
   detail::inverse_dynamics_derivatives<double>(model, data, q, qd, &qdd, true, true);
   // R1 = [-dtau_ID/dq + d(J^T lambda)/dq, -dtau_ID/dqd, I]

@@ -8,35 +8,13 @@
 #include <gtest/gtest.h>
 
 #include "support/contact_models.hpp"
+#include "support/finite_differences.hpp"
 
 namespace eom {
 namespace {
 
-double relative_error(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  return (a - b).cwiseAbs().maxCoeff() / std::max(1.0, b.cwiseAbs().maxCoeff());
-}
-
-struct Partials {
-  Eigen::MatrixXd dq, dv;
-};
-
-// five-point differences of f(q, qd) (a vector) along q's tangents and qd
-template <typename F>
-Partials differences(const Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, F&& f) {
-  const double h = 1e-4;
-  const auto stencil = [&](const Eigen::VectorXd& a2, const Eigen::VectorXd& a1, const Eigen::VectorXd& b1,
-                           const Eigen::VectorXd& b2) -> Eigen::VectorXd { return (8 * (a1 - b1) - (a2 - b2)) / (12 * h); };
-  const Eigen::Index rows = f(q, qd).size();
-  Partials out{Eigen::MatrixXd(rows, model.nv), Eigen::MatrixXd(rows, model.nv)};
-  for (int k = 0; k < model.nv; ++k) {
-    Eigen::VectorXd d = Eigen::VectorXd::Zero(model.nv);
-    d[k] = h;
-    out.dq.col(k) = stencil(f(integrate(model, q, 2 * d), qd), f(integrate(model, q, d), qd),
-                            f(integrate(model, q, -d), qd), f(integrate(model, q, -2 * d), qd));
-    out.dv.col(k) = stencil(f(q, qd + 2 * d), f(q, qd + d), f(q, qd - d), f(q, qd - 2 * d));
-  }
-  return out;
-}
+using test::relative_error;
+using Partials = test::TangentDifferences;
 
 // false when the contact set loses rank at this state (the dynamics refuse it)
 bool expect_constrained_partials_match(const Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
@@ -69,8 +47,8 @@ bool expect_constrained_partials_match(const Model& model, const Eigen::VectorXd
   for (int c = 0; c < model.ncontact; ++c) {
     if (held.contains(c)) held_rows.segment(model.contact_row[c], contact_dim(model.contact_type[c])).setOnes();
   }
-  const Partials a = differences(model, q, qd, rows_acceleration);
-  const Partials v = differences(model, q, qd, rows_velocity);
+  const Partials a = test::tangent_differences(model, q, qd, rows_acceleration);
+  const Partials v = test::tangent_differences(model, q, qd, rows_velocity);
   const auto on_held = [&](const Eigen::MatrixXd& m) -> Eigen::MatrixXd { return held_rows.asDiagonal() * m; };
   EXPECT_LT(relative_error(on_held(data.contact_da_dq), on_held(a.dq)), 1e-6) << what << " d(J qdd + dJ/dt qd)/dq";
   EXPECT_LT(relative_error(on_held(data.contact_da_dv), on_held(a.dv)), 1e-6) << what << " d(J qdd + dJ/dt qd)/dqd";
@@ -83,8 +61,8 @@ bool expect_constrained_partials_match(const Model& model, const Eigen::VectorXd
     compute_constrained_dynamics_tau(model, scratch, x, xd, tau, held, options);
     return scratch.contact_force;
   };
-  const Partials fq = differences(model, q, qd, acceleration);
-  const Partials fl = differences(model, q, qd, force);
+  const Partials fq = test::tangent_differences(model, q, qd, acceleration);
+  const Partials fl = test::tangent_differences(model, q, qd, force);
   EXPECT_LT(relative_error(data.dqdd_dq, fq.dq), 1e-6) << what << " dqdd/dq";
   EXPECT_LT(relative_error(data.dqdd_dv, fq.dv), 1e-6) << what << " dqdd/dqd";
   EXPECT_LT(relative_error(data.dlambda_dq, fl.dq), 1e-6) << what << " dlambda/dq";

@@ -7,31 +7,22 @@
 
 #include "eom/eom.hpp"
 #include "eom/io/build_model.hpp"
+#include "support/finite_differences.hpp"
 #include "support/random_model.hpp"
 
 namespace eom {
 namespace {
 
-// five-point central differences of f(q, qd) along q's tangent directions and along qd
-// (h = 1e-4: truncation ~h^4, and rounding noise 1e-4 of the 3-point rule's at h = 1e-6)
+// the five-point differences, into dq and dv
 template <typename F>
 void finite_differences(const Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, F f, Eigen::MatrixXd& dq,
                         Eigen::MatrixXd& dv) {
-  const double h = 1e-4;
-  dq.resize(model.nv, model.nv);
-  dv.resize(model.nv, model.nv);
-  const auto stencil = [&](const Eigen::VectorXd& a2, const Eigen::VectorXd& a1, const Eigen::VectorXd& b1,
-                           const Eigen::VectorXd& b2) -> Eigen::VectorXd { return (8 * (a1 - b1) - (a2 - b2)) / (12 * h); };
-  for (int k = 0; k < model.nv; ++k) {
-    Eigen::VectorXd e = Eigen::VectorXd::Zero(model.nv);
-    e[k] = h;
-    dq.col(k) = stencil(f(integrate(model, q, 2 * e), qd), f(integrate(model, q, e), qd), f(integrate(model, q, -e), qd),
-                        f(integrate(model, q, -2 * e), qd));
-    dv.col(k) = stencil(f(q, qd + 2 * e), f(q, qd + e), f(q, qd - e), f(q, qd - 2 * e));
-  }
+  test::TangentDifferences d = test::tangent_differences(model, q, qd, f);
+  dq = std::move(d.dq);
+  dv = std::move(d.dv);
 }
 
-double relative(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) { return (a - b).cwiseAbs().maxCoeff() / std::max(1.0, b.cwiseAbs().maxCoeff()); }
+const auto relative = test::relative_error;
 
 void expect_partials_match(const Model& model, std::mt19937& rng, const std::string& what) {
   if (model.nv == 0) return;  // a random tree of welded links: nothing to differentiate

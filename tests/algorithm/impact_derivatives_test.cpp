@@ -6,13 +6,12 @@
 #include <gtest/gtest.h>
 
 #include "support/contact_models.hpp"
+#include "support/finite_differences.hpp"
 
 namespace eom {
 namespace {
 
-double relative_error(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  return (a - b).cwiseAbs().maxCoeff() / std::max(1.0, b.cwiseAbs().maxCoeff());
-}
+using test::relative_error;
 
 // false when the contact set loses rank at this state (compute_impact refuses it)
 bool expect_impact_partials_match(const Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
@@ -25,20 +24,11 @@ bool expect_impact_partials_match(const Model& model, const Eigen::VectorXd& q, 
   }
   const Eigen::VectorXd qd_plus = data.qd_plus;
   EXPECT_TRUE(qd_plus.isApprox(compute_impact(model, scratch, q, qd, closed, {e}), 1e-12)) << what;
-  const double h = 1e-4;
-  const auto stencil = [&](const Eigen::VectorXd& a2, const Eigen::VectorXd& a1, const Eigen::VectorXd& b1,
-                           const Eigen::VectorXd& b2) -> Eigen::VectorXd { return (8 * (a1 - b1) - (a2 - b2)) / (12 * h); };
   const auto impact_at = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& xd) -> Eigen::VectorXd {
     return compute_impact(model, scratch, x, xd, closed, {e});
   };
-  Eigen::MatrixXd fq(model.nv, model.nv), fv(model.nv, model.nv);
-  for (int k = 0; k < model.nv; ++k) {
-    Eigen::VectorXd d = Eigen::VectorXd::Zero(model.nv);
-    d[k] = h;
-    fq.col(k) = stencil(impact_at(integrate(model, q, 2 * d), qd), impact_at(integrate(model, q, d), qd),
-                        impact_at(integrate(model, q, -d), qd), impact_at(integrate(model, q, -2 * d), qd));
-    fv.col(k) = stencil(impact_at(q, qd + 2 * d), impact_at(q, qd + d), impact_at(q, qd - d), impact_at(q, qd - 2 * d));
-  }
+  const test::TangentDifferences d = test::tangent_differences(model, q, qd, impact_at);
+  const Eigen::MatrixXd &fq = d.dq, &fv = d.dv;
   EXPECT_LT(relative_error(data.dqd_plus_dq, fq), 1e-6) << what << " dqd+/dq";
   EXPECT_LT(relative_error(data.dqd_plus_dqd_minus, fv), 1e-8) << what << " dqd+/dqd-";
   EXPECT_GT(fq.cwiseAbs().maxCoeff(), 1e-3) << what << ": a state where the map depends on q";
