@@ -42,7 +42,9 @@ test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 test-sanitize: deps
-	@cmake -S . -B $(BUILD)-sanitize -DCMAKE_BUILD_TYPE=Debug -DEOM_SANITIZE=ON -DEOM_BUILD_BENCH=OFF -DEOM_BUILD_PYTHON=OFF >/dev/null
+# -O1 with line tables: ASan's advice; Eigen at -O0 made the suite twice as slow
+# for the same compile time. Asserts stay on (no NDEBUG)
+	@cmake -S . -B $(BUILD)-sanitize -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" -DEOM_SANITIZE=ON -DEOM_BUILD_BENCH=OFF -DEOM_BUILD_PYTHON=OFF >/dev/null
 	@cmake --build $(BUILD)-sanitize -j $(JOBS)
 	@cd $(BUILD)-sanitize && LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp ctest --output-on-failure -j $(JOBS)
 
