@@ -24,6 +24,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)  # urdfdom's XML reader: lines for URDF errors
+pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)  # vector sin and cos: the kinematics' joint angles
 find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -37,6 +38,7 @@ add_library(eom_dynamics
   src/model/joint.cpp
   src/model/model.cpp
   src/model/data.cpp
+  src/spatial/sin_cos.cpp
   src/model/inertia_check.cpp
   src/model/lump_fixed_links.cpp
   src/model/add_contact.cpp
@@ -71,7 +73,7 @@ target_compile_features(eom_dynamics PUBLIC cxx_std_17)
 target_include_directories(eom_dynamics PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(eom_dynamics PUBLIC Eigen3::Eigen PRIVATE fmt::fmt PkgConfig::TINYXML ${urdfdom_LIBRARIES} console_bridge)
+target_link_libraries(eom_dynamics PUBLIC Eigen3::Eigen PRIVATE fmt::fmt PkgConfig::TINYXML PkgConfig::SLEEF ${urdfdom_LIBRARIES} console_bridge)
 target_include_directories(eom_dynamics SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 eom_set_warnings(eom_dynamics)
 

@@ -163,12 +163,12 @@ void run_impact(ImpactCliOptions& o) {
     Data partials(model);
     compute_impact_derivatives(model, partials, q, qd, closed, {o.restitution});
     const auto rows = [](const Eigen::MatrixXd& m) {
-      nlohmann::json out = nlohmann::json::array();
+      nlohmann::json table = nlohmann::json::array();
       for (Eigen::Index r = 0; r < m.rows(); ++r) {
-        out.push_back(std::vector<double>(m.cols()));
-        for (Eigen::Index c = 0; c < m.cols(); ++c) out.back()[static_cast<std::size_t>(c)] = m(r, c);
+        table.push_back(std::vector<double>(m.cols()));
+        for (Eigen::Index c = 0; c < m.cols(); ++c) table.back()[static_cast<std::size_t>(c)] = m(r, c);
       }
-      return out;
+      return table;
     };
     require_finite(partials.dqd_plus_dq, "dqd_plus_dq");
     out["dqd_plus_dq"] = rows(partials.dqd_plus_dq);

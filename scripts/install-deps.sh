@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   g++ make cmake pkg-config
   libeigen3-dev          # linear algebra
+  libsleef-dev           # vector sin and cos (the kinematics' joint angles)
   libginac-dev libcln-dev  # computer algebra (expressions, symbolic derivation)
   libyaml-cpp-dev        # model files
   liburdfdom-dev libtinyxml-dev  # URDF robot descriptions (and the XML reader behind them)

@@ -3,10 +3,13 @@
 
 #include <cmath>
 #include <numbers>
+#include <limits>
 #include <random>
+#include <vector>
 
 #include "eom/spatial/body_inertia.hpp"
 #include "eom/spatial/coriolis_factor.hpp"
+#include "eom/spatial/sin_cos.hpp"
 #include "eom/spatial/spatial.hpp"
 #include "support/matrix_near.hpp"
 
@@ -43,7 +46,7 @@ TEST(Rotation, UnitAxisTurnIsRodrigues) {
     for (int t = 0; t < 5; ++t) {
       const double theta = u(rng);
       Mat3<double> out;
-      rotate_about_unit_axis(R, unit, theta, out);
+      rotate_about_unit_axis(R, unit, std::cos(theta), std::sin(theta), out);
       EXPECT_MATRIX_NEAR(out, Mat3<double>(R * axis_angle_rotation(axis, theta)), 1e-15);
     }
   }
@@ -54,7 +57,7 @@ TEST(Rotation, UnitAxisTurnIsRodrigues) {
     const int unit = unit_axis(written);
     ASSERT_GE(unit, 0);
     Mat3<double> out;
-    rotate_about_unit_axis(R, unit, 1.3, out);
+    rotate_about_unit_axis(R, unit, std::cos(1.3), std::sin(1.3), out);
     EXPECT_MATRIX_NEAR(out, Mat3<double>(R * axis_angle_rotation(written, 1.3)), 1e-15);
   }
   Mat3<double> A = Mat3<double>::NullaryExpr([&] { return u(rng); });
@@ -123,6 +126,50 @@ TEST(Spatial, CompactCoriolisFactorIsTheSixBySixOne) {
     sum += CoriolisFactor<double>::of(I, m);
     EXPECT_MATRIX_NEAR(sum.matrix(), Mat6<double>(B6 + CoriolisFactor<double>::of(I, m).matrix()), 1e-14);
   }
+}
+
+TEST(Spatial, RotatedInertiaInOnePassEqualsRotateThenShift) {
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int t = 0; t < 20; ++t) {
+    const Mat3<double> A = Mat3<double>::NullaryExpr([&] { return u(rng); });
+    const Mat3<double> Ic = A * A.transpose();
+    const Mat3<double> R = rpy_rotation(3 * u(rng), 3 * u(rng), 3 * u(rng));
+    const Vec3<double> c(u(rng), u(rng), u(rng));
+    const double m = 1 + u(rng);
+    const BodyInertia<double> fused = BodyInertia<double>::from_com(m, c, R, Ic);
+    const BodyInertia<double> steps = BodyInertia<double>::from_com(m, c, Mat3<double>(R * Ic * R.transpose()));
+    EXPECT_MATRIX_NEAR(fused.matrix(), steps.matrix(), 1e-14);
+    EXPECT_MATRIX_NEAR(fused.rotational, Mat3<double>(fused.rotational.transpose()), 0.0);
+  }
+}
+
+TEST(Spatial, VectorSinCosEqualsLibm) {
+  // SLEEF's 1-ulp sincos against glibc's, over the joint angles' range and beyond,
+  // odd and even counts (an odd count's last angle goes to libm)
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-10, 10);
+  for (int n : {1, 2, 7, 64}) {
+    std::vector<double> x(static_cast<std::size_t>(n)), s(x.size()), c(x.size());
+    for (double& v : x) v = u(rng);
+    x[0] = n == 64 ? 1e6 + 0.25 : x[0];
+    if (n >= 7) x[1] = 0.0, x[2] = -0.0, x[3] = std::numbers::pi / 2, x[4] = -std::numbers::pi;
+    s = x;
+    sin_cos_in_place(s.data(), c.data(), n);
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      EXPECT_NEAR(s[k], std::sin(x[k]), 2.3e-16) << "x = " << x[k];
+      EXPECT_NEAR(c[k], std::cos(x[k]), 2.3e-16) << "x = " << x[k];
+    }
+    if (n >= 7) {
+      EXPECT_EQ(s[1], 0.0);
+      EXPECT_EQ(c[1], 1.0);
+      EXPECT_TRUE(std::signbit(s[2]));  // sin(-0) = -0
+    }
+  }
+  // not-a-number stays so (the callers check their inputs; this must not hide one)
+  double s2[2] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}, c2[2];
+  sin_cos_in_place(s2, c2, 2);
+  for (int k = 0; k < 2; ++k) EXPECT_TRUE(std::isnan(s2[k]) && std::isnan(c2[k]));
 }
 
 }  // namespace

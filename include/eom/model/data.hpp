@@ -24,6 +24,7 @@ struct DataTpl {
   Mat6X<Scalar> joint_S_W;              // motion axis (unit twist) of each velocity, columns (6 x nv)
   std::vector<BodyInertia<Scalar>> link_I_W;  // spatial inertia of the link   (nlink)
   Mat3X<Scalar> P;                      // CoM of each body (model.body_link), columns (3 x nbody)
+  VecX<Scalar> joint_cos, joint_sin;    // of each revolute joint's angle; per link, one spare to pair them (nlink rounded up to even)
 
   // velocities (compute_velocities)
   std::vector<Vec6<Scalar>> link_v_W;       // spatial velocity of link      (nlink)

@@ -27,6 +27,29 @@ struct BodyInertia {
     return out;
   }
 
+  /// The same body with its rotational inertia about c given in a frame that R
+  /// turns into this one (R I_c R^T): the rotation and the parallel-axis shift
+  /// in one pass over one triangle (the kinematics' per-link inertia).
+  static BodyInertia from_com(const S& m, const Vec3<S>& c, const Mat3<S>& R, const Mat3<S>& I_c) {
+    BodyInertia out;
+    out.mass = m;
+    out.first_moment = m * c;
+    const Vec3<S>& h = out.first_moment;
+    Mat3<S> RI;
+    RI.noalias() = R * I_c;
+    const S ch = c.dot(h);
+    for (int col = 0; col < 3; ++col) {
+      for (int row = 0; row <= col; ++row) {
+        // (R I_c R^T + m (|c|^2 1 - c c^T))(row, col), with m c c^T = c h^T
+        S v = RI.row(row).dot(R.row(col)) - c[row] * h[col];
+        if (row == col) v += ch;
+        out.rotational(row, col) = v;
+        out.rotational(col, row) = v;
+      }
+    }
+    return out;
+  }
+
   /// The momentum I m of a motion m = (v, w): (m v - h x w, h x v + I_O w).
   /// Written out entry by entry: Eigen's expressions over 3-blocks of a 6-vector
   /// cost four times as much here (this is the mass matrix's inner product).

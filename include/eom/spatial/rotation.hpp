@@ -18,14 +18,18 @@ Mat3<S> skew(const Vec3<S>& a) {
   return m;
 }
 
-/// Rotation by angle `theta` (rad) about the unit vector `axis` (Rodrigues' formula).
+/// Rotation about the unit vector `axis` by the angle of cosine c and sine s (Rodrigues' formula).
+template <typename S>
+Mat3<S> axis_angle_rotation(const Vec3<S>& axis, const S& c, const S& s) {
+  return c * Mat3<S>::Identity() + (S(1) - c) * axis * axis.transpose() + s * skew(axis);
+}
+
+/// The same, by angle `theta` (rad).
 template <typename S>
 Mat3<S> axis_angle_rotation(const Vec3<S>& axis, const S& theta) {
   using std::cos;
   using std::sin;
-  const S c = cos(theta);
-  const S s = sin(theta);
-  return c * Mat3<S>::Identity() + (S(1) - c) * axis * axis.transpose() + s * skew(axis);
+  return axis_angle_rotation(axis, S(cos(theta)), S(sin(theta)));
 }
 
 /// 0, 1, 2 for the axis +x, +y, +z; 3, 4, 5 for -x, -y, -z; -1 for any other
@@ -46,15 +50,13 @@ int unit_axis(const Vec3<S>& axis) {
   return -1;
 }
 
-/// out = R * (rotation by theta about unit axis `unit`, as unit_axis numbers
-/// it): the axis column is kept and the other two turn (12 products instead of
-/// Rodrigues' matrix and a 3x3 product).
+/// out = R * (rotation about unit axis `unit`, as unit_axis numbers it, by the
+/// angle of cosine co and sine sin): the axis column is kept and the other two
+/// turn (12 products instead of Rodrigues' matrix and a 3x3 product).
 template <typename S>
-void rotate_about_unit_axis(const Mat3<S>& R, int unit, const S& theta, Mat3<S>& out) {
-  using std::cos;
-  using std::sin;
+void rotate_about_unit_axis(const Mat3<S>& R, int unit, const S& co, const S& sin, Mat3<S>& out) {
   const int a = unit % 3, b = (a + 1) % 3, c = (a + 2) % 3;
-  const S co = cos(theta), si = unit < 3 ? S(sin(theta)) : S(-sin(theta));
+  const S si = unit < 3 ? sin : S(-sin);
   out.col(a) = R.col(a);
   out.col(b) = co * R.col(b) + si * R.col(c);
   out.col(c) = co * R.col(c) - si * R.col(b);

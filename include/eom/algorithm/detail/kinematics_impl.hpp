@@ -1,16 +1,45 @@
 // Template bodies of kinematics.hpp; included only by src/algorithm/*.cpp.
 #pragma once
 
+#include <type_traits>
+
 #include "eom/algorithm/check.hpp"
 #include "eom/algorithm/kinematics.hpp"
+#include "eom/spatial/sin_cos.hpp"
 #include "eom/spatial/spatial.hpp"
 
 namespace eom {
+
+namespace detail {
+
+// data.joint_cos, joint_sin of every revolute joint's angle, all before the
+// kinematics' loop: for double in one vector call (sin_cos.hpp); other scalars
+// (AutoDiff, symbolic, traced) take their own sin and cos, revolute joints only
+template <typename Scalar>
+void joint_sin_cos(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const VecRef<Scalar>& q) {
+  if constexpr (std::is_same_v<Scalar, double>) {
+    for (int i = 0; i < model.nlink; ++i) {
+      data.joint_sin[i] = model.joint_type[i] == JointType::kRevolute ? q[model.joint_q_index[i]] : 0.0;
+    }
+    sin_cos_in_place(data.joint_sin.data(), data.joint_cos.data(), static_cast<int>(data.joint_sin.size()));
+  } else {
+    using std::cos;
+    using std::sin;
+    for (int i = 0; i < model.nlink; ++i) {
+      if (model.joint_type[i] != JointType::kRevolute) continue;
+      data.joint_cos[i] = cos(q[model.joint_q_index[i]]);
+      data.joint_sin[i] = sin(q[model.joint_q_index[i]]);
+    }
+  }
+}
+
+}  // namespace detail
 
 template <typename Scalar>
 void compute_forward_kinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
                                 const VecRef<Scalar>& q) {
   detail::check_size("compute_forward_kinematics", "q", q.size(), "nq", model.nq);
+  detail::joint_sin_cos(model, data, q);
   for (int i = 0; i < model.nlink; ++i) {
     // joint frame J in the world, from the parent's pose and the placement
     const Transform<Scalar>& X_PJ = model.joint_placement[i];
@@ -34,11 +63,11 @@ void compute_forward_kinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& 
         const int unit = unit_axis(model.joint_axis[i]);
         if (unit >= 0) {
           // about +-x, y or z (most URDF joints): two columns of R_WJ turn, the axis column stays
-          rotate_about_unit_axis(R_WJ, unit, q[qi], R_WL);
+          rotate_about_unit_axis(R_WJ, unit, data.joint_cos[i], data.joint_sin[i], R_WL);
           axis_W = unit < 3 ? Vec3<Scalar>(R_WL.col(unit)) : Vec3<Scalar>(-R_WL.col(unit - 3));
         } else {
           axis_W.noalias() = R_WJ * model.joint_axis[i];
-          R_WL.noalias() = R_WJ * axis_angle_rotation<Scalar>(model.joint_axis[i], q[qi]);
+          R_WL.noalias() = R_WJ * axis_angle_rotation<Scalar>(model.joint_axis[i], data.joint_cos[i], data.joint_sin[i]);
         }
         p_WL = p_WJ;
         data.joint_S_W.col(vi).template head<3>() = p_WJ.cross(axis_W);
@@ -75,8 +104,8 @@ void compute_forward_kinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& 
 
     // centre of mass and spatial inertia in the world
     data.link_com_W[i] = p_WL + R_WL * model.link_com[i];
-    data.link_I_W[i] = BodyInertia<Scalar>::from_com(model.link_mass[i], data.link_com_W[i],
-                                                      rotate_symmetric(R_WL, model.link_inertia[i]));
+    data.link_I_W[i] = BodyInertia<Scalar>::from_com(model.link_mass[i], data.link_com_W[i], R_WL,
+                                                      model.link_inertia[i]);
   }
   for (std::size_t b = 0; b < model.body_link.size(); ++b) {
     data.P.col(b) = data.link_com_W[model.body_link[b]];

@@ -16,6 +16,8 @@ DataTpl<Scalar>::DataTpl(const ModelTpl<Scalar>& model)
       joint_S_W(Mat6X<Scalar>::Zero(6, model.nv)),
       link_I_W(model.nlink),
       P(Mat3X<Scalar>::Zero(3, static_cast<Eigen::Index>(model.body_link.size()))),
+      joint_cos(VecX<Scalar>::Ones((model.nlink + 1) / 2 * 2)),
+      joint_sin(VecX<Scalar>::Zero((model.nlink + 1) / 2 * 2)),
       link_v_W(model.nlink, Vec6<Scalar>::Zero()),
       link_com_vel_W(model.nlink, Vec3<Scalar>::Zero()),
       joint_dS_W(Mat6X<Scalar>::Zero(6, model.nv)),
