@@ -42,6 +42,7 @@ add_library(eom_dynamics
   src/model/inertia_check.cpp
   src/model/lump_fixed_links.cpp
   src/model/add_contact.cpp
+  src/algorithm/check.cpp
   src/algorithm/kinematics.cpp
   src/algorithm/jacobian.cpp
   src/algorithm/energy.cpp

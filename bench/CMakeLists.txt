@@ -53,7 +53,13 @@ foreach(robot IN ITEMS double_pendulum ur5 z1 panda)
   endif()
 endforeach()
 if(EXISTS ${EOM_ROBOTS_DIR}/solo12.urdf)
-  eom_bench_codegen(solo12_floating ${EOM_ROBOTS_DIR}/solo12.urdf --floating-base --derivatives)
+  eom_bench_codegen(solo12_floating ${EOM_ROBOTS_DIR}/solo12.urdf --floating-base)
+  # the partials in a header of their own, for eom_bench_derivatives only: in the
+  # dynamics' header they made GCC compile its inverse dynamics 1.5x slower
+  add_custom_command(OUTPUT ${generated_dir}/solo12_floating_partials.hpp
+    COMMAND eom_cli codegen ${EOM_ROBOTS_DIR}/solo12.urdf --floating-base --derivatives -o ${generated_dir} --name solo12_floating_partials
+    DEPENDS eom_cli ${EOM_ROBOTS_DIR}/solo12.urdf
+    COMMENT "eom codegen solo12.urdf --derivatives")
   set(have_solo12_header 1)
 endif()
 file(MAKE_DIRECTORY ${generated_dir})
@@ -102,7 +108,11 @@ endif()
 
 # the analytic partials beside ID, FD and finite differences
 # beside MuJoCo's finite-difference derivatives (mjd_transitionFD) where MuJoCo is installed
-add_executable(eom_bench_derivatives derivatives_bench.cpp ${mujoco_peer_source} ${generated_headers})
+set(derivative_headers ${generated_dir}/biped.hpp)
+if(have_solo12_header)
+  list(APPEND derivative_headers ${generated_dir}/solo12_floating_partials.hpp)
+endif()
+add_executable(eom_bench_derivatives derivatives_bench.cpp ${mujoco_peer_source} ${derivative_headers})
 target_include_directories(eom_bench_derivatives PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${generated_dir})
 if(have_solo12_header)
   target_compile_definitions(eom_bench_derivatives PRIVATE EOM_BENCH_SOLO12_HEADER=1)

@@ -16,7 +16,7 @@
 // `eom codegen --derivatives` headers written at build time
 #include "biped.hpp"
 #if EOM_BENCH_SOLO12_HEADER
-#include "solo12_floating.hpp"
+#include "solo12_floating_partials.hpp"
 #endif
 
 namespace {
@@ -158,7 +158,7 @@ int main(int argc, char** argv) {
     // the generated partials, checked against the library's first
     if (x->name == "biped") x->generated = &eom_generated::biped::inverse_dynamics_derivatives;
 #if EOM_BENCH_SOLO12_HEADER
-    if (x->name == "solo12_floating") x->generated = &eom_generated::solo12_floating::inverse_dynamics_derivatives;
+    if (x->name == "solo12_floating") x->generated = &eom_generated::solo12_floating_partials::inverse_dynamics_derivatives;
 #endif
     if (x->generated) {
       x->gen_dq = x->gen_dv = Eigen::MatrixXd::Zero(nv, nv);

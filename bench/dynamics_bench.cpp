@@ -6,6 +6,8 @@
 // time and its ratio to the fastest peer (below 1: eom is faster).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -101,17 +103,23 @@ std::string robots_dir() {
   return env ? env : EOM_ROBOTS_DIR;
 }
 
-// collects mean times per benchmark name while printing as usual
+// collects each benchmark's fastest repetition ("min") while printing as usual
+constexpr int kRepetitions = 3;
+
 class TableReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& run : runs) {
-      if (run.iterations > 0) ns[run.run_name.function_name] = run.GetAdjustedRealTime();
+      if (run.run_type == Run::RT_Aggregate && run.aggregate_name == "min") {
+        ns[run.run_name.function_name] = run.GetAdjustedRealTime();
+      }
     }
     ConsoleReporter::ReportRuns(runs);
   }
   std::map<std::string, double> ns;
 };
+
+double fastest(const std::vector<double>& times) { return *std::min_element(times.begin(), times.end()); }
 
 }  // namespace
 }  // namespace eom::bench
@@ -147,11 +155,22 @@ int main(int argc, char** argv) {
                                          benchmark::ClobberMemory();
                                        }
                                      })
-            ->MinTime(0.05);
+            ->MinTime(0.05)
+            ->Repetitions(kRepetitions)
+            ->ComputeStatistics("min", fastest)
+            ->ReportAggregatesOnly(true);
       }
     }
   }
-  benchmark::Initialize(&argc, argv);
+  // A shared VM's speed drifts by 25% within a run: each benchmark runs three
+  // times, its repetitions interleaved at random with every other's, and the
+  // table takes each one's fastest, so that a slow spell hits eom and its
+  // peers alike (flags given on the command line come later and win)
+  std::vector<char*> args(argv, argv + argc);
+  static char interleave[] = "--benchmark_enable_random_interleaving=true";
+  args.insert(args.begin() + 1, interleave);
+  int nargs = static_cast<int>(args.size());
+  benchmark::Initialize(&nargs, args.data());
   TableReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
 

@@ -5,7 +5,9 @@
 //   D: before      Rodrigues' matrix per revolute joint, general R I R^T,
 //                  spatial products as Eigen expressions over 3-blocks
 //      kinematics  +-x/y/z axes turn two columns; R I R^T by symmetry
-//      now         and the products written out, motion axes read in place
+//      products    and the products written out, motion axes read in place
+//      now         and every joint's sin and cos in one SLEEF pass before the
+//                  kinematics' loop, the world inertia rotated and shifted in one
 //   C: before      the same kinematics and products, B(I, v) as a 6x6 matrix
 //                  (two 6x6 products a link)
 //      compact     B as 12 numbers (spatial/coriolis_factor.hpp)
@@ -19,6 +21,8 @@
 #include <random>
 
 #include "baseline/before_issue14.hpp"
+#include "baseline/per_joint_sincos.hpp"
+#include "eom/algorithm/detail/mass_matrix_impl.hpp"  // the CRBA pass alone
 #include "eom/eom.hpp"
 #include "eom/io/build_model.hpp"
 #include "eom/io/model_spec.hpp"
@@ -67,8 +71,13 @@ const std::vector<Variant>& variants() {
        }},
       {"D", "kinematics",
        [](Case& c) {
-         compute_forward_kinematics(c.model, *c.data, c.q);
+         base::forward_kinematics_per_joint_sincos(c.model, *c.data, c.q);
          base::composite_rigid_body(c.model, *c.data);
+       }},
+      {"D", "products",
+       [](Case& c) {
+         base::forward_kinematics_per_joint_sincos(c.model, *c.data, c.q);
+         detail::composite_rigid_body(c.model, *c.data);
        }},
       {"D", "now", [](Case& c) { compute_mass_matrix(c.model, *c.data, c.q); }},
       {"C", "before",

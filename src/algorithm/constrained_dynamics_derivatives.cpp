@@ -12,6 +12,11 @@ namespace eom {
 void compute_constrained_dynamics_derivatives(const Model& model, Data& data, const VecRef<double>& q,
                                               const VecRef<double>& qd, const VecRef<double>& tau, ContactSet active,
                                               const ConstraintOptions& options) {
+  // checked here too, so that a wrong size names this function, not the one it calls
+  constexpr const char* kName = "compute_constrained_dynamics_derivatives";
+  detail::check_size(kName, "q", q.size(), "nq", model.nq);
+  detail::check_size(kName, "qd", qd.size(), "nv", model.nv);
+  detail::check_size(kName, "tau", tau.size(), "nv", model.nv);
   compute_constrained_dynamics_tau(model, data, q, qd, tau, active, options);  // qdd, lambda, J and the factors
   const int nv = model.nv;
   const int m = detail::active_rows(model, active);

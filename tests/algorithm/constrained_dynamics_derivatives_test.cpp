@@ -98,6 +98,19 @@ TEST(ConstrainedDynamicsDerivatives, SeedBipedOnOneAndTwoFeet) {
   }
 }
 
+TEST(ConstrainedDynamicsDerivatives, WrongSizesNameThisFunction) {
+  const Model model = load_model(std::string(EOM_SOURCE_DIR) + "/examples/three_link.yaml");
+  Data data(model);
+  const Eigen::VectorXd q = neutral_configuration(model), v = Eigen::VectorXd::Zero(model.nv);
+  const Eigen::VectorXd short_tau = Eigen::VectorXd::Zero(model.nv - 1);
+  try {
+    compute_constrained_dynamics_derivatives(model, data, q, v, short_tau, model.contacts({"foot1"}), kHeld);
+    ADD_FAILURE() << "a short tau was accepted";
+  } catch (const ArgumentError& e) {
+    EXPECT_EQ(std::string(e.what()), "compute_constrained_dynamics_derivatives: tau has 4 entries, model.nv is 5");
+  }
+}
+
 TEST(ConstrainedDynamicsDerivatives, RandomTreesWithPointContacts) {
   std::mt19937 rng(32);
   int checked = 0;

@@ -16,13 +16,15 @@ struct ArgumentError : std::invalid_argument {
 
 namespace detail {
 
+[[noreturn]] void throw_size_error(const char* function, const char* argument, Eigen::Index size,
+                                   const char* model_size_name, int model_size);
+
+// the comparison inline, the message out of line: every algorithm checks on
+// every call, and the message's strings kept the check from inlining (a
+// noreturn call is cold to the compiler)
 inline void check_size(const char* function, const char* argument, Eigen::Index size,
                        const char* model_size_name, int model_size) {
-  if (size != model_size) {
-    throw ArgumentError(std::string(function) + ": " + argument + " has " + std::to_string(size) +
-                        " entries, model." + model_size_name + " is " +
-                        std::to_string(model_size));
-  }
+  if (size != model_size) throw_size_error(function, argument, size, model_size_name, model_size);
 }
 
 inline void check_link(const char* function, int link, int nlink) {

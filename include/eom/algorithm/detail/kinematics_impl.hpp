@@ -18,10 +18,16 @@ namespace detail {
 template <typename Scalar>
 void joint_sin_cos(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const VecRef<Scalar>& q) {
   if constexpr (std::is_same_v<Scalar, double>) {
+    bool any = false;
     for (int i = 0; i < model.nlink; ++i) {
-      data.joint_sin[i] = model.joint_type[i] == JointType::kRevolute ? q[model.joint_q_index[i]] : 0.0;
+      const bool revolute = model.joint_type[i] == JointType::kRevolute;
+      data.joint_sin[i] = revolute ? q[model.joint_q_index[i]] : 0.0;
+      any = any || revolute;
     }
-    sin_cos_in_place(data.joint_sin.data(), data.joint_cos.data(), static_cast<int>(data.joint_sin.size()));
+    // from three angles on they go in pairs, the spare entry padding an odd
+    // count; one or two go to libm one by one (sin_cos.cpp), without it
+    const int n = model.nlink > 2 ? static_cast<int>(data.joint_sin.size()) : model.nlink;
+    if (any) sin_cos_in_place(data.joint_sin.data(), data.joint_cos.data(), n);
   } else {
     using std::cos;
     using std::sin;
