@@ -51,12 +51,12 @@ int unit_axis(const Vec3<S>& axis) {
 }
 
 /// out = R * (rotation about unit axis `unit`, as unit_axis numbers it, by the
-/// angle of cosine co and sine sin): the axis column is kept and the other two
+/// angle of cosine co and sine sn): the axis column is kept and the other two
 /// turn (12 products instead of Rodrigues' matrix and a 3x3 product).
 template <typename S>
-void rotate_about_unit_axis(const Mat3<S>& R, int unit, const S& co, const S& sin, Mat3<S>& out) {
+void rotate_about_unit_axis(const Mat3<S>& R, int unit, const S& co, const S& sn, Mat3<S>& out) {
   const int a = unit % 3, b = (a + 1) % 3, c = (a + 2) % 3;
-  const S si = unit < 3 ? sin : S(-sin);
+  const S si = unit < 3 ? sn : S(-sn);
   out.col(a) = R.col(a);
   out.col(b) = co * R.col(b) + si * R.col(c);
   out.col(c) = co * R.col(c) - si * R.col(b);

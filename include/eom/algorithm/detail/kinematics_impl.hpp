@@ -24,8 +24,8 @@ void joint_sin_cos(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const V
       data.joint_sin[i] = revolute ? q[model.joint_q_index[i]] : 0.0;
       any = any || revolute;
     }
-    // from three angles on they go in pairs, the spare entry padding an odd
-    // count; one or two go to libm one by one (sin_cos.cpp), without it
+    // sin_cos_in_place sends one or two angles to libm and more to SLEEF in
+    // pairs; past two, the spare entry pads an odd count into a last pair
     const int n = model.nlink > 2 ? static_cast<int>(data.joint_sin.size()) : model.nlink;
     if (any) sin_cos_in_place(data.joint_sin.data(), data.joint_cos.data(), n);
   } else {
