@@ -59,7 +59,6 @@ add_library(eom_dynamics
   src/algorithm/impact.cpp
   src/algorithm/derivatives.cpp
   src/algorithm/impact_derivatives.cpp
-  src/algorithm/contact_derivatives.cpp
   src/algorithm/constrained_dynamics_derivatives.cpp
   src/io/error.cpp
   src/io/text_file.cpp

@@ -3,7 +3,9 @@
 // Newton-Euler, and through the constrained dynamics and the impact map
 // (their KKT solves included), to 1e-12 (1e-10 through the KKT solves). Along q only for one-dof joints
 // (AutoDiff cannot pass through integrate(), which is double-only), along qd
-// for every model.
+// for every model. And the partials themselves as templates: run on AutoDiff
+// scalars they give the double partials as values and, as derivatives, their
+// own central differences (second derivatives of the dynamics).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -11,7 +13,10 @@
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>  // after Eigen/Core, which it does not include
 
+#include "eom/algorithm/detail/constrained_dynamics_derivatives_impl.hpp"
 #include "eom/algorithm/detail/constrained_dynamics_impl.hpp"
+#include "eom/algorithm/detail/forward_dynamics_derivatives_impl.hpp"
+#include "eom/algorithm/detail/impact_derivatives_impl.hpp"
 #include "eom/algorithm/detail/impact_impl.hpp"
 #include "eom/algorithm/detail/kinematics_impl.hpp"
 #include "eom/algorithm/detail/rnea_impl.hpp"
@@ -19,6 +24,7 @@
 #include "eom/model/detail/data_impl.hpp"
 #include "eom/model/detail/model_impl.hpp"
 #include "support/contact_models.hpp"
+#include "support/finite_differences.hpp"
 #include "support/random_model.hpp"
 
 namespace eom {
@@ -31,6 +37,10 @@ EOM_INSTANTIATE_RNEA(AD)
 EOM_INSTANTIATE_CONTACT(AD)
 EOM_INSTANTIATE_CONSTRAINED_DYNAMICS(AD)
 EOM_INSTANTIATE_IMPACT(AD)
+EOM_INSTANTIATE_DERIVATIVES(AD)
+EOM_INSTANTIATE_FORWARD_DYNAMICS_DERIVATIVES(AD)
+EOM_INSTANTIATE_CONSTRAINED_DYNAMICS_DERIVATIVES(AD)
+EOM_INSTANTIATE_IMPACT_DERIVATIVES(AD)
 
 namespace {
 
@@ -200,6 +210,110 @@ TEST(DerivativesAutodiff, ConstrainedDynamicsAndImpactOfRandomTrees) {
     EXPECT_TRUE(expect_contact_partials_agree(biped, rng, "biped foot1", biped.contacts({"foot1"})));
     EXPECT_TRUE(expect_contact_partials_agree(biped, rng, "biped both feet", biped.contacts({"foot1", "foot2"})));
   }
+}
+
+// The partials as templates on AutoDiff scalars, seeded with one direction
+// delta of (q, qd, tau) (q only where nq = nv): their values equal the double
+// partials, their derivatives the central differences of the double partials
+// along delta.
+struct PartialsAlong {
+  std::vector<Eigen::MatrixXd> value, derivative;
+};
+
+Eigen::MatrixXd values_of(const MatX<AD>& x) {
+  return x.unaryExpr([](const AD& a) { return a.value(); });
+}
+Eigen::MatrixXd derivatives_of(const MatX<AD>& x) {
+  return x.unaryExpr([](const AD& a) { return a.derivatives().size() == 0 ? 0.0 : a.derivatives()[0]; });
+}
+
+// which partials: the forward dynamics', the constrained dynamics' or the impact map's
+enum class Partials { kForward, kConstrained, kImpact };
+
+std::vector<Eigen::MatrixXd> double_partials(const Model& model, Partials which, ContactSet held, const Eigen::VectorXd& q,
+                                             const Eigen::VectorXd& qd, const Eigen::VectorXd& tau) {
+  Data data(model);
+  switch (which) {
+    case Partials::kForward:
+      compute_forward_dynamics_derivatives(model, data, q, qd, tau);
+      return {data.dqdd_dq, data.dqdd_dv, data.dqdd_dtau};
+    case Partials::kConstrained:
+      compute_constrained_dynamics_derivatives(model, data, q, qd, tau, held);
+      return {data.dqdd_dq, data.dqdd_dv, data.dqdd_dtau, data.dlambda_dq, data.dlambda_dv};
+    case Partials::kImpact:
+      compute_impact_derivatives(model, data, q, qd, held, {0.3});
+      return {data.dqd_plus_dq, data.dqd_plus_dqd_minus};
+  }
+  return {};
+}
+
+void expect_templated_partials_agree(const Model& model, Partials which, ContactSet held, std::mt19937& rng,
+                                     const std::string& what) {
+  const int n = model.nv;
+  const Eigen::VectorXd q = test::random_configuration(rng, model, 1.0);
+  const Eigen::VectorXd qd = test::random_vector(rng, n, 2.0), tau = test::random_vector(rng, n, 2.0);
+  Eigen::VectorXd dq = test::random_vector(rng, model.nq, 1.0);
+  if (model.nq != model.nv) dq.setZero();
+  const Eigen::VectorXd dqd = test::random_vector(rng, n, 1.0), dtau = test::random_vector(rng, n, 1.0);
+  const auto seed = [](const Eigen::VectorXd& x, const Eigen::VectorXd& dx) {
+    VecX<AD> out(x.size());
+    for (Eigen::Index k = 0; k < x.size(); ++k) out[k] = AD(x[k], Eigen::VectorXd::Constant(1, dx[k]));
+    return out;
+  };
+  const ModelTpl<AD> ad_model = to_autodiff(model);
+  DataTpl<AD> ad(ad_model);
+  const VecX<AD> qa = seed(q, dq), qda = seed(qd, dqd), taua = seed(tau, dtau);
+  std::vector<MatX<AD>> got;
+  switch (which) {
+    case Partials::kForward:
+      compute_forward_dynamics_derivatives(ad_model, ad, qa, qda, taua);
+      got = {ad.dqdd_dq, ad.dqdd_dv, ad.dqdd_dtau};
+      break;
+    case Partials::kConstrained:
+      compute_constrained_dynamics_derivatives(ad_model, ad, qa, qda, taua, held);
+      got = {ad.dqdd_dq, ad.dqdd_dv, ad.dqdd_dtau, ad.dlambda_dq, ad.dlambda_dv};
+      break;
+    case Partials::kImpact:
+      compute_impact_derivatives(ad_model, ad, qa, qda, held, {0.3});
+      got = {ad.dqd_plus_dq, ad.dqd_plus_dqd_minus};
+      break;
+  }
+  const std::vector<Eigen::MatrixXd> at = double_partials(model, which, held, q, qd, tau);
+  const double h = 1e-6;
+  const std::vector<Eigen::MatrixXd> plus = double_partials(model, which, held, q + h * dq, qd + h * dqd, tau + h * dtau);
+  const std::vector<Eigen::MatrixXd> minus = double_partials(model, which, held, q - h * dq, qd - h * dqd, tau - h * dtau);
+  ASSERT_EQ(got.size(), at.size());
+  for (std::size_t k = 0; k < at.size(); ++k) {
+    EXPECT_LT(test::relative_error(values_of(got[k]), at[k]), 1e-12) << what << ", partial " << k << ": value";
+    const Eigen::MatrixXd difference = (plus[k] - minus[k]) / (2 * h);
+    EXPECT_LT(test::relative_error(derivatives_of(got[k]), difference), 1e-6) << what << ", partial " << k << ": derivative";
+  }
+}
+
+TEST(DerivativesAutodiff, TemplatedPartialsDifferentiate) {
+  std::mt19937 rng(21);
+  int checked = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    const test::TreeWithContacts tree = test::random_tree_with_contacts(rng, trial);
+    if (tree.model.nv == 0) continue;
+    expect_templated_partials_agree(tree.model, Partials::kForward, {}, rng, tree.name + ", forward dynamics");
+    try {
+      expect_templated_partials_agree(tree.model, Partials::kConstrained, tree.model.contacts({"c0"}), rng,
+                                      tree.name + ", constrained on c0");
+      expect_templated_partials_agree(tree.model, Partials::kImpact, tree.model.contacts({"c0"}), rng,
+                                      tree.name + ", impact on c0");
+      ++checked;
+    } catch (const ArgumentError&) {  // c0 on a link its joints cannot move that way: rank lost
+    }
+  }
+  const Model biped = load_model(std::string(EOM_SOURCE_DIR) + "/examples/three_link.yaml");
+  for (const char* foot : {"foot1", "foot2"}) {
+    expect_templated_partials_agree(biped, Partials::kForward, {}, rng, "biped, forward dynamics");
+    expect_templated_partials_agree(biped, Partials::kConstrained, biped.contacts({foot}), rng, std::string("biped, on ") + foot);
+    expect_templated_partials_agree(biped, Partials::kImpact, biped.contacts({foot}), rng, std::string("biped, impact on ") + foot);
+    ++checked;
+  }
+  EXPECT_GE(checked, 5);
 }
 
 TEST(DerivativesAutodiff, RandomTrees) {

@@ -6,6 +6,10 @@
 // Derivatives with respect to q are taken along integrate()'s tangent
 // directions: column k is d/de of f(integrate(q, e_k e)) at e = 0, so they
 // have nv columns also for free joints (whose v is the body-frame twist).
+//
+// Every function is a template on the scalar, compiled here for double; the
+// bodies are in detail/*derivatives_impl.hpp for other scalars (AutoDiff, the
+// codegen tracer), as the tests and `eom codegen` use them.
 #pragma once
 #include "eom/algorithm/constrained_dynamics.hpp"
 #include "eom/algorithm/impact.hpp"
@@ -32,8 +36,9 @@ void compute_inverse_dynamics_derivatives(const ModelTpl<Scalar>& model, DataTpl
 /// data.dqdd_dtau = D^-1 (nv x nv), from -D^-1 times the inverse dynamics'
 /// partials at qdd (the factor of D along the tree). Also fills data.qdd.
 /// No allocation.
-void compute_forward_dynamics_derivatives(const Model& model, Data& data, const VecRef<double>& q, const VecRef<double>& qd,
-                                          const VecRef<double>& tau);
+template <typename Scalar>
+void compute_forward_dynamics_derivatives(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const VecRef<Scalar>& q,
+                                          const VecRef<Scalar>& qd, const VecRef<Scalar>& tau);
 
 /// d G / d q (nv x nv) into data.dtau_dq: the inverse dynamics' partial at qd = qdd = 0.
 template <typename Scalar>
@@ -54,8 +59,9 @@ void compute_coriolis_vector_derivatives(const ModelTpl<Scalar>& model, DataTpl<
 /// where d(D w)/dq is the inverse dynamics' partial at qd = 0, qdd = w without
 /// gravity, and the contact terms move each point and axis with the twists
 /// above it. Solved with compute_impact's factors. No allocation.
-void compute_impact_derivatives(const Model& model, Data& data, const VecRef<double>& q, const VecRef<double>& qd_minus,
-                                ContactSet closed, const ImpactOptions& options = {});
+template <typename Scalar>
+void compute_impact_derivatives(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const VecRef<Scalar>& q,
+                                const VecRef<Scalar>& qd_minus, ContactSet closed, const ImpactOptions& options = {});
 
 /// The partials of the constrained dynamics of compute_constrained_dynamics_tau
 /// (same contacts held, same Baumgarte gains and anchors): data.dqdd_dq,
@@ -70,13 +76,21 @@ void compute_impact_derivatives(const Model& model, Data& data, const VecRef<dou
 /// rows' acceleration partials in data.contact_da_dq, contact_da_dv and
 /// d a_c = -kd d(J qd) - kp J dq. One KKT solve per column with the factors
 /// compute_constrained_dynamics left. d/du is dqdd_dtau B. No allocation.
-void compute_constrained_dynamics_derivatives(const Model& model, Data& data, const VecRef<double>& q,
-                                              const VecRef<double>& qd, const VecRef<double>& tau, ContactSet active,
+template <typename Scalar>
+void compute_constrained_dynamics_derivatives(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const VecRef<Scalar>& q,
+                                              const VecRef<Scalar>& qd, const VecRef<Scalar>& tau, ContactSet active,
                                               const ConstraintOptions& options = {});
 
 extern template void compute_coriolis_vector_derivatives(const Model&, Data&, const VecRef<double>&, const VecRef<double>&);
 extern template void compute_inverse_dynamics_derivatives(const Model&, Data&, const VecRef<double>&, const VecRef<double>&,
                                                           const VecRef<double>&);
 extern template void compute_gravity_derivatives(const Model&, Data&, const VecRef<double>&);
+extern template void compute_forward_dynamics_derivatives(const Model&, Data&, const VecRef<double>&, const VecRef<double>&,
+                                                          const VecRef<double>&);
+extern template void compute_impact_derivatives(const Model&, Data&, const VecRef<double>&, const VecRef<double>&, ContactSet,
+                                                const ImpactOptions&);
+extern template void compute_constrained_dynamics_derivatives(const Model&, Data&, const VecRef<double>&,
+                                                              const VecRef<double>&, const VecRef<double>&, ContactSet,
+                                                              const ConstraintOptions&);
 
 }  // namespace eom
