@@ -57,9 +57,9 @@ if(EXISTS ${EOM_ROBOTS_DIR}/solo12.urdf)
   # the partials in a header of their own, for eom_bench_derivatives only: in the
   # dynamics' header they made GCC compile its inverse dynamics 1.5x slower
   add_custom_command(OUTPUT ${generated_dir}/solo12_floating_partials.hpp
-    COMMAND eom_cli codegen ${EOM_ROBOTS_DIR}/solo12.urdf --floating-base --derivatives -o ${generated_dir} --name solo12_floating_partials
+    COMMAND eom_cli codegen ${EOM_ROBOTS_DIR}/solo12.urdf --floating-base --only inverse_dynamics_derivatives -o ${generated_dir} --name solo12_floating_partials
     DEPENDS eom_cli ${EOM_ROBOTS_DIR}/solo12.urdf
-    COMMENT "eom codegen solo12.urdf --derivatives")
+    COMMENT "eom codegen solo12.urdf --only inverse_dynamics_derivatives")
   set(have_solo12_header 1)
 endif()
 file(MAKE_DIRECTORY ${generated_dir})

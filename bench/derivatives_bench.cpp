@@ -45,6 +45,7 @@ struct Case {
   void (*generated)(const double*, const double*, const double*, double*, double*) = nullptr;
   eom::ContactSet closed;  // the impact's contacts (biped: foot 2; legged robots: all four feet)
   Eigen::MatrixXd gen_dq, gen_dv;
+  Eigen::VectorXd gen_fd;  // the generated forward-dynamics partials' outputs: qdd, then three nv x nv
 };
 
 // central differences: 2 nv evaluations along q's tangent directions, 2 nv along qd
@@ -160,6 +161,25 @@ int main(int argc, char** argv) {
 #if EOM_BENCH_SOLO12_HEADER
     if (x->name == "solo12_floating") x->generated = &eom_generated::solo12_floating_partials::inverse_dynamics_derivatives;
 #endif
+    // and the biped's generated forward-dynamics partials (solo12's take 30 s to compile: not built here)
+    if (x->name == "biped") {
+      Eigen::MatrixXd dq(nv, nv), dv(nv, nv), dtau(nv, nv);
+      Eigen::VectorXd qdd(nv);
+      eom_generated::biped::forward_dynamics_derivatives(x->q.data(), x->qd.data(), x->tau.data(), qdd.data(), dq.data(),
+                                                         dv.data(), dtau.data());
+      eom::compute_forward_dynamics_derivatives(x->model, *x->data, x->q, x->qd, x->tau);
+      const double error = std::max({(dq - x->data->dqdd_dq).cwiseAbs().maxCoeff(), (dv - x->data->dqdd_dv).cwiseAbs().maxCoeff(),
+                                     (dtau - x->data->dqdd_dtau).cwiseAbs().maxCoeff()}) /
+                           (1 + x->data->dqdd_dq.cwiseAbs().maxCoeff());
+      if (error > 1e-10) std::fprintf(stderr, "%s: the generated FD partials differ by %.1e -- CHECK THIS\n", x->name.c_str(), error);
+      x->gen_fd.resize(nv + 3 * nv * nv);
+      add("FD_derivatives_codegen", [](Case* s) {
+        const int n = s->model.nv;
+        double* out = s->gen_fd.data();
+        eom_generated::biped::forward_dynamics_derivatives(s->q.data(), s->qd.data(), s->tau.data(), out, out + n,
+                                                           out + n + n * n, out + n + 2 * n * n);
+      });
+    }
     if (x->generated) {
       x->gen_dq = x->gen_dv = Eigen::MatrixXd::Zero(nv, nv);
       x->generated(x->q.data(), x->qd.data(), x->qdd.data(), x->gen_dq.data(), x->gen_dv.data());
@@ -200,6 +220,13 @@ int main(int argc, char** argv) {
               "forward dynamics (<= 5); FDiff/deriv: central differences by eom's own ID or FD over the analytic partials (>= 10)\n\n");
   std::printf("MuJoCo x: MuJoCo's mjd_transitionFD (centred) over eom's forward-dynamics partials (>= 10)\n");
   std::printf("codegen: the ID partials from `eom codegen --derivatives` (us; x: the library's time over it)\n\n");
+  for (const auto& c : cases) {
+    const auto it = reporter.ns.find(c->name + "/FD_derivatives_codegen");
+    const auto lib = reporter.ns.find(c->name + "/FD_derivatives");
+    if (it == reporter.ns.end() || lib == reporter.ns.end()) continue;
+    std::printf("%s: the FD partials from `eom codegen --derivatives` %.3f us, the library's %.3f us (x %.1f)\n\n", c->name.c_str(),
+                it->second / 1000, lib->second / 1000, lib->second / it->second);
+  }
   std::printf("%-16s %3s %8s %10s %8s %9s | %8s %10s %8s %9s %10s %9s | %10s %6s\n", "model", "nv", "ID", "ID deriv", "/ID",
               "FDiff x", "FD", "FD deriv", "/FD", "FDiff x", "MuJoCo us", "MuJoCo x", "codegen us", "x");
   for (const auto& c : cases) {

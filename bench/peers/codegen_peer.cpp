@@ -1,6 +1,6 @@
 // The headers `eom codegen` wrote for this build (bench/CMakeLists.txt), as
-// a peer: the same quantities, straight-line. The Coriolis matrix and forward
-// dynamics are not generated.
+// a peer: the same quantities, straight-line (forward dynamics by D's factor
+// along the tree). The Coriolis matrix is not generated.
 #include "peers/peer.hpp"
 
 #include <map>
@@ -15,6 +15,7 @@ struct Generated {
   void (*Cqd)(const double*, const double*, double*);
   void (*G)(const double*, double*);
   void (*tau)(const double*, const double*, const double*, double*);
+  void (*qdd)(const double*, const double*, const double*, double*);
 };
 
 class CodegenPeer : public Peer {
@@ -22,13 +23,14 @@ class CodegenPeer : public Peer {
   CodegenPeer(Generated g, const Model& model, const State& s)
       : g_(g), s_(s), D_(model.nv, model.nv), out_(model.nv) {}
   std::string name() const override { return "codegen"; }
-  bool has(Quantity k) const override { return k != Quantity::kCoriolisMatrix && k != Quantity::kForwardDynamics; }
+  bool has(Quantity k) const override { return k != Quantity::kCoriolisMatrix; }
   void run(Quantity k) override {
     switch (k) {
       case Quantity::kMassMatrix: g_.D(s_.q.data(), D_.data()); break;
       case Quantity::kGravity: g_.G(s_.q.data(), out_.data()); break;
       case Quantity::kCoriolisVector: g_.Cqd(s_.q.data(), s_.v.data(), out_.data()); break;
       case Quantity::kInverseDynamics: g_.tau(s_.q.data(), s_.v.data(), s_.a.data(), out_.data()); break;
+      case Quantity::kForwardDynamics: g_.qdd(s_.q.data(), s_.v.data(), s_.tau.data(), out_.data()); break;
       default: break;
     }
   }
@@ -49,7 +51,8 @@ class CodegenPeer : public Peer {
     static_cast<void (*)(const double*, double*)>(&ns::mass_matrix),                                           \
         static_cast<void (*)(const double*, const double*, double*)>(&ns::coriolis_vector),                    \
         static_cast<void (*)(const double*, double*)>(&ns::gravity),                                           \
-        static_cast<void (*)(const double*, const double*, const double*, double*)>(&ns::inverse_dynamics) \
+        static_cast<void (*)(const double*, const double*, const double*, double*)>(&ns::inverse_dynamics), \
+        static_cast<void (*)(const double*, const double*, const double*, double*)>(&ns::forward_dynamics)  \
   }
 
 }  // namespace

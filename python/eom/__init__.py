@@ -53,11 +53,12 @@ from . import _eom
 __version__ = "0.1.0"
 
 
-def codegen(model, name, derivatives=False):
+def codegen(model, name, derivatives=False, only=()):
     """eom codegen: a C++ header with the dynamics unrolled for `model`
     (same as generate_dynamics_header); derivatives=True adds
-    inverse_dynamics_derivatives (eom codegen --derivatives)."""
-    return generate_dynamics_header(model, name, derivatives)
+    inverse_dynamics_derivatives and forward_dynamics_derivatives (eom codegen
+    --derivatives); only=[names] writes those functions alone (--only)."""
+    return generate_dynamics_header(model, name, derivatives, list(only))
 
 
 # the short names: eom.mass_matrix is eom.compute_mass_matrix

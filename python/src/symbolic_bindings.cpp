@@ -98,13 +98,14 @@ void bind_symbolic(py::module_& m) {
       "(eom derive --format json as a string, the notes and warnings): eom.derive turns it into SymPy.");
   m.def(
       "generate_dynamics_header",
-      [](const Model& model, const std::string& name, bool derivatives) {
+      [](const Model& model, const std::string& name, bool derivatives, const std::vector<std::string>& only) {
         const py::gil_scoped_release release;
-        return generate_dynamics_header(model, name, nullptr, derivatives);
+        return generate_dynamics_header(model, name, nullptr, derivatives, only);
       },
-      py::arg("model"), py::arg("name"), py::arg("derivatives") = false,
-      "eom codegen: a C++ header with mass_matrix, coriolis_vector, gravity and inverse_dynamics (and with derivatives "
-      "inverse_dynamics_derivatives) unrolled for this model, in namespace eom_generated::<name>.");
+      py::arg("model"), py::arg("name"), py::arg("derivatives") = false, py::arg("only") = std::vector<std::string>{},
+      "eom codegen: a C++ header with mass_matrix, coriolis_vector, gravity, inverse_dynamics and forward_dynamics "
+      "(with derivatives also inverse_dynamics_derivatives and forward_dynamics_derivatives; with only, those named) "
+      "unrolled for this model, in namespace eom_generated::<name>.");
 }
 
 }  // namespace eom::python

@@ -104,6 +104,28 @@ def test_bad_requests_raise():
         eom.derive("no-such.yaml")
 
 
+def test_codegen_forward_dynamics_partials_compile_and_agree(tmp_path, rng):
+    # only= writes just the forward-dynamics partials; they equal the library's
+    model = eom.load_model(example("two_link_arm.yaml"))
+    header = eom.codegen(model, "arm", only=["forward_dynamics_derivatives"])
+    assert "forward_dynamics_derivatives" in header and "inline void mass_matrix" not in header
+    (tmp_path / "arm.hpp").write_text(header)
+    q, v, tau = rng.uniform(-1, 1, 2), rng.uniform(-1, 1, 2), rng.uniform(-1, 1, 2)
+    (tmp_path / "main.cpp").write_text(
+        '#include "arm.hpp"\n#include <cstdio>\nint main() { double q[2] = {%r, %r}, v[2] = {%r, %r}, tau[2] = {%r, %r};\n'
+        '  double out[14];\n  eom_generated::arm::forward_dynamics_derivatives(q, v, tau, out, out + 2, out + 6, out + 10);\n'
+        '  for (double d : out) std::printf("%%.17g\\n", d); }\n' % (tuple(q) + tuple(v) + tuple(tau)))
+    subprocess.run(["g++", "-std=c++17", "-I/usr/include/eigen3", "-o", str(tmp_path / "main"), str(tmp_path / "main.cpp")], check=True)
+    out = np.array([float(x) for x in subprocess.run([str(tmp_path / "main")], capture_output=True, text=True, check=True).stdout.split()])
+    data = eom.Data(model)
+    eom.compute_forward_dynamics_derivatives(model, data, q, v, tau)
+    np.testing.assert_allclose(out[:2], data.qdd, atol=1e-12)
+    for k, name in enumerate(["dqdd_dq", "dqdd_dv", "dqdd_dtau"]):
+        np.testing.assert_allclose(out[2 + 4 * k:6 + 4 * k].reshape(2, 2, order="F"), getattr(data, name), atol=1e-10)
+    with pytest.raises(eom.ArgumentError, match="did you mean 'mass_matrix'"):
+        eom.codegen(model, "arm", only=["mass_matrx"])
+
+
 def test_codegen_header_compiles_and_runs(tmp_path, rng):
     model = eom.load_model(example("two_link_arm.yaml"))
     header = eom.codegen(model, "arm")

@@ -1,5 +1,6 @@
 #include "eom/codegen/codegen.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <sstream>
@@ -7,8 +8,10 @@
 #include <fmt/format.h>
 
 #include "eom/algorithm/derivatives.hpp"
+#include "eom/algorithm/detail/mass_matrix_factor_impl.hpp"
 #include "eom/codegen/local_frame_algorithms.hpp"
 #include "eom/codegen/traced.hpp"
+#include "eom/io/error.hpp"
 #include "eom/model/lump_fixed_links.hpp"
 
 namespace eom {
@@ -106,116 +109,182 @@ std::string function_body(const ExpressionGraph& g, const std::vector<std::pair<
 
 }  // namespace
 
+const std::vector<std::string>& generated_function_names() {
+  static const std::vector<std::string> names = {"mass_matrix",      "coriolis_vector",
+                                                 "gravity",          "inverse_dynamics",
+                                                 "forward_dynamics", "inverse_dynamics_derivatives",
+                                                 "forward_dynamics_derivatives"};
+  return names;
+}
+
 std::string generate_dynamics_header(const Model& full, const std::string& name, GeneratedCodeStats* stats,
-                                     bool derivatives) {
+                                     bool derivatives, const std::vector<std::string>& only) {
+  const std::vector<std::string>& known = generated_function_names();
+  for (const std::string& f : only) {
+    if (std::find(known.begin(), known.end(), f) == known.end()) {
+      std::string list;
+      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw ArgumentError("generate_dynamics_header: no generated function is named '" + f + "'" + did_you_mean(f, known) +
+                          "; the functions are " + list);
+    }
+  }
+  // all of them (the partials with `derivatives`), or those in `only`
+  const auto wanted = [&](const std::string& f) {
+    if (!only.empty()) return std::find(only.begin(), only.end(), f) != only.end();
+    return derivatives || f.find("_derivatives") == std::string::npos;
+  };
   const Model model = lump_fixed_links(full);
   const int nq = model.nq, nv = model.nv;
   GeneratedCodeStats counts;
 
   // one traced run per function, each in its own graph
-  const auto trace = [&](const std::function<std::vector<std::pair<std::string, int>>(const ModelTpl<Traced>&)>& run,
-                         int* count) {
+  using Outputs = std::vector<std::pair<std::string, int>>;
+  const auto trace = [&](const std::function<Outputs(const ModelTpl<Traced>&)>& run, int* count) {
     ExpressionGraph graph;
     const GraphScope scope(graph);
     const ModelTpl<Traced> m = traced_model(model);
     return function_body(graph, run(m), count);
   };
-  const auto vector_outputs = [&](const char* name_, const VecX<Traced>& x) {
-    std::vector<std::pair<std::string, int>> out;
+  const auto vector_outputs = [&](const char* name_, const VecX<Traced>& x, Outputs out = {}) {
     for (int k = 0; k < x.size(); ++k) out.push_back({fmt::format("{}[{}]", name_, k), x[k].id()});
     return out;
   };
-  const std::string D = trace(
+  // nv x nv matrices, column major, interleaved
+  const auto matrix_outputs = [&](std::vector<std::pair<const char*, const MatX<Traced>*>> matrices, Outputs out = {}) {
+    for (int c = 0; c < nv; ++c) {
+      for (int r = 0; r < nv; ++r) {
+        for (const auto& [label, M] : matrices) out.push_back({fmt::format("{}[{}]", label, r + nv * c), (*M)(r, c).id()});
+      }
+    }
+    return out;
+  };
+
+  // each function: its name, its doc comment, its raw-array signature, its body; then its Eigen overload
+  struct Function {
+    std::string name, doc, signature, body, overload;
+  };
+  std::vector<Function> functions;
+  const auto add = [&](const std::string& f, int* count, const std::function<Outputs(const ModelTpl<Traced>&)>& run,
+                       std::string doc, std::string signature, std::string overload) {
+    if (!wanted(f)) return;
+    counts.functions.push_back(f);
+    functions.push_back({f, std::move(doc), std::move(signature), trace(run, count), std::move(overload)});
+  };
+  add("mass_matrix", &counts.mass_matrix,
       [&](const ModelTpl<Traced>& m) {
         const MatX<Traced> M = local::mass_matrix(m, inputs("q", nq));
-        std::vector<std::pair<std::string, int>> out;
-        for (int c = 0; c < nv; ++c) {
-          for (int r = 0; r < nv; ++r) out.push_back({fmt::format("D[{}]", r + nv * c), M(r, c).id()});
-        }
-        return out;
+        return matrix_outputs({{"D", &M}});
       },
-      &counts.mass_matrix);
-  const std::string Cqd = trace(
+      "/// The mass matrix D(q), nv x nv, column major.\n", "mass_matrix(const double* q, double* D)",
+      "inline Matrix mass_matrix(const Configuration& q) {\n  Matrix D;\n  mass_matrix(q.data(), D.data());\n  return D;\n}\n");
+  add("coriolis_vector", &counts.coriolis_vector,
       [&](const ModelTpl<Traced>& m) {
         return vector_outputs("Cqd", local::inverse_dynamics(m, inputs("q", nq), inputs("v", nv), nullptr, false));
       },
-      &counts.coriolis_vector);
-  const std::string G = trace(
+      "/// C(q, v) v, the Coriolis and centrifugal forces.\n",
+      "coriolis_vector(const double* q, const double* v, double* Cqd)",
+      "inline Vector coriolis_vector(const Configuration& q, const Vector& v) {\n  Vector c;\n"
+      "  coriolis_vector(q.data(), v.data(), c.data());\n  return c;\n}\n");
+  add("gravity", &counts.gravity,
       [&](const ModelTpl<Traced>& m) {
         const VecX<Traced> zero = VecX<Traced>::Constant(nv, Traced(0.0));
         return vector_outputs("G", local::inverse_dynamics(m, inputs("q", nq), zero, nullptr, true));
       },
-      &counts.gravity);
-  const std::string tau = trace(
+      "/// G(q), the gravity forces.\n", "gravity(const double* q, double* G)",
+      "inline Vector gravity(const Configuration& q) {\n  Vector g;\n  gravity(q.data(), g.data());\n  return g;\n}\n");
+  add("inverse_dynamics", &counts.inverse_dynamics,
       [&](const ModelTpl<Traced>& m) {
         const VecX<Traced> a = inputs("a", nv);
         return vector_outputs("tau", local::inverse_dynamics(m, inputs("q", nq), inputs("v", nv), &a, true));
       },
-      &counts.inverse_dynamics);
-  // the partials: the library's world-frame sweep itself, traced (see traced_instances.cpp)
-  const std::string dtau = !derivatives ? std::string() : trace(
+      "/// tau = D(q) a + C(q, v) v + G(q), by recursive Newton-Euler.\n",
+      "inverse_dynamics(const double* q, const double* v, const double* a, double* tau)",
+      "inline Vector inverse_dynamics(const Configuration& q, const Vector& v, const Vector& a) {\n  Vector tau;\n"
+      "  inverse_dynamics(q.data(), v.data(), a.data(), tau.data());\n  return tau;\n}\n");
+  // qdd = D^-1 (tau - C v - G): the local-frame D and C v + G above, then the
+  // library's factor of D along the tree and its two sparse solves, traced
+  add("forward_dynamics", &counts.forward_dynamics,
+      [&](const ModelTpl<Traced>& m) {
+        const VecX<Traced> q = inputs("q", nq);
+        DataTpl<Traced> data(m);
+        data.D = local::mass_matrix(m, q);
+        detail::factor_mass_matrix("forward_dynamics", m, data);
+        VecX<Traced> x = inputs("tau", nv) - local::inverse_dynamics(m, q, inputs("v", nv), nullptr, true);
+        detail::solve_mass_matrix(data, x);
+        return vector_outputs("qdd", x);
+      },
+      "/// qdd = D(q)^-1 (tau - C(q, v) v - G(q)), by the factor of D along the tree. D must be positive\n"
+      "/// definite (every joint moves some mass): the code does not check (the library's functions do).\n",
+      "forward_dynamics(const double* q, const double* v, const double* tau, double* qdd)",
+      "inline Vector forward_dynamics(const Configuration& q, const Vector& v, const Vector& tau) {\n  Vector qdd;\n"
+      "  forward_dynamics(q.data(), v.data(), tau.data(), qdd.data());\n  return qdd;\n}\n");
+  // the partials: the library's world-frame sweeps themselves, traced (see traced_instances.cpp)
+  add("inverse_dynamics_derivatives", &counts.inverse_dynamics_derivatives,
       [&](const ModelTpl<Traced>& m) {
         DataTpl<Traced> data(m);
         const VecX<Traced> q = inputs("q", nq), v = inputs("v", nv), a = inputs("a", nv);
         compute_inverse_dynamics_derivatives(m, data, VecRef<Traced>(q), VecRef<Traced>(v), VecRef<Traced>(a));
-        std::vector<std::pair<std::string, int>> out;
-        for (int c = 0; c < nv; ++c) {
-          for (int r = 0; r < nv; ++r) {
-            out.push_back({fmt::format("dtau_dq[{}]", r + nv * c), data.dtau_dq(r, c).id()});
-            out.push_back({fmt::format("dtau_dv[{}]", r + nv * c), data.dtau_dv(r, c).id()});
-          }
-        }
-        return out;
+        return matrix_outputs({{"dtau_dq", &data.dtau_dq}, {"dtau_dv", &data.dtau_dv}});
       },
-      &counts.inverse_dynamics_derivatives);
+      "/// d tau / d q and d tau / d v (nv x nv each, column major; d tau / d a is D). Column k of d tau / d q is\n"
+      "/// the derivative along integrate()'s k-th tangent direction (a free joint: its body-frame twist).\n",
+      "inverse_dynamics_derivatives(const double* q, const double* v, const double* a, double* dtau_dq,\n"
+      "                                         double* dtau_dv)",
+      "inline void inverse_dynamics_derivatives(const Configuration& q, const Vector& v, const Vector& a, Matrix& dtau_dq,\n"
+      "                                         Matrix& dtau_dv) {\n"
+      "  inverse_dynamics_derivatives(q.data(), v.data(), a.data(), dtau_dq.data(), dtau_dv.data());\n}\n");
+  add("forward_dynamics_derivatives", &counts.forward_dynamics_derivatives,
+      [&](const ModelTpl<Traced>& m) {
+        DataTpl<Traced> data(m);
+        const VecX<Traced> q = inputs("q", nq), v = inputs("v", nv), tau = inputs("tau", nv);
+        compute_forward_dynamics_derivatives(m, data, VecRef<Traced>(q), VecRef<Traced>(v), VecRef<Traced>(tau));
+        return matrix_outputs({{"dqdd_dq", &data.dqdd_dq}, {"dqdd_dv", &data.dqdd_dv}, {"dqdd_dtau", &data.dqdd_dtau}},
+                              vector_outputs("qdd", data.qdd));
+      },
+      "/// qdd and its partials d qdd / d q, d qdd / d v, d qdd / d tau = D^-1 (nv x nv each, column major; d q\n"
+      "/// along integrate()'s tangents, as inverse_dynamics_derivatives). D positive definite, as above.\n",
+      "forward_dynamics_derivatives(const double* q, const double* v, const double* tau, double* qdd,\n"
+      "                                         double* dqdd_dq, double* dqdd_dv, double* dqdd_dtau)",
+      "inline void forward_dynamics_derivatives(const Configuration& q, const Vector& v, const Vector& tau, Vector& qdd,\n"
+      "                                         Matrix& dqdd_dq, Matrix& dqdd_dv, Matrix& dqdd_dtau) {\n"
+      "  forward_dynamics_derivatives(q.data(), v.data(), tau.data(), qdd.data(), dqdd_dq.data(), dqdd_dv.data(),\n"
+      "                               dqdd_dtau.data());\n}\n");
   if (stats) *stats = counts;
 
-  std::string coordinates, velocities;
+  std::string coordinates, velocities, operations;
   for (const auto& c : model.coordinate_name) coordinates += (coordinates.empty() ? "" : " ") + c;
   for (const auto& c : model.velocity_name) velocities += (velocities.empty() ? "" : " ") + c;
+  for (const Function& f : functions) {
+    operations += fmt::format("{}{} {}", operations.empty() ? "" : ", ", f.name, counts.operations(f.name));
+  }
   std::ostringstream h;
   h << "// Generated by `eom codegen` for the model '" << full.name << "': its equations of motion\n"
     << "// D(q) a + C(q, v) v + G(q) = tau as straight-line code. Do not edit; regenerate.\n"
     << "// Coordinates q (" << nq << "): " << coordinates << "\n"
     << "// Velocities  v (" << nv << "): " << velocities << "\n"
     << "// Units SI; D is column major; a free joint's quaternion (x y z w) must be unit.\n"
-    << "// Operations: D " << counts.mass_matrix << ", C v " << counts.coriolis_vector << ", G " << counts.gravity
-    << ", inverse dynamics " << counts.inverse_dynamics
-    << (derivatives ? ", its partials " + std::to_string(counts.inverse_dynamics_derivatives) : std::string()) << ".\n"
+    << "// Operations: " << operations << ".\n"
     << "#pragma once\n\n#include <cmath>\n\n#include <Eigen/Core>\n\n"
     << "namespace eom_generated::" << name << " {\n\n"
-    << "inline constexpr int nq = " << nq << ";\ninline constexpr int nv = " << nv << ";\n\n"
-    << "/// The mass matrix D(q), nv x nv, column major.\n"
-    << "inline void mass_matrix(const double* q, double* D) {\n" << D << "}\n\n"
-    << "/// C(q, v) v, the Coriolis and centrifugal forces.\n"
-    << "inline void coriolis_vector(const double* q, const double* v, double* Cqd) {\n" << Cqd << "}\n\n"
-    << "/// G(q), the gravity forces.\n"
-    << "inline void gravity(const double* q, double* G) {\n" << G << "}\n\n"
-    << "/// tau = D(q) a + C(q, v) v + G(q), by recursive Newton-Euler.\n"
-    << "inline void inverse_dynamics(const double* q, const double* v, const double* a, double* tau) {\n" << tau
-    << "}\n\n"
-    << (derivatives ? "/// d tau / d q and d tau / d v (nv x nv each, column major; d tau / d a is D). Column k of d tau / d q is\n"
-                      "/// the derivative along integrate()'s k-th tangent direction (a free joint: its body-frame twist).\n"
-                      "inline void inverse_dynamics_derivatives(const double* q, const double* v, const double* a, double* dtau_dq,\n"
-                      "                                         double* dtau_dv) {\n" + dtau + "}\n\n"
-                    : std::string())
-    << "using Configuration = Eigen::Matrix<double, nq, 1>;\n"
+    << "inline constexpr int nq = " << nq << ";\ninline constexpr int nv = " << nv << ";\n\n";
+  for (const Function& f : functions) h << f.doc << "inline void " << f.signature << " {\n" << f.body << "}\n\n";
+  h << "using Configuration = Eigen::Matrix<double, nq, 1>;\n"
     << "using Vector = Eigen::Matrix<double, nv, 1>;\n"
-    << "using Matrix = Eigen::Matrix<double, nv, nv>;\n\n"
-    << "inline Matrix mass_matrix(const Configuration& q) {\n  Matrix D;\n  mass_matrix(q.data(), D.data());\n  return D;\n}\n"
-    << "inline Vector coriolis_vector(const Configuration& q, const Vector& v) {\n  Vector c;\n"
-    << "  coriolis_vector(q.data(), v.data(), c.data());\n  return c;\n}\n"
-    << "inline Vector gravity(const Configuration& q) {\n  Vector g;\n  gravity(q.data(), g.data());\n  return g;\n}\n"
-    << "inline Vector inverse_dynamics(const Configuration& q, const Vector& v, const Vector& a) {\n  Vector tau;\n"
-    << "  inverse_dynamics(q.data(), v.data(), a.data(), tau.data());\n  return tau;\n}\n"
-    << (derivatives
-            ? "inline void inverse_dynamics_derivatives(const Configuration& q, const Vector& v, const Vector& a, Matrix& dtau_dq,\n"
-              "                                         Matrix& dtau_dv) {\n"
-              "  inverse_dynamics_derivatives(q.data(), v.data(), a.data(), dtau_dq.data(), dtau_dv.data());\n}\n"
-            : "")
-    << "\n"
-    << "}  // namespace eom_generated::" << name << "\n";
+    << "using Matrix = Eigen::Matrix<double, nv, nv>;\n\n";
+  for (const Function& f : functions) h << f.overload;
+  h << "\n}  // namespace eom_generated::" << name << "\n";
   return h.str();
+}
+
+int GeneratedCodeStats::operations(const std::string& function) const {
+  if (function == "mass_matrix") return mass_matrix;
+  if (function == "coriolis_vector") return coriolis_vector;
+  if (function == "gravity") return gravity;
+  if (function == "inverse_dynamics") return inverse_dynamics;
+  if (function == "forward_dynamics") return forward_dynamics;
+  if (function == "inverse_dynamics_derivatives") return inverse_dynamics_derivatives;
+  if (function == "forward_dynamics_derivatives") return forward_dynamics_derivatives;
+  return 0;
 }
 
 }  // namespace eom

@@ -1,6 +1,7 @@
 // The data and the world-frame algorithms `eom codegen` traces directly (the
 // dynamics' partials), instantiated for the recording scalar Traced.
 #include "eom/algorithm/detail/derivatives_impl.hpp"
+#include "eom/algorithm/detail/forward_dynamics_derivatives_impl.hpp"
 #include "eom/algorithm/detail/kinematics_impl.hpp"
 #include "eom/codegen/traced.hpp"
 #include "eom/model/detail/data_impl.hpp"
@@ -9,4 +10,5 @@ namespace eom {
 template struct DataTpl<Traced>;
 EOM_INSTANTIATE_KINEMATICS(Traced)
 EOM_INSTANTIATE_DERIVATIVES(Traced)
+EOM_INSTANTIATE_FORWARD_DYNAMICS_DERIVATIVES(Traced)
 }  // namespace eom

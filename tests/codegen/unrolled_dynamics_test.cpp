@@ -1,6 +1,7 @@
-// Tests `eom codegen`: headers generated at build time (biped; panda and a
-// floating solo12 where ../shared/robots is present) compile, need only
-// Eigen, and agree with the library on random states. Also: the local-frame
+// Tests `eom codegen`: headers generated at build time (biped with every
+// function; panda, and a floating solo12 without the forward dynamics'
+// partials (30 s of compiling), where ../shared/robots is present) compile,
+// need only Eigen, and agree with the library on random states. Also: the local-frame
 // algorithms they are traced from equal the library's world-frame ones.
 #include <gtest/gtest.h>
 
@@ -29,7 +30,9 @@ struct Generated {
   void (*Cqd)(const double*, const double*, double*);
   void (*G)(const double*, double*);
   void (*tau)(const double*, const double*, const double*, double*);
+  void (*qdd)(const double*, const double*, const double*, double*);
   void (*dtau)(const double*, const double*, const double*, double*, double*);
+  void (*dqdd)(const double*, const double*, const double*, double*, double*, double*, double*);
 };
 #define EOM_GENERATED(ns)                                                                                      \
   Generated {                                                                                                  \
@@ -37,14 +40,22 @@ struct Generated {
         static_cast<void (*)(const double*, const double*, double*)>(&ns::coriolis_vector),                    \
         static_cast<void (*)(const double*, double*)>(&ns::gravity),                                           \
         static_cast<void (*)(const double*, const double*, const double*, double*)>(&ns::inverse_dynamics),    \
-        nullptr                                                                                                \
+        static_cast<void (*)(const double*, const double*, const double*, double*)>(&ns::forward_dynamics),    \
+        nullptr, nullptr                                                                                       \
   }
-// a header written with --derivatives
+// a header with inverse_dynamics_derivatives (all: and forward_dynamics_derivatives, as --derivatives writes)
 #define EOM_GENERATED_WITH_DERIVATIVES(ns)                                                                           \
   [] {                                                                                                               \
     Generated g = EOM_GENERATED(ns);                                                                                 \
     g.dtau = static_cast<void (*)(const double*, const double*, const double*, double*, double*)>(                   \
         &ns::inverse_dynamics_derivatives);                                                                          \
+    return g;                                                                                                        \
+  }()
+#define EOM_GENERATED_WITH_ALL_DERIVATIVES(ns)                                                                       \
+  [] {                                                                                                               \
+    Generated g = EOM_GENERATED_WITH_DERIVATIVES(ns);                                                                \
+    g.dqdd = static_cast<void (*)(const double*, const double*, const double*, double*, double*, double*, double*)>( \
+        &ns::forward_dynamics_derivatives);                                                                          \
     return g;                                                                                                        \
   }()
 
@@ -67,7 +78,13 @@ void expect_agreement(const Generated& gen, const Model& model) {
     EXPECT_MATRIX_NEAR(Cqd, compute_coriolis_vector(model, data, q, v), 1e-11 * scale);
     EXPECT_MATRIX_NEAR(G, compute_gravity(model, data, q), 1e-11 * scale);
     EXPECT_MATRIX_NEAR(tau, compute_inverse_dynamics(model, data, q, v, a), 1e-11 * scale);
-    // the partials, traced from the library's own sweep
+    // forward dynamics: by D's factor here, by the articulated-body algorithm in the library
+    Eigen::VectorXd qdd(model.nv);
+    gen.qdd(q.data(), v.data(), tau.data(), qdd.data());
+    const double fd_scale = 1 + a.cwiseAbs().maxCoeff();
+    EXPECT_MATRIX_NEAR(qdd, compute_forward_dynamics_tau(model, data, q, v, tau), 1e-9 * fd_scale);
+    EXPECT_MATRIX_NEAR(qdd, a, 1e-9 * fd_scale);
+    // the partials, traced from the library's own sweeps
     if (gen.dtau == nullptr) continue;
     Eigen::MatrixXd dq(model.nv, model.nv), dv(model.nv, model.nv);
     gen.dtau(q.data(), v.data(), a.data(), dq.data(), dv.data());
@@ -75,17 +92,32 @@ void expect_agreement(const Generated& gen, const Model& model) {
     const double dscale = 1 + data.dtau_dq.cwiseAbs().maxCoeff();
     EXPECT_MATRIX_NEAR(dq, data.dtau_dq, 1e-11 * dscale);
     EXPECT_MATRIX_NEAR(dv, data.dtau_dv, 1e-11 * dscale);
+    if (gen.dqdd == nullptr) continue;
+    Eigen::MatrixXd fq(model.nv, model.nv), fv(model.nv, model.nv), ftau(model.nv, model.nv);
+    gen.dqdd(q.data(), v.data(), tau.data(), qdd.data(), fq.data(), fv.data(), ftau.data());
+    compute_forward_dynamics_derivatives(model, data, q, v, tau);
+    const double fscale = 1 + data.dqdd_dq.cwiseAbs().maxCoeff() + data.dqdd_dtau.cwiseAbs().maxCoeff();
+    EXPECT_MATRIX_NEAR(qdd, a, 1e-9 * fd_scale);
+    EXPECT_MATRIX_NEAR(fq, data.dqdd_dq, 1e-9 * fscale);
+    EXPECT_MATRIX_NEAR(fv, data.dqdd_dv, 1e-9 * fscale);
+    EXPECT_MATRIX_NEAR(ftau, data.dqdd_dtau, 1e-9 * fscale);
   }
 }
 
 TEST(Codegen, BipedAgreesWithLibrary) {
-  expect_agreement(EOM_GENERATED_WITH_DERIVATIVES(eom_generated::biped_unrolled),
+  expect_agreement(EOM_GENERATED_WITH_ALL_DERIVATIVES(eom_generated::biped_unrolled),
                    load_model(EOM_SOURCE_DIR "/examples/three_link.yaml"));
   // and the Eigen overloads give the same
   namespace gen = eom_generated::biped_unrolled;
   gen::Configuration q = gen::Configuration::Constant(0.3);
   gen::Vector v = gen::Vector::Constant(-0.2), a = gen::Vector::Constant(0.1);
   EXPECT_MATRIX_NEAR(gen::inverse_dynamics(q, v, a), Eigen::VectorXd(gen::mass_matrix(q) * a + gen::coriolis_vector(q, v) + gen::gravity(q)), 1e-12);
+  EXPECT_MATRIX_NEAR(gen::forward_dynamics(q, v, gen::inverse_dynamics(q, v, a)), a, 1e-12);
+  gen::Vector qdd;
+  gen::Matrix dq, dv, dtau;
+  gen::forward_dynamics_derivatives(q, v, gen::inverse_dynamics(q, v, a), qdd, dq, dv, dtau);
+  EXPECT_MATRIX_NEAR(qdd, a, 1e-12);
+  EXPECT_MATRIX_NEAR(Eigen::MatrixXd(dtau * gen::mass_matrix(q)), Eigen::MatrixXd::Identity(gen::nv, gen::nv), 1e-12);
 }
 
 TEST(Codegen, SharedRobotsAgreeWithLibrary) {

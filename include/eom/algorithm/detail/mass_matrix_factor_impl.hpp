@@ -2,12 +2,25 @@
 // shared with the constrained algorithms; included only by src/algorithm/*.cpp.
 #pragma once
 
+#include <type_traits>
+#include <utility>
+
 #include "eom/algorithm/check.hpp"
 #include "eom/model/data.hpp"
 #include "eom/model/model.hpp"
 
 namespace eom {
 namespace detail {
+
+// Whether a scalar holds a value that can be compared. Codegen's Traced holds
+// an expression: it skips the tests below, and its generated code states
+// their precondition (D positive definite) instead.
+template <typename S, typename = void>
+struct is_comparable : std::false_type {};
+template <typename S>
+struct is_comparable<S, std::void_t<decltype(bool(std::declval<const S&>() > std::declval<const S&>()))>> : std::true_type {};
+template <typename S>
+inline constexpr bool is_comparable_v = is_comparable<S>::value;
 
 // Why D is singular, in the user's names: the joint whose subtree carries no
 // mass or inertia along it (built only on the error path).
@@ -38,7 +51,9 @@ void factor_mass_matrix(const char* function, const ModelTpl<Scalar>& model, Dat
   // leaves first; every update touches only (descendant, ancestor) entries
   for (auto t = data.velocity_tree_order.rbegin(); t != data.velocity_tree_order.rend(); ++t) {
     const int k = *t;
-    if (!(H(k, k) > 0)) throw_singular(function, model, link_of_velocity(model, k));
+    if constexpr (is_comparable_v<Scalar>) {
+      if (!(H(k, k) > 0)) throw_singular(function, model, link_of_velocity(model, k));
+    }
     for (int i = parent[k]; i >= 0; i = parent[i]) {
       const Scalar a = H(k, i) / H(k, k);
       for (int j = i; j >= 0; j = parent[j]) H(i, j) -= a * H(k, j);
@@ -56,7 +71,9 @@ void solve_factor_transposed(const DataTpl<Scalar>& data, Vector&& b) {
   const std::vector<int>& order = data.velocity_tree_order;
   for (auto t = order.rbegin(); t != order.rend(); ++t) {
     const Scalar bk = b[*t];
-    if (bk == Scalar(0)) continue;
+    if constexpr (is_comparable_v<Scalar>) {
+      if (bk == Scalar(0)) continue;
+    }  // (a traced zero folds away by itself)
     for (int i = parent[*t]; i >= 0; i = parent[i]) b[i] -= H(*t, i) * bk;
   }
 }
