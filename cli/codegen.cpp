@@ -31,8 +31,9 @@ std::string identifier(const std::string& text) {
 Run add_codegen(CLI::App& app) {
   struct Options {
     std::string model, output, name, format = "text";
-    std::vector<std::string> set, only;
+    std::vector<std::string> set, only, contacts;
     bool derivatives = false;
+    double restitution = 0;
     ModelOptions model_options;
   };
   auto o = std::make_shared<Options>();
@@ -50,8 +51,15 @@ Run add_codegen(CLI::App& app) {
   sub->add_option("--only", o->only,
                   "Write only these functions (comma-separated; smaller headers compile faster): mass_matrix, "
                   "coriolis_vector, gravity, inverse_dynamics, forward_dynamics, inverse_dynamics_derivatives, "
-                  "forward_dynamics_derivatives")
+                  "forward_dynamics_derivatives, and with --contact constrained_dynamics, impact, "
+                  "constrained_dynamics_derivatives, impact_derivatives")
       ->delimiter(',');
+  sub->add_option("--contact", o->contacts,
+                  "Contacts held: also constrained_dynamics(q, v, tau, qdd, lambda) and impact(q, v_minus, v_plus, "
+                  "impulse) with them (their partials with --derivatives); foot1, or NAME=LINK[@x,y,z]");
+  sub->add_option("--restitution", o->restitution, "The generated impact's restitution e (default 0)")
+      ->check(CLI::Range(0.0, 1.0));
+  add_contacts_file_option(sub, o->model_options);
   sub->add_option("--set", o->set, "Override parameters: m_leg=6,l_leg=0.9");
   sub->add_option("--format", o->format, "text (a line on stderr) or json (a report on stdout)")
       ->check(CLI::IsMember({"text", "json"}));
@@ -61,7 +69,7 @@ Run add_codegen(CLI::App& app) {
       "inverse_dynamics, forward_dynamics}\n(with --derivatives also inverse_dynamics_derivatives and "
       "forward_dynamics_derivatives; with --only those listed) on raw arrays and on Eigen vectors. Fixed-joint links "
       "are lumped first; constants within 1e-14 of 0 or +-1 are taken as exact. forward_dynamics does not check that "
-      "D is positive definite.");
+      "D is positive definite, nor the contacts' functions that their Jacobian keeps full rank.");
   return [o, sub] {
     if (!sub->parsed()) return;
     const std::vector<std::string>& known = generated_function_names();
@@ -71,14 +79,26 @@ Run add_codegen(CLI::App& app) {
                                             fmt::format("{}", fmt::join(known, ", ")));
       }
     }
+    const std::vector<std::string> contacts = contact_names("--contact", o->contacts, o->model_options);
     const ParameterValues overrides = parse_overrides(o->set);
     const Model model = load_model_for_cli(o->model, o->model_options, overrides);
+    contact_set(model, "--contact", contacts);  // unknown names: exit 2 with the nearest
+    for (const std::string& f : o->only) {
+      if ((f.rfind("constrained", 0) == 0 || f.rfind("impact", 0) == 0) && contacts.empty()) {
+        throw InputError({"--only", 0}, f + " needs --contact: the contacts it holds");
+      }
+    }
     const std::string name = identifier(o->name.empty() ? (model.name.empty() ? "robot" : model.name) : o->name);
     std::error_code error;
     std::filesystem::create_directories(o->output, error);
     if (error) throw InputError({o->output, 0}, "cannot create the output folder: " + error.message());
     GeneratedCodeStats stats;
-    const std::string header = generate_dynamics_header(model, name, &stats, o->derivatives, o->only);
+    CodegenOptions options;
+    options.derivatives = o->derivatives;
+    options.only = o->only;
+    options.contacts = contacts;
+    options.restitution = o->restitution;
+    const std::string header = generate_dynamics_header(model, name, options, &stats);
     const std::string path = (std::filesystem::path(o->output) / (name + ".hpp")).string();
     write_output(path, header);
     if (o->format == "json") {
@@ -88,6 +108,8 @@ Run add_codegen(CLI::App& app) {
       j["namespace"] = "eom_generated::" + name;
       j["nq"] = model.nq;
       j["nv"] = model.nv;
+      j["contacts"] = contacts;
+      j["ncontact_row"] = stats.contact_rows;
       j["functions"] = stats.functions;
       j["operations"] = nlohmann::json::object();
       for (const std::string& f : stats.functions) j["operations"][f] = stats.operations(f);

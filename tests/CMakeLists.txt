@@ -94,7 +94,7 @@ function(eom_codegen_header name model)
     COMMENT "eom codegen ${model}")
 endfunction()
 set(codegen_headers ${generated_dir}/biped_unrolled.hpp)
-eom_codegen_header(biped_unrolled ${PROJECT_SOURCE_DIR}/examples/three_link.yaml --derivatives)
+eom_codegen_header(biped_unrolled ${PROJECT_SOURCE_DIR}/examples/three_link.yaml --derivatives --contact foot1 --contact foot2)
 if(EXISTS ${EOM_ROBOTS_DIR}/panda.urdf AND EXISTS ${EOM_ROBOTS_DIR}/solo12.urdf)
   # the acceptance of the recursive form: Panda's D, C qd, G and tau as C++
   add_custom_command(OUTPUT ${generated_dir}/panda_recursive.hpp

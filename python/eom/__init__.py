@@ -53,12 +53,13 @@ from . import _eom
 __version__ = "0.1.0"
 
 
-def codegen(model, name, derivatives=False, only=()):
+def codegen(model, name, derivatives=False, only=(), contacts=(), restitution=0.0):
     """eom codegen: a C++ header with the dynamics unrolled for `model`
-    (same as generate_dynamics_header); derivatives=True adds
-    inverse_dynamics_derivatives and forward_dynamics_derivatives (eom codegen
-    --derivatives); only=[names] writes those functions alone (--only)."""
-    return generate_dynamics_header(model, name, derivatives, list(only))
+    (same as generate_dynamics_header); derivatives=True adds the partials
+    (eom codegen --derivatives); only=[names] writes those functions alone
+    (--only); contacts=[names] adds constrained_dynamics and impact with
+    them held (--contact), with that restitution."""
+    return generate_dynamics_header(model, name, derivatives, list(only), list(contacts), restitution)
 
 
 # the short names: eom.mass_matrix is eom.compute_mass_matrix

@@ -98,13 +98,21 @@ void bind_symbolic(py::module_& m) {
       "(eom derive --format json as a string, the notes and warnings): eom.derive turns it into SymPy.");
   m.def(
       "generate_dynamics_header",
-      [](const Model& model, const std::string& name, bool derivatives, const std::vector<std::string>& only) {
+      [](const Model& model, const std::string& name, bool derivatives, const std::vector<std::string>& only,
+         const std::vector<std::string>& contacts, double restitution) {
         const py::gil_scoped_release release;
-        return generate_dynamics_header(model, name, nullptr, derivatives, only);
+        CodegenOptions options;
+        options.derivatives = derivatives;
+        options.only = only;
+        options.contacts = contacts;
+        options.restitution = restitution;
+        return generate_dynamics_header(model, name, options);
       },
       py::arg("model"), py::arg("name"), py::arg("derivatives") = false, py::arg("only") = std::vector<std::string>{},
+      py::arg("contacts") = std::vector<std::string>{}, py::arg("restitution") = 0.0,
       "eom codegen: a C++ header with mass_matrix, coriolis_vector, gravity, inverse_dynamics and forward_dynamics "
-      "(with derivatives also inverse_dynamics_derivatives and forward_dynamics_derivatives; with only, those named) "
+      "(with contacts also constrained_dynamics and impact for them held; with derivatives the partials of each; "
+      "with only, those named) "
       "unrolled for this model, in namespace eom_generated::<name>.");
 }
 

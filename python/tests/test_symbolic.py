@@ -126,6 +126,24 @@ def test_codegen_forward_dynamics_partials_compile_and_agree(tmp_path, rng):
         eom.codegen(model, "arm", only=["mass_matrx"])
 
 
+def test_codegen_impact_compiles_and_agrees(tmp_path, rng):
+    # contacts=: the biped's impact on foot 2 (restitution 0.2), compiled, equals eom.compute_impact
+    model = eom.load_model(example("three_link.yaml"))
+    header = eom.codegen(model, "biped", only=["impact"], contacts=["foot2"], restitution=0.2)
+    (tmp_path / "biped.hpp").write_text(header)
+    q, v = rng.uniform(-1, 1, 5), rng.uniform(-1, 1, 5)
+    (tmp_path / "main.cpp").write_text(
+        '#include "biped.hpp"\n#include <cstdio>\nint main() { double q[5] = {%r, %r, %r, %r, %r}, v[5] = {%r, %r, %r, %r, %r};\n'
+        '  double out[7];\n  eom_generated::biped::impact(q, v, out, out + 5);\n'
+        '  for (double d : out) std::printf("%%.17g\\n", d); }\n' % (tuple(q) + tuple(v)))
+    subprocess.run(["g++", "-std=c++17", "-I/usr/include/eigen3", "-o", str(tmp_path / "main"), str(tmp_path / "main.cpp")], check=True)
+    out = np.array([float(x) for x in subprocess.run([str(tmp_path / "main")], capture_output=True, text=True, check=True).stdout.split()])
+    data = eom.Data(model)
+    v_plus = eom.compute_impact(model, data, q, v, ["foot2"], restitution=0.2)
+    np.testing.assert_allclose(out[:5], v_plus, atol=1e-12)
+    np.testing.assert_allclose(out[5:], data.contact_impulse[2:4], atol=1e-12)
+
+
 def test_codegen_header_compiles_and_runs(tmp_path, rng):
     model = eom.load_model(example("two_link_arm.yaml"))
     header = eom.codegen(model, "arm")

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "eom/algorithm/derivatives.hpp"
 #include "eom/algorithm/detail/mass_matrix_factor_impl.hpp"
@@ -53,6 +54,13 @@ ModelTpl<Traced> traced_model(const Model& m) {
     t.link_inertia.push_back(traced(m.link_inertia[i]));
   }
   t.gravity = traced(m.gravity);
+  t.ncontact = m.ncontact;
+  t.ncontact_row = m.ncontact_row;
+  t.contact_name = m.contact_name;
+  t.contact_link = m.contact_link;
+  t.contact_type = m.contact_type;
+  t.contact_row = m.contact_row;
+  for (const Vec3<double>& p : m.contact_point) t.contact_point.push_back(traced(p));
   return t;
 }
 
@@ -98,6 +106,7 @@ std::string function_body(const ExpressionGraph& g, const std::vector<std::pair<
       case Op::kNeg: rhs = "-" + operand(n.a); break;
       case Op::kSin: rhs = "std::sin(" + operand(n.a) + ")"; break;
       case Op::kCos: rhs = "std::cos(" + operand(n.a) + ")"; break;
+      case Op::kSqrt: rhs = "std::sqrt(" + operand(n.a) + ")"; break;
     }
     ++operations;
     out += fmt::format("  const double t{} = {};\n", id, rhs);
@@ -110,15 +119,25 @@ std::string function_body(const ExpressionGraph& g, const std::vector<std::pair<
 }  // namespace
 
 const std::vector<std::string>& generated_function_names() {
-  static const std::vector<std::string> names = {"mass_matrix",      "coriolis_vector",
-                                                 "gravity",          "inverse_dynamics",
-                                                 "forward_dynamics", "inverse_dynamics_derivatives",
-                                                 "forward_dynamics_derivatives"};
+  static const std::vector<std::string> names = {
+      "mass_matrix",      "coriolis_vector",  "gravity", "inverse_dynamics", "forward_dynamics", "constrained_dynamics",
+      "impact",           "inverse_dynamics_derivatives",  "forward_dynamics_derivatives",
+      "constrained_dynamics_derivatives", "impact_derivatives"};
   return names;
 }
 
 std::string generate_dynamics_header(const Model& full, const std::string& name, GeneratedCodeStats* stats,
                                      bool derivatives, const std::vector<std::string>& only) {
+  CodegenOptions options;
+  options.derivatives = derivatives;
+  options.only = only;
+  return generate_dynamics_header(full, name, options, stats);
+}
+
+std::string generate_dynamics_header(const Model& full, const std::string& name, const CodegenOptions& options,
+                                     GeneratedCodeStats* stats) {
+  const bool derivatives = options.derivatives;
+  const std::vector<std::string>& only = options.only;
   const std::vector<std::string>& known = generated_function_names();
   for (const std::string& f : only) {
     if (std::find(known.begin(), known.end(), f) == known.end()) {
@@ -128,14 +147,30 @@ std::string generate_dynamics_header(const Model& full, const std::string& name,
                           "; the functions are " + list);
     }
   }
-  // all of them (the partials with `derivatives`), or those in `only`
+  const auto with_contacts = [](const std::string& f) { return f.rfind("constrained", 0) == 0 || f.rfind("impact", 0) == 0; };
+  for (const std::string& f : only) {
+    if (with_contacts(f) && options.contacts.empty()) {
+      throw ArgumentError("generate_dynamics_header: " + f + " needs the contacts it holds (options.contacts)");
+    }
+  }
+  // all of them (the partials with `derivatives`, the contacts' with `contacts`), or those in `only`
   const auto wanted = [&](const std::string& f) {
     if (!only.empty()) return std::find(only.begin(), only.end(), f) != only.end();
+    if (with_contacts(f) && options.contacts.empty()) return false;
     return derivatives || f.find("_derivatives") == std::string::npos;
   };
   const Model model = lump_fixed_links(full);
+  const ContactSet held = model.contacts(options.contacts);
+  int nrow = 0;  // the held contacts' rows, in the model's order
+  for (int c = 0; c < model.ncontact; ++c) {
+    if (held.contains(c)) nrow += contact_dim(model.contact_type[c]);
+  }
+  if (!(options.restitution >= 0 && options.restitution <= 1)) {
+    throw ArgumentError("generate_dynamics_header: restitution must be in [0, 1], got " + std::to_string(options.restitution));
+  }
   const int nq = model.nq, nv = model.nv;
   GeneratedCodeStats counts;
+  counts.contact_rows = nrow;
 
   // one traced run per function, each in its own graph
   using Outputs = std::vector<std::pair<std::string, int>>;
@@ -154,6 +189,18 @@ std::string generate_dynamics_header(const Model& full, const std::string& name,
     for (int c = 0; c < nv; ++c) {
       for (int r = 0; r < nv; ++r) {
         for (const auto& [label, M] : matrices) out.push_back({fmt::format("{}[{}]", label, r + nv * c), (*M)(r, c).id()});
+      }
+    }
+    return out;
+  };
+  // the held rows of ncontact_row-row matrices (or vectors): nrow x nv, column major
+  const auto held_row_outputs = [&](const DataTpl<Traced>& data, std::vector<std::pair<const char*, const MatX<Traced>*>> matrices,
+                                    Outputs out = {}) {
+    for (const auto& [label, M] : matrices) {
+      for (Eigen::Index c = 0; c < M->cols(); ++c) {
+        for (int a = 0; a < nrow; ++a) {
+          out.push_back({fmt::format("{}[{}]", label, a + nrow * c), (*M)(data.active_row[static_cast<std::size_t>(a)], c).id()});
+        }
       }
     }
     return out;
@@ -218,6 +265,35 @@ std::string generate_dynamics_header(const Model& full, const std::string& name,
       "forward_dynamics(const double* q, const double* v, const double* tau, double* qdd)",
       "inline Vector forward_dynamics(const Configuration& q, const Vector& v, const Vector& tau) {\n  Vector qdd;\n"
       "  forward_dynamics(q.data(), v.data(), tau.data(), qdd.data());\n  return qdd;\n}\n");
+  // with contacts held: the library's KKT solves traced (an unpivoted Cholesky of J D^-1 J^T)
+  const std::string rows_doc = fmt::format("the {} rows of the held contacts ({}), in the model's order", nrow,
+                                           fmt::join(options.contacts, ", "));
+  add("constrained_dynamics", &counts.constrained_dynamics,
+      [&](const ModelTpl<Traced>& m) {
+        DataTpl<Traced> data(m);
+        const VecX<Traced> q = inputs("q", nq), v = inputs("v", nv), tau = inputs("tau", nv);
+        compute_constrained_dynamics_tau(m, data, VecRef<Traced>(q), VecRef<Traced>(v), VecRef<Traced>(tau), held);
+        const MatX<Traced> force = data.contact_force;
+        return held_row_outputs(data, {{"lambda", &force}}, vector_outputs("qdd", data.qdd));
+      },
+      "/// qdd and the contact forces lambda (N, " + rows_doc + ") with those contacts held:\n"
+      "/// D qdd + C v + G = tau + J^T lambda, J qdd + dJ/dt v = 0. Their Jacobian must have full rank (unchecked).\n",
+      "constrained_dynamics(const double* q, const double* v, const double* tau, double* qdd, double* lambda)",
+      "inline void constrained_dynamics(const Configuration& q, const Vector& v, const Vector& tau, Vector& qdd, ContactVector& lambda) {\n"
+      "  constrained_dynamics(q.data(), v.data(), tau.data(), qdd.data(), lambda.data());\n}\n");
+  add("impact", &counts.impact,
+      [&](const ModelTpl<Traced>& m) {
+        DataTpl<Traced> data(m);
+        const VecX<Traced> q = inputs("q", nq), v = inputs("v_minus", nv);
+        compute_impact(m, data, VecRef<Traced>(q), VecRef<Traced>(v), held, {options.restitution});
+        const MatX<Traced> impulse = data.contact_impulse;
+        return held_row_outputs(data, {{"impulse", &impulse}}, vector_outputs("v_plus", data.qd_plus));
+      },
+      fmt::format("/// The impact map with those contacts closing and held: v_plus and the impulse (N s, {}),\n"
+                  "/// restitution {}. Full rank as above.\n", rows_doc, options.restitution),
+      "impact(const double* q, const double* v_minus, double* v_plus, double* impulse)",
+      "inline void impact(const Configuration& q, const Vector& v_minus, Vector& v_plus, ContactVector& impulse) {\n"
+      "  impact(q.data(), v_minus.data(), v_plus.data(), impulse.data());\n}\n");
   // the partials: the library's world-frame sweeps themselves, traced (see traced_instances.cpp)
   add("inverse_dynamics_derivatives", &counts.inverse_dynamics_derivatives,
       [&](const ModelTpl<Traced>& m) {
@@ -249,6 +325,36 @@ std::string generate_dynamics_header(const Model& full, const std::string& name,
       "                                         Matrix& dqdd_dq, Matrix& dqdd_dv, Matrix& dqdd_dtau) {\n"
       "  forward_dynamics_derivatives(q.data(), v.data(), tau.data(), qdd.data(), dqdd_dq.data(), dqdd_dv.data(),\n"
       "                               dqdd_dtau.data());\n}\n");
+  add("constrained_dynamics_derivatives", &counts.constrained_dynamics_derivatives,
+      [&](const ModelTpl<Traced>& m) {
+        DataTpl<Traced> data(m);
+        const VecX<Traced> q = inputs("q", nq), v = inputs("v", nv), tau = inputs("tau", nv);
+        compute_constrained_dynamics_derivatives(m, data, VecRef<Traced>(q), VecRef<Traced>(v), VecRef<Traced>(tau), held);
+        const MatX<Traced> force = data.contact_force;
+        Outputs out = held_row_outputs(data, {{"lambda", &force}}, vector_outputs("qdd", data.qdd));
+        out = matrix_outputs({{"dqdd_dq", &data.dqdd_dq}, {"dqdd_dv", &data.dqdd_dv}, {"dqdd_dtau", &data.dqdd_dtau}}, out);
+        return held_row_outputs(
+            data, {{"dlambda_dq", &data.dlambda_dq}, {"dlambda_dv", &data.dlambda_dv}, {"dlambda_dtau", &data.dlambda_dtau}}, out);
+      },
+      "/// constrained_dynamics and its partials: d qdd / d (q, v, tau) (nv x nv each) and d lambda / d (q, v, tau)\n"
+      "/// (ncontact_row x nv each), column major, d q along integrate()'s tangents. Full rank as above.\n",
+      "constrained_dynamics_derivatives(const double* q, const double* v, const double* tau, double* qdd,\n"
+      "                                             double* lambda, double* dqdd_dq, double* dqdd_dv, double* dqdd_dtau,\n"
+      "                                             double* dlambda_dq, double* dlambda_dv, double* dlambda_dtau)",
+      "");
+  add("impact_derivatives", &counts.impact_derivatives,
+      [&](const ModelTpl<Traced>& m) {
+        DataTpl<Traced> data(m);
+        const VecX<Traced> q = inputs("q", nq), v = inputs("v_minus", nv);
+        compute_impact_derivatives(m, data, VecRef<Traced>(q), VecRef<Traced>(v), held, {options.restitution});
+        return matrix_outputs({{"dv_plus_dq", &data.dqd_plus_dq}, {"dv_plus_dv_minus", &data.dqd_plus_dqd_minus}},
+                              vector_outputs("v_plus", data.qd_plus));
+      },
+      "/// impact's v_plus and its partials d v_plus / d q and d v_plus / d v_minus (nv x nv each, column major,\n"
+      "/// d q along integrate()'s tangents). Full rank as above.\n",
+      "impact_derivatives(const double* q, const double* v_minus, double* v_plus, double* dv_plus_dq,\n"
+      "                               double* dv_plus_dv_minus)",
+      "");
   if (stats) *stats = counts;
 
   std::string coordinates, velocities, operations;
@@ -266,11 +372,13 @@ std::string generate_dynamics_header(const Model& full, const std::string& name,
     << "// Operations: " << operations << ".\n"
     << "#pragma once\n\n#include <cmath>\n\n#include <Eigen/Core>\n\n"
     << "namespace eom_generated::" << name << " {\n\n"
-    << "inline constexpr int nq = " << nq << ";\ninline constexpr int nv = " << nv << ";\n\n";
+    << "inline constexpr int nq = " << nq << ";\ninline constexpr int nv = " << nv << ";\n"
+    << "inline constexpr int ncontact_row = " << nrow << ";  // the held contacts' rows (--contact)\n\n";
   for (const Function& f : functions) h << f.doc << "inline void " << f.signature << " {\n" << f.body << "}\n\n";
   h << "using Configuration = Eigen::Matrix<double, nq, 1>;\n"
     << "using Vector = Eigen::Matrix<double, nv, 1>;\n"
-    << "using Matrix = Eigen::Matrix<double, nv, nv>;\n\n";
+    << "using Matrix = Eigen::Matrix<double, nv, nv>;\n"
+    << "using ContactVector = Eigen::Matrix<double, ncontact_row, 1>;\n\n";
   for (const Function& f : functions) h << f.overload;
   h << "\n}  // namespace eom_generated::" << name << "\n";
   return h.str();
@@ -284,6 +392,10 @@ int GeneratedCodeStats::operations(const std::string& function) const {
   if (function == "forward_dynamics") return forward_dynamics;
   if (function == "inverse_dynamics_derivatives") return inverse_dynamics_derivatives;
   if (function == "forward_dynamics_derivatives") return forward_dynamics_derivatives;
+  if (function == "constrained_dynamics") return constrained_dynamics;
+  if (function == "impact") return impact;
+  if (function == "constrained_dynamics_derivatives") return constrained_dynamics_derivatives;
+  if (function == "impact_derivatives") return impact_derivatives;
   return 0;
 }
 

@@ -101,6 +101,10 @@ int ExpressionGraph::apply(Op op, int a, int b) {
     case Op::kCos:
       if (xc) return constant(std::cos(xv));
       break;
+    case Op::kSqrt:
+      if (xc && xv < 0) throw std::domain_error("codegen: square root of a negative constant");
+      if (xc) return constant(std::sqrt(xv));
+      break;
     case Op::kConstant:
     case Op::kInput: break;
   }
@@ -128,5 +132,6 @@ Traced operator/(const Traced& a, const Traced& b) { return Traced::node(GraphSc
 Traced operator-(const Traced& a) { return Traced::node(GraphScope::current().apply(Op::kNeg, a.id_)); }
 Traced sin(const Traced& a) { return Traced::node(GraphScope::current().apply(Op::kSin, a.id_)); }
 Traced cos(const Traced& a) { return Traced::node(GraphScope::current().apply(Op::kCos, a.id_)); }
+Traced sqrt(const Traced& a) { return Traced::node(GraphScope::current().apply(Op::kSqrt, a.id_)); }
 
 }  // namespace eom

@@ -57,7 +57,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadRun{"floating_moving_root", "eval " + kBipedFile + " --floating-base " + kQ, "a floating base replaces a fixed one"},
         BadRun{"derive_floating", "derive " + kArmUrdf + " --floating-base",
                "closed-form equations need one coordinate per velocity"},
-        BadRun{"codegen_unwritable", "codegen " + kBipedFile + " -o /proc/eom_cannot", "cannot create the output folder"}),
+        BadRun{"codegen_unwritable", "codegen " + kBipedFile + " -o /proc/eom_cannot", "cannot create the output folder"},
+        BadRun{"codegen_unknown_function", "codegen " + kBipedFile + " -o /tmp/eom_codegen_never --only mass_matrx",
+               "--only: error: unknown function 'mass_matrx' (did you mean 'mass_matrix'?)"},
+        BadRun{"codegen_impact_without_contacts", "codegen " + kBipedFile + " -o /tmp/eom_codegen_never --only impact",
+               "--only: error: impact needs --contact"},
+        BadRun{"codegen_unknown_contact", "codegen " + kBipedFile + " -o /tmp/eom_codegen_never --contact fot1",
+               "no contact 'fot1' in model 'three_link_biped' (did you mean 'foot1'?)"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -120,6 +120,59 @@ TEST(Codegen, BipedAgreesWithLibrary) {
   EXPECT_MATRIX_NEAR(Eigen::MatrixXd(dtau * gen::mass_matrix(q)), Eigen::MatrixXd::Identity(gen::nv, gen::nv), 1e-12);
 }
 
+// --contact foot1 --contact foot2: the constrained dynamics, the impact map
+// and their partials with both feet held, against the library's
+TEST(Codegen, BipedContactFunctionsAgreeWithLibrary) {
+  namespace gen = eom_generated::biped_unrolled;
+  const Model model = load_model(EOM_SOURCE_DIR "/examples/three_link.yaml");
+  const ContactSet feet = model.contacts({"foot1", "foot2"});
+  ASSERT_EQ(gen::ncontact_row, 4);
+  Data data(model);
+  std::mt19937 rng(81);
+  const int n = model.nv, m = gen::ncontact_row;
+  // lambda's rows as the header orders them: the held rows of the model's stack
+  const auto held = [&](const Eigen::MatrixXd& rows) { return Eigen::MatrixXd(rows.topRows(m)); };
+  for (int s = 0; s < 20; ++s) {
+    const Eigen::VectorXd q = test::random_configuration(rng, model, 1.0);
+    const Eigen::VectorXd v = test::random_vector(rng, n, 2.0), tau = test::random_vector(rng, n, 5.0);
+    Eigen::VectorXd qdd(n), lambda(m), v_plus(n), impulse(m);
+    gen::constrained_dynamics(q.data(), v.data(), tau.data(), qdd.data(), lambda.data());
+    compute_constrained_dynamics_derivatives(model, data, q, v, tau, feet);
+    const double scale = 1 + data.contact_force.cwiseAbs().maxCoeff() + data.qdd.cwiseAbs().maxCoeff();
+    EXPECT_MATRIX_NEAR(qdd, data.qdd, 1e-10 * scale);
+    EXPECT_MATRIX_NEAR(lambda, held(data.contact_force), 1e-10 * scale);
+    Eigen::MatrixXd dq(n, n), dv(n, n), dtau(n, n), lq(m, n), lv(m, n), ltau(m, n);
+    gen::constrained_dynamics_derivatives(q.data(), v.data(), tau.data(), qdd.data(), lambda.data(), dq.data(), dv.data(),
+                                          dtau.data(), lq.data(), lv.data(), ltau.data());
+    const double dscale = 1 + data.dlambda_dq.cwiseAbs().maxCoeff() + data.dqdd_dq.cwiseAbs().maxCoeff();
+    EXPECT_MATRIX_NEAR(qdd, data.qdd, 1e-10 * scale);
+    EXPECT_MATRIX_NEAR(dq, data.dqdd_dq, 1e-9 * dscale);
+    EXPECT_MATRIX_NEAR(dv, data.dqdd_dv, 1e-9 * dscale);
+    EXPECT_MATRIX_NEAR(dtau, data.dqdd_dtau, 1e-9 * dscale);
+    EXPECT_MATRIX_NEAR(lq, held(data.dlambda_dq), 1e-9 * dscale);
+    EXPECT_MATRIX_NEAR(lv, held(data.dlambda_dv), 1e-9 * dscale);
+    EXPECT_MATRIX_NEAR(ltau, held(data.dlambda_dtau), 1e-9 * dscale);
+    // the impact with both feet closing (restitution 0)
+    gen::impact(q.data(), v.data(), v_plus.data(), impulse.data());
+    compute_impact_derivatives(model, data, q, v, feet);
+    EXPECT_MATRIX_NEAR(v_plus, data.qd_plus, 1e-10 * scale);
+    EXPECT_MATRIX_NEAR(impulse, held(data.contact_impulse), 1e-10 * scale);
+    gen::impact_derivatives(q.data(), v.data(), v_plus.data(), dq.data(), dv.data());
+    EXPECT_MATRIX_NEAR(dq, data.dqd_plus_dq, 1e-9 * dscale);
+    EXPECT_MATRIX_NEAR(dv, data.dqd_plus_dqd_minus, 1e-9 * dscale);
+  }
+  // the Eigen overloads: the held feet do not accelerate, and are still after the impact
+  gen::Configuration q = gen::Configuration::Constant(0.3);
+  gen::Vector v = gen::Vector::Constant(-0.2), qdd, v_plus;
+  gen::ContactVector lambda, impulse;
+  gen::constrained_dynamics(q, v, gen::Vector::Zero(), qdd, lambda);
+  gen::impact(q, v, v_plus, impulse);
+  compute_contact_kinematics(model, data, q, v);
+  EXPECT_MATRIX_NEAR(Eigen::MatrixXd(data.contact_J * qdd + data.contact_Jdqd), Eigen::VectorXd::Zero(m), 1e-10);
+  compute_contact_kinematics(model, data, q, v_plus);
+  EXPECT_MATRIX_NEAR(Eigen::MatrixXd(data.contact_J * v_plus), Eigen::VectorXd::Zero(m), 1e-12);
+}
+
 TEST(Codegen, SharedRobotsAgreeWithLibrary) {
 #if EOM_HAVE_ROBOT_HEADERS
   expect_agreement(EOM_GENERATED(eom_generated::panda_unrolled), load_model(test::robots_dir() + "/panda.urdf"));

@@ -15,9 +15,23 @@ namespace eom {
 /// arithmetic operations of each (0 for one it does not hold).
 struct GeneratedCodeStats {
   std::vector<std::string> functions;
+  int contact_rows = 0;  // the held contacts' rows: lambda's size
   int mass_matrix = 0, coriolis_vector = 0, gravity = 0, inverse_dynamics = 0, forward_dynamics = 0;
   int inverse_dynamics_derivatives = 0, forward_dynamics_derivatives = 0;
+  int constrained_dynamics = 0, impact = 0, constrained_dynamics_derivatives = 0, impact_derivatives = 0;
   int operations(const std::string& function) const;
+};
+
+/// What a header holds besides D, C qd, G, inverse and forward dynamics.
+struct CodegenOptions {
+  bool derivatives = false;        // the partials of every function written
+  std::vector<std::string> only;   // these functions alone (of generated_function_names())
+  /// Held contacts (the model's names): constrained_dynamics(q, v, tau, qdd,
+  /// lambda) and impact(q, v_minus, v_plus, impulse) for them, and their
+  /// partials with `derivatives`. No Baumgarte terms; the contacts' Jacobian
+  /// must keep full rank (the code does not check).
+  std::vector<std::string> contacts;
+  double restitution = 0;  // the impact's, in [0, 1]
 };
 
 /// The names of the functions a header can hold, in the order it holds them.
@@ -41,5 +55,9 @@ const std::vector<std::string>& generated_function_names();
 std::string generate_dynamics_header(const Model& model, const std::string& name,
                                      GeneratedCodeStats* stats = nullptr, bool derivatives = false,
                                      const std::vector<std::string>& only = {});
+/// The same with contacts (CodegenOptions). Throws ArgumentError for an
+/// unknown function or contact, or a contact function without contacts.
+std::string generate_dynamics_header(const Model& model, const std::string& name, const CodegenOptions& options,
+                                     GeneratedCodeStats* stats = nullptr);
 
 }  // namespace eom

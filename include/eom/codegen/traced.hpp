@@ -17,7 +17,7 @@ namespace eom {
 /// also an evaluation order: operands always come first).
 class ExpressionGraph {
  public:
-  enum class Op : std::uint8_t { kConstant, kInput, kAdd, kSub, kMul, kDiv, kNeg, kSin, kCos };
+  enum class Op : std::uint8_t { kConstant, kInput, kAdd, kSub, kMul, kDiv, kNeg, kSin, kCos, kSqrt };
   struct Node {
     Op op;
     int a = -1, b = -1;  // operands
@@ -80,6 +80,12 @@ class Traced {
   friend Traced operator-(const Traced& a);
   friend Traced sin(const Traced& a);
   friend Traced cos(const Traced& a);
+  friend Traced sqrt(const Traced& a);  // the contact-space Cholesky factor
+  // The same expression (nodes are shared, so x == 0 is "the constant 0"), not
+  // equal values: what Eigen's products ask of a scalar (is alpha real?).
+  // Traced has no ordering: algorithms skip their value tests for it.
+  friend bool operator==(const Traced& a, const Traced& b) { return a.id_ == b.id_; }
+  friend bool operator!=(const Traced& a, const Traced& b) { return a.id_ != b.id_; }
 
  private:
   int id_ = -1;

@@ -41,10 +41,12 @@ const VecX<Scalar>& compute_constrained_dynamics_tau(const ModelTpl<Scalar>& mod
       if (velocity) target -= Scalar(options.baumgarte_kd) * data.contact_v_W(axis, c);
       if (position) {
         const Scalar anchor = data.contact_anchor_W(axis, c);
-        using std::abs;  // and the scalar's own, by argument-dependent lookup
-        if (!(abs(anchor) < std::numeric_limits<double>::infinity())) {
-          throw ArgumentError(std::string(kFunction) + ": contact '" + model.contact_name[c] +
-                              "' has no anchor for Baumgarte stabilisation (call anchor_contacts)");
+        if constexpr (detail::is_comparable_v<Scalar>) {
+          using std::abs;  // and the scalar's own, by argument-dependent lookup
+          if (!(abs(anchor) < std::numeric_limits<double>::infinity())) {
+            throw ArgumentError(std::string(kFunction) + ": contact '" + model.contact_name[c] +
+                                "' has no anchor for Baumgarte stabilisation (call anchor_contacts)");
+          }
         }
         target -= Scalar(options.baumgarte_kp) * (data.contact_p_W(axis, c) - anchor);
       }

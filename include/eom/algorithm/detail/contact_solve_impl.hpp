@@ -57,6 +57,22 @@ template <typename Scalar>
   }
 }
 
+// M = L L^T in M's lower triangle, unpivoted, for scalars that cannot be
+// compared (codegen's Traced: Eigen's LLT tests its pivots' values). The
+// generated code's precondition is then the active contacts' full rank.
+template <typename Block>
+void cholesky_lower_in_place(Block&& M, int m) {
+  using std::sqrt;  // and the scalar's own, by argument-dependent lookup
+  for (int j = 0; j < m; ++j) {
+    for (int k = 0; k < j; ++k) M(j, j) -= M(j, k) * M(j, k);
+    M(j, j) = sqrt(M(j, j));
+    for (int i = j + 1; i < m; ++i) {
+      for (int k = 0; k < j; ++k) M(i, j) -= M(i, k) * M(j, k);
+      M(i, j) /= M(j, j);
+    }
+  }
+}
+
 // Steps above; returns m, the number of active rows (data.active_row[0..m)).
 // With D = L^T diag L: Y = L^-T J^T (half a solve per row, on one branch of
 // the tree), J D^-1 J^T = Y^T diag^-1 Y.
@@ -80,14 +96,18 @@ int factor_contact_system(const char* function, const ModelTpl<Scalar>& model, D
   for (int a = 0; a < m; ++a) data.contact_Y.col(a).array() *= data.scratch_v.array();
   auto M = data.contact_inverse_inertia.topLeftCorner(m, m);
   M.template triangularView<Eigen::Lower>() = data.contact_Y.leftCols(m).transpose() * data.contact_Y.leftCols(m);
-  Scalar largest = Scalar(0);
-  for (int a = 0; a < m; ++a) largest = std::max(largest, M(a, a));
-  Eigen::Ref<MatX<Scalar>> in_place(M);
-  Eigen::LLT<Eigen::Ref<MatX<Scalar>>, Eigen::Lower> llt(in_place);
-  // a pivot at round-off level is a lost rank, not a stiff contact
-  bool singular = llt.info() != Eigen::Success || !(largest > 0);
-  for (int a = 0; a < m && !singular; ++a) singular = !(M(a, a) * M(a, a) > Scalar(1e-11) * largest);
-  if (singular) throw_redundant(function, model, data, active);
+  if constexpr (is_comparable_v<Scalar>) {
+    Scalar largest = Scalar(0);
+    for (int a = 0; a < m; ++a) largest = std::max(largest, M(a, a));
+    Eigen::Ref<MatX<Scalar>> in_place(M);
+    Eigen::LLT<Eigen::Ref<MatX<Scalar>>, Eigen::Lower> llt(in_place);
+    // a pivot at round-off level is a lost rank, not a stiff contact
+    bool singular = llt.info() != Eigen::Success || !(largest > 0);
+    for (int a = 0; a < m && !singular; ++a) singular = !(M(a, a) * M(a, a) > Scalar(1e-11) * largest);
+    if (singular) throw_redundant(function, model, data, active);
+  } else {
+    cholesky_lower_in_place(M, m);
+  }
   return m;
 }
 

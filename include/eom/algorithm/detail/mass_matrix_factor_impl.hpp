@@ -71,9 +71,7 @@ void solve_factor_transposed(const DataTpl<Scalar>& data, Vector&& b) {
   const std::vector<int>& order = data.velocity_tree_order;
   for (auto t = order.rbegin(); t != order.rend(); ++t) {
     const Scalar bk = b[*t];
-    if constexpr (is_comparable_v<Scalar>) {
-      if (bk == Scalar(0)) continue;
-    }  // (a traced zero folds away by itself)
+    if (bk == Scalar(0)) continue;
     for (int i = parent[*t]; i >= 0; i = parent[i]) b[i] -= H(*t, i) * bk;
   }
 }
