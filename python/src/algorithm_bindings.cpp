@@ -131,7 +131,10 @@ void bind_algorithms(py::module_& m) {
           compute_mass_matrix(model, *data.data, q);
           return as_array(data.view(Field::kD));
         },
-        arg("model"), arg("data"), arg("q"), "Mass matrix D(q) by the composite-rigid-body algorithm: data.D (nv x nv).");
+        arg("model"), arg("data"), arg("q"),
+        "Mass matrix D(q) by the composite-rigid-body algorithm: data.D (nv x nv). D does not depend on the root joints, so "
+        "their motion is skipped: the link poses left in data are those with the root joints at zero (call "
+        "compute_forward_kinematics for the world's).");
   m.def("compute_coriolis_matrix",
         [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd) {
           check_finite("compute_coriolis_matrix", "q", q);

@@ -64,6 +64,27 @@ TEST(Identities, MassMatrixIsSymmetricPositiveDefinite) {
   });
 }
 
+// compute_mass_matrix holds the root joints at zero (D does not depend on
+// them); inverse dynamics places every link in the world, roots included:
+// D e_k = ID(q, 0, e_k) - ID(q, 0, 0), on fixed and floating trees
+TEST(Identities, MassMatrixColumnsAreInverseDynamicsOfUnitAccelerations) {
+  for (int nlink = 1; nlink <= 10; ++nlink) {
+    std::mt19937 rng(700 + nlink);
+    for (const Model& model : {test::random_model(rng, nlink), test::random_floating_model(rng, nlink)}) {
+      if (model.nv == 0) continue;
+      Data data(model);
+      const Eigen::VectorXd q = test::random_configuration(rng, model, 3.0), zero = Eigen::VectorXd::Zero(model.nv);
+      const Eigen::MatrixXd D = compute_mass_matrix(model, data, q);
+      const Eigen::VectorXd bias = compute_inverse_dynamics(model, data, q, zero, zero);
+      Eigen::MatrixXd columns(model.nv, model.nv);
+      for (int k = 0; k < model.nv; ++k) {
+        columns.col(k) = compute_inverse_dynamics(model, data, q, zero, Eigen::VectorXd::Unit(model.nv, k)) - bias;
+      }
+      EXPECT_MATRIX_NEAR(D, columns, 1e-10 * scale(D)) << "nlink " << nlink << (model.nq > model.nv ? ", floating" : "");
+    }
+  }
+}
+
 TEST(Identities, KineticEnergyIsHalfQdDQd) {
   for_random_trees([](const Model& model, const auto& q, const auto& qd, const auto&) {
     Data data(model);

@@ -15,12 +15,13 @@ namespace detail {
 // data.joint_cos, joint_sin of every revolute joint's angle, all before the
 // kinematics' loop: for double in one vector call (sin_cos.hpp); other scalars
 // (AutoDiff, symbolic, traced) take their own sin and cos, revolute joints only
-template <typename Scalar>
+// (roots_at_rest: the root joints' angles are left out, as 0)
+template <typename Scalar, bool roots_at_rest>
 void joint_sin_cos(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const VecRef<Scalar>& q) {
   if constexpr (std::is_same_v<Scalar, double>) {
     bool any = false;
     for (int i = 0; i < model.nlink; ++i) {
-      const bool revolute = model.joint_type[i] == JointType::kRevolute;
+      const bool revolute = model.joint_type[i] == JointType::kRevolute && !(roots_at_rest && model.link_parent[i] < 0);
       data.joint_sin[i] = revolute ? q[model.joint_q_index[i]] : 0.0;
       any = any || revolute;
     }
@@ -32,20 +33,20 @@ void joint_sin_cos(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const V
     using std::cos;
     using std::sin;
     for (int i = 0; i < model.nlink; ++i) {
-      if (model.joint_type[i] != JointType::kRevolute) continue;
+      if (model.joint_type[i] != JointType::kRevolute || (roots_at_rest && model.link_parent[i] < 0)) continue;
       data.joint_cos[i] = cos(q[model.joint_q_index[i]]);
       data.joint_sin[i] = sin(q[model.joint_q_index[i]]);
     }
   }
 }
 
-}  // namespace detail
-
-template <typename Scalar>
-void compute_forward_kinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
-                                const VecRef<Scalar>& q) {
-  detail::check_size("compute_forward_kinematics", "q", q.size(), "nq", model.nq);
-  detail::joint_sin_cos(model, data, q);
+// The kinematics' loop. roots_at_rest: every joint on the world (a root of
+// the tree) is held at its zero, so each root's subtree sits where a rigid
+// motion takes it; the mass matrix does not change under such motions, and
+// skips those joints' motion (compute_mass_matrix)
+template <typename Scalar, bool roots_at_rest>
+void forward_kinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const VecRef<Scalar>& q) {
+  detail::joint_sin_cos<Scalar, roots_at_rest>(model, data, q);
   for (int i = 0; i < model.nlink; ++i) {
     // joint frame J in the world, from the parent's pose and the placement
     const Transform<Scalar>& X_PJ = model.joint_placement[i];
@@ -63,7 +64,27 @@ void compute_forward_kinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& 
     Vec3<Scalar>& p_WL = data.link_p_WL[i];
     const int qi = model.joint_q_index[i];
     const int vi = model.joint_v_index[i];
-    switch (model.joint_type[i]) {
+    const JointType type = roots_at_rest && parent < 0 ? JointType::kFixed : model.joint_type[i];
+    if (type != model.joint_type[i]) {
+      // a root at rest: its frame is the joint's, its axes those of the zero pose
+      R_WL = R_WJ;
+      p_WL = p_WJ;
+      if (model.joint_type[i] == JointType::kFree) {
+        for (int k = 0; k < 3; ++k) {
+          const Vec3<Scalar> a = R_WL.col(k);
+          data.joint_S_W.col(vi + k).template head<3>() = a;
+          data.joint_S_W.col(vi + k).template tail<3>().setZero();
+          data.joint_S_W.col(vi + 3 + k).template head<3>() = p_WL.cross(a);
+          data.joint_S_W.col(vi + 3 + k).template tail<3>() = a;
+        }
+      } else {  // revolute or prismatic
+        const Vec3<Scalar> axis_W = R_WJ * model.joint_axis[i];
+        const bool revolute = model.joint_type[i] == JointType::kRevolute;
+        data.joint_S_W.col(vi).template head<3>() = revolute ? Vec3<Scalar>(p_WJ.cross(axis_W)) : axis_W;
+        data.joint_S_W.col(vi).template tail<3>() = revolute ? axis_W : Vec3<Scalar>::Zero();
+      }
+    }
+    switch (type) {
       case JointType::kRevolute: {
         Vec3<Scalar> axis_W;
         const int unit = unit_axis(model.joint_axis[i]);
@@ -103,8 +124,10 @@ void compute_forward_kinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& 
         break;
       }
       case JointType::kFixed:
-        R_WL = R_WJ;
-        p_WL = p_WJ;
+        if (type == model.joint_type[i]) {
+          R_WL = R_WJ;
+          p_WL = p_WJ;
+        }
         break;
     }
 
@@ -113,6 +136,15 @@ void compute_forward_kinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& 
     data.link_I_W[i] = BodyInertia<Scalar>::from_com(model.link_mass[i], data.link_com_W[i], R_WL,
                                                       model.link_inertia[i]);
   }
+}
+
+}  // namespace detail
+
+template <typename Scalar>
+void compute_forward_kinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
+                                const VecRef<Scalar>& q) {
+  detail::check_size("compute_forward_kinematics", "q", q.size(), "nq", model.nq);
+  detail::forward_kinematics<Scalar, false>(model, data, q);
   for (std::size_t b = 0; b < model.body_link.size(); ++b) {
     data.P.col(b) = data.link_com_W[model.body_link[b]];
   }

@@ -1,6 +1,8 @@
 // Template bodies of mass_matrix.hpp; included only by src/algorithm/*.cpp.
 #pragma once
 
+#include "eom/algorithm/check.hpp"
+#include "eom/algorithm/detail/kinematics_impl.hpp"
 #include "eom/algorithm/mass_matrix.hpp"
 #include "eom/spatial/spatial.hpp"
 
@@ -42,7 +44,10 @@ void composite_rigid_body(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data) 
 template <typename Scalar>
 const MatX<Scalar>& compute_mass_matrix(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
                                         const VecRef<Scalar>& q) {
-  compute_forward_kinematics(model, data, q);
+  detail::check_size("compute_mass_matrix", "q", q.size(), "nq", model.nq);
+  // D does not depend on the root joints (a rigid motion of a whole subtree
+  // keeps its kinetic energy's metric): they are skipped, held at zero
+  detail::forward_kinematics<Scalar, true>(model, data, q);
   detail::composite_rigid_body(model, data);
   return data.D;
 }
