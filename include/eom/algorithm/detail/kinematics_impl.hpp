@@ -40,6 +40,19 @@ void joint_sin_cos(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const V
   }
 }
 
+// A free joint's six unit twists about the world origin (velocities vi..vi+5):
+// along the link's axes, then about them through its origin p.
+template <typename Scalar>
+void free_joint_axes(DataTpl<Scalar>& data, int vi, const Mat3<Scalar>& R, const Vec3<Scalar>& p) {
+  for (int k = 0; k < 3; ++k) {
+    const Vec3<Scalar> a = R.col(k);
+    data.joint_S_W.col(vi + k).template head<3>() = a;
+    data.joint_S_W.col(vi + k).template tail<3>().setZero();
+    data.joint_S_W.col(vi + 3 + k).template head<3>() = p.cross(a);
+    data.joint_S_W.col(vi + 3 + k).template tail<3>() = a;
+  }
+}
+
 // The kinematics' loop. roots_at_rest: every joint on the world (a root of
 // the tree) is held at its zero, so each root's subtree sits where a rigid
 // motion takes it; the mass matrix does not change under such motions, and
@@ -70,13 +83,7 @@ void forward_kinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, co
       R_WL = R_WJ;
       p_WL = p_WJ;
       if (model.joint_type[i] == JointType::kFree) {
-        for (int k = 0; k < 3; ++k) {
-          const Vec3<Scalar> a = R_WL.col(k);
-          data.joint_S_W.col(vi + k).template head<3>() = a;
-          data.joint_S_W.col(vi + k).template tail<3>().setZero();
-          data.joint_S_W.col(vi + 3 + k).template head<3>() = p_WL.cross(a);
-          data.joint_S_W.col(vi + 3 + k).template tail<3>() = a;
-        }
+        free_joint_axes(data, vi, R_WL, p_WL);
       } else {  // revolute or prismatic
         const Vec3<Scalar> axis_W = R_WJ * model.joint_axis[i];
         const bool revolute = model.joint_type[i] == JointType::kRevolute;
@@ -114,13 +121,7 @@ void forward_kinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, co
         R_WL.noalias() = R_WJ * quaternion_rotation<Scalar>(q[qi + 3], q[qi + 4], q[qi + 5], q[qi + 6]);
         p_WL.noalias() = R_WJ * q.template segment<3>(qi);
         p_WL += p_WJ;
-        for (int k = 0; k < 3; ++k) {
-          const Vec3<Scalar> a = R_WL.col(k);
-          data.joint_S_W.col(vi + k).template head<3>() = a;
-          data.joint_S_W.col(vi + k).template tail<3>().setZero();
-          data.joint_S_W.col(vi + 3 + k).template head<3>() = p_WL.cross(a);
-          data.joint_S_W.col(vi + 3 + k).template tail<3>() = a;
-        }
+        free_joint_axes(data, vi, R_WL, p_WL);
         break;
       }
       case JointType::kFixed:
