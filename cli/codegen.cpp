@@ -1,12 +1,10 @@
 // eom codegen: a self-contained C++ header with the robot's D, C qd, G,
 // inverse and forward dynamics (and their partials) as straight-line code.
-#include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <iostream>
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
@@ -72,22 +70,12 @@ Run add_codegen(CLI::App& app) {
       "D is positive definite, nor the contacts' functions that their Jacobian keeps full rank.");
   return [o, sub] {
     if (!sub->parsed()) return;
-    const std::vector<std::string>& known = generated_function_names();
-    for (const std::string& f : o->only) {
-      if (std::find(known.begin(), known.end(), f) == known.end()) {
-        throw InputError({"--only", 0}, "unknown function '" + f + "'" + did_you_mean(f, known) + "; the functions are " +
-                                            fmt::format("{}", fmt::join(known, ", ")));
-      }
-    }
     const std::vector<std::string> contacts = contact_names("--contact", o->contacts, o->model_options);
+    const std::string wrong = codegen_selection_error(o->only, !contacts.empty());
+    if (!wrong.empty()) throw InputError({"--only", 0}, wrong);
     const ParameterValues overrides = parse_overrides(o->set);
     const Model model = load_model_for_cli(o->model, o->model_options, overrides);
     contact_set(model, "--contact", contacts);  // unknown names: exit 2 with the nearest
-    for (const std::string& f : o->only) {
-      if ((f.rfind("constrained", 0) == 0 || f.rfind("impact", 0) == 0) && contacts.empty()) {
-        throw InputError({"--only", 0}, f + " needs --contact: the contacts it holds");
-      }
-    }
     const std::string name = identifier(o->name.empty() ? (model.name.empty() ? "robot" : model.name) : o->name);
     std::error_code error;
     std::filesystem::create_directories(o->output, error);

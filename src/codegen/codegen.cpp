@@ -9,6 +9,7 @@
 #include <fmt/ranges.h>
 
 #include "eom/algorithm/derivatives.hpp"
+#include "eom/algorithm/detail/contact_solve_impl.hpp"
 #include "eom/algorithm/detail/mass_matrix_factor_impl.hpp"
 #include "eom/codegen/local_frame_algorithms.hpp"
 #include "eom/codegen/traced.hpp"
@@ -116,6 +117,9 @@ std::string function_body(const ExpressionGraph& g, const std::vector<std::pair<
   return out;
 }
 
+// the functions that hold contacts
+bool needs_contacts(const std::string& f) { return f.rfind("constrained", 0) == 0 || f.rfind("impact", 0) == 0; }
+
 }  // namespace
 
 const std::vector<std::string>& generated_function_names() {
@@ -124,6 +128,17 @@ const std::vector<std::string>& generated_function_names() {
       "impact",           "inverse_dynamics_derivatives",  "forward_dynamics_derivatives",
       "constrained_dynamics_derivatives", "impact_derivatives"};
   return names;
+}
+
+std::string codegen_selection_error(const std::vector<std::string>& only, bool with_contacts) {
+  const std::vector<std::string>& known = generated_function_names();
+  for (const std::string& f : only) {
+    if (std::find(known.begin(), known.end(), f) == known.end()) {
+      return fmt::format("unknown function '{}'{}; the functions are {}", f, did_you_mean(f, known), fmt::join(known, ", "));
+    }
+    if (needs_contacts(f) && !with_contacts) return f + " needs --contact: the contacts it holds";
+  }
+  return "";
 }
 
 std::string generate_dynamics_header(const Model& full, const std::string& name, GeneratedCodeStats* stats,
@@ -138,33 +153,17 @@ std::string generate_dynamics_header(const Model& full, const std::string& name,
                                      GeneratedCodeStats* stats) {
   const bool derivatives = options.derivatives;
   const std::vector<std::string>& only = options.only;
-  const std::vector<std::string>& known = generated_function_names();
-  for (const std::string& f : only) {
-    if (std::find(known.begin(), known.end(), f) == known.end()) {
-      std::string list;
-      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-      throw ArgumentError("generate_dynamics_header: no generated function is named '" + f + "'" + did_you_mean(f, known) +
-                          "; the functions are " + list);
-    }
-  }
-  const auto with_contacts = [](const std::string& f) { return f.rfind("constrained", 0) == 0 || f.rfind("impact", 0) == 0; };
-  for (const std::string& f : only) {
-    if (with_contacts(f) && options.contacts.empty()) {
-      throw ArgumentError("generate_dynamics_header: " + f + " needs the contacts it holds (options.contacts)");
-    }
-  }
+  const std::string wrong = codegen_selection_error(only, !options.contacts.empty());
+  if (!wrong.empty()) throw ArgumentError("generate_dynamics_header: " + wrong);
   // all of them (the partials with `derivatives`, the contacts' with `contacts`), or those in `only`
   const auto wanted = [&](const std::string& f) {
     if (!only.empty()) return std::find(only.begin(), only.end(), f) != only.end();
-    if (with_contacts(f) && options.contacts.empty()) return false;
+    if (needs_contacts(f) && options.contacts.empty()) return false;
     return derivatives || f.find("_derivatives") == std::string::npos;
   };
   const Model model = lump_fixed_links(full);
   const ContactSet held = model.contacts(options.contacts);
-  int nrow = 0;  // the held contacts' rows, in the model's order
-  for (int c = 0; c < model.ncontact; ++c) {
-    if (held.contains(c)) nrow += contact_dim(model.contact_type[c]);
-  }
+  const int nrow = detail::active_rows(model, held);  // the held contacts' rows, in the model's order
   if (!(options.restitution >= 0 && options.restitution <= 1)) {
     throw ArgumentError("generate_dynamics_header: restitution must be in [0, 1], got " + std::to_string(options.restitution));
   }

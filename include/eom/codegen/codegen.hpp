@@ -37,6 +37,11 @@ struct CodegenOptions {
 /// The names of the functions a header can hold, in the order it holds them.
 const std::vector<std::string>& generated_function_names();
 
+/// What is wrong with a selection `only` of generated_function_names() ("" if
+/// nothing): a name that is none of them (with the nearest), or a contact
+/// function (constrained_dynamics..., impact...) when no contacts are held.
+std::string codegen_selection_error(const std::vector<std::string>& only, bool with_contacts);
+
 /// The header for `model` (fixed-joint links lumped first) in namespace
 /// `eom_generated::<name>`: nq, nv, mass_matrix(q, D), coriolis_vector(q, v,
 /// Cqd), gravity(q, G), inverse_dynamics(q, v, a, tau), forward_dynamics(q, v,
