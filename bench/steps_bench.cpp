@@ -6,8 +6,10 @@
 //                  spatial products as Eigen expressions over 3-blocks
 //      kinematics  +-x/y/z axes turn two columns; R I R^T by symmetry
 //      products    and the products written out, motion axes read in place
-//      now         and every joint's sin and cos in one SLEEF pass before the
+//      sincos      and every joint's sin and cos in one SLEEF pass before the
 //                  kinematics' loop, the world inertia rotated and shifted in one
+//      now         and the root joints held at zero, each root's subtree in the
+//                  root link's own frame (no root motion or placement)
 //   C: before      the same kinematics and products, B(I, v) as a 6x6 matrix
 //                  (two 6x6 products a link)
 //      compact     B as 12 numbers (spatial/coriolis_factor.hpp)
@@ -77,6 +79,11 @@ const std::vector<Variant>& variants() {
       {"D", "products",
        [](Case& c) {
          base::forward_kinematics_per_joint_sincos(c.model, *c.data, c.q);
+         detail::composite_rigid_body(c.model, *c.data);
+       }},
+      {"D", "sincos",
+       [](Case& c) {
+         detail::forward_kinematics<double, false>(c.model, *c.data, c.q);
          detail::composite_rigid_body(c.model, *c.data);
        }},
       {"D", "now", [](Case& c) { compute_mass_matrix(c.model, *c.data, c.q); }},
@@ -161,8 +168,9 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&reporter);
 
   std::printf("\nbefore: eom before issue 14 (bench/baseline/); each later step's time and its ratio to before\n\n");
-  std::printf("%-18s %3s %-2s %10s   %-11s %8s %6s   %-11s %8s %6s\n", "model", "nv", "", "before us", "step", "us",
-              "ratio", "step", "us", "ratio");
+  std::printf("%-18s %3s %-2s %10s", "model", "nv", "", "before us");
+  for (int k = 0; k < 4; ++k) std::printf("   %-11s %8s %6s", "step", "us", "ratio");
+  std::printf("\n");
   for (const auto& c : cases) {
     for (const char* quantity : {"D", "C"}) {
       const auto time = [&](const char* step) {

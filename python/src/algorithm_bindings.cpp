@@ -132,9 +132,10 @@ void bind_algorithms(py::module_& m) {
           return as_array(data.view(Field::kD));
         },
         arg("model"), arg("data"), arg("q"),
-        "Mass matrix D(q) by the composite-rigid-body algorithm: data.D (nv x nv). D does not depend on the root joints, so "
-        "their motion is skipped: the link poses left in data are those with the root joints at zero (call "
-        "compute_forward_kinematics for the world's).");
+        "Mass matrix D(q) by the composite-rigid-body algorithm: data.D (nv x nv). D does not depend on where a root's "
+        "subtree is, so the root joints are held at zero and each subtree is computed in its root link's frame: the link "
+        "poses left in data are relative to their root link, not the world (call compute_forward_kinematics for the "
+        "world's).");
   m.def("compute_coriolis_matrix",
         [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd) {
           check_finite("compute_coriolis_matrix", "q", q);

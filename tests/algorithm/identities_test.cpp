@@ -64,8 +64,9 @@ TEST(Identities, MassMatrixIsSymmetricPositiveDefinite) {
   });
 }
 
-// compute_mass_matrix holds the root joints at zero (D does not depend on
-// them); inverse dynamics places every link in the world, roots included:
+// compute_mass_matrix holds the root joints at zero and works in each root
+// link's frame (D does not depend on where a root's subtree is); inverse
+// dynamics places every link in the world, roots included:
 // D e_k = ID(q, 0, e_k) - ID(q, 0, 0), on fixed and floating trees
 TEST(Identities, MassMatrixColumnsAreInverseDynamicsOfUnitAccelerations) {
   for (int nlink = 1; nlink <= 10; ++nlink) {

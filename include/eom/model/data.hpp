@@ -93,6 +93,7 @@ struct DataTpl {
   // velocity next above k on the way to the world (-1 at the top);
   // velocity_tree_order lists the velocities parents first
   std::vector<int> velocity_parent;      // (nv)
+  std::vector<int> velocity_free_root;   // the last velocity of the free root joint above k, or -1 (nv)
   std::vector<int> velocity_tree_order;  // (nv)
 
   // scratch

@@ -1,6 +1,7 @@
 // Template bodies of kinematics.hpp; included only by src/algorithm/*.cpp.
 #pragma once
 
+#include <cmath>
 #include <type_traits>
 
 #include "eom/algorithm/check.hpp"
@@ -19,16 +20,26 @@ namespace detail {
 template <typename Scalar, bool roots_at_rest>
 void joint_sin_cos(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const VecRef<Scalar>& q) {
   if constexpr (std::is_same_v<Scalar, double>) {
-    bool any = false;
+    int turning = 0;  // the revolute joints that move
     for (int i = 0; i < model.nlink; ++i) {
       const bool revolute = model.joint_type[i] == JointType::kRevolute && !(roots_at_rest && model.link_parent[i] < 0);
       data.joint_sin[i] = revolute ? q[model.joint_q_index[i]] : 0.0;
-      any = any || revolute;
+      turning += revolute;
     }
-    // sin_cos_in_place sends one or two angles to libm and more to SLEEF in
-    // pairs; past two, the spare entry pads an odd count into a last pair
-    const int n = model.nlink > 2 ? static_cast<int>(data.joint_sin.size()) : model.nlink;
-    if (any) sin_cos_in_place(data.joint_sin.data(), data.joint_cos.data(), n);
+    if (turning <= 2) {
+      // one or two angles: libm's scalar calls, on those joints only (a pair's
+      // latency is lower there than through SLEEF; the rest need none)
+      for (int i = 0; turning > 0 && i < model.nlink; ++i) {
+        if (model.joint_type[i] != JointType::kRevolute || (roots_at_rest && model.link_parent[i] < 0)) continue;
+        const double x = data.joint_sin[i];  // one sincos (the compiler fuses the two)
+        data.joint_cos[i] = std::cos(x);
+        data.joint_sin[i] = std::sin(x);
+        --turning;
+      }
+    } else {
+      // SLEEF in pairs over every entry; the spare entry pads an odd count into a last pair
+      sin_cos_in_place(data.joint_sin.data(), data.joint_cos.data(), static_cast<int>(data.joint_sin.size()));
+    }
   } else {
     using std::cos;
     using std::sin;
@@ -53,20 +64,53 @@ void free_joint_axes(DataTpl<Scalar>& data, int vi, const Mat3<Scalar>& R, const
   }
 }
 
+// A root link held at rest, in its own frame: pose 1, its joint's axes those of
+// the zero pose (there the link's frame is the joint's)
+template <typename Scalar>
+void root_link_at_rest(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, int i) {
+  data.link_R_WL[i].setIdentity();
+  data.link_p_WL[i].setZero();
+  const int vi = model.joint_v_index[i];
+  const Vec3<Scalar>& axis = model.joint_axis[i];
+  switch (model.joint_type[i]) {
+    case JointType::kRevolute:
+      data.joint_S_W.col(vi).template head<3>().setZero();
+      data.joint_S_W.col(vi).template tail<3>() = axis;
+      break;
+    case JointType::kPrismatic:
+      data.joint_S_W.col(vi).template head<3>() = axis;
+      data.joint_S_W.col(vi).template tail<3>().setZero();
+      break;
+    case JointType::kFree:
+      free_joint_axes(data, vi, data.link_R_WL[i], data.link_p_WL[i]);
+      break;
+    case JointType::kFixed:
+      break;
+  }
+  data.link_com_W[i] = model.link_com[i];
+  data.link_I_W[i] = BodyInertia<Scalar>::from_com(model.link_mass[i], model.link_com[i], model.link_inertia[i]);
+}
+
 // The kinematics' loop. roots_at_rest: every joint on the world (a root of
-// the tree) is held at its zero, so each root's subtree sits where a rigid
-// motion takes it; the mass matrix does not change under such motions, and
-// skips those joints' motion (compute_mass_matrix)
+// the tree) is held at its zero, and each root's subtree is placed in that
+// root link's own frame instead of the world's: a rigid motion of the whole
+// subtree, which the mass matrix does not see (compute_mass_matrix); it skips
+// the root joints' motion and the roots' placements
 template <typename Scalar, bool roots_at_rest>
 void forward_kinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const VecRef<Scalar>& q) {
   detail::joint_sin_cos<Scalar, roots_at_rest>(model, data, q);
   for (int i = 0; i < model.nlink; ++i) {
-    // joint frame J in the world, from the parent's pose and the placement
-    const Transform<Scalar>& X_PJ = model.joint_placement[i];
     const int parent = model.link_parent[i];
+    if (roots_at_rest && parent < 0) {
+      root_link_at_rest(model, data, i);
+      continue;
+    }
+    // joint frame J in the world, from the parent's pose and the placement
+    // (a root at rest has pose 1: its children's J is their placement)
+    const Transform<Scalar>& X_PJ = model.joint_placement[i];
     Mat3<Scalar> R_WJ = X_PJ.R;
     Vec3<Scalar> p_WJ = X_PJ.p;
-    if (parent >= 0) {
+    if (parent >= 0 && !(roots_at_rest && model.link_parent[parent] < 0)) {
       R_WJ.noalias() = data.link_R_WL[parent] * X_PJ.R;
       p_WJ.noalias() = data.link_R_WL[parent] * X_PJ.p;
       p_WJ += data.link_p_WL[parent];
@@ -77,20 +121,7 @@ void forward_kinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, co
     Vec3<Scalar>& p_WL = data.link_p_WL[i];
     const int qi = model.joint_q_index[i];
     const int vi = model.joint_v_index[i];
-    const JointType type = roots_at_rest && parent < 0 ? JointType::kFixed : model.joint_type[i];
-    if (type != model.joint_type[i]) {
-      // a root at rest: its frame is the joint's, its axes those of the zero pose
-      R_WL = R_WJ;
-      p_WL = p_WJ;
-      if (model.joint_type[i] == JointType::kFree) {
-        free_joint_axes(data, vi, R_WL, p_WL);
-      } else {  // revolute or prismatic
-        const Vec3<Scalar> axis_W = R_WJ * model.joint_axis[i];
-        const bool revolute = model.joint_type[i] == JointType::kRevolute;
-        data.joint_S_W.col(vi).template head<3>() = revolute ? Vec3<Scalar>(p_WJ.cross(axis_W)) : axis_W;
-        data.joint_S_W.col(vi).template tail<3>() = revolute ? axis_W : Vec3<Scalar>::Zero();
-      }
-    }
+    const JointType type = model.joint_type[i];
     switch (type) {
       case JointType::kRevolute: {
         Vec3<Scalar> axis_W;
@@ -125,10 +156,8 @@ void forward_kinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, co
         break;
       }
       case JointType::kFixed:
-        if (type == model.joint_type[i]) {
-          R_WL = R_WJ;
-          p_WL = p_WJ;
-        }
+        R_WL = R_WJ;
+        p_WL = p_WJ;
         break;
     }
 

@@ -11,7 +11,10 @@ namespace eom {
 namespace detail {
 
 // The composite-rigid-body pass, on kinematics already computed.
-template <typename Scalar>
+// roots_at_rest: by forward_kinematics<Scalar, true>, where a free root's six
+// axes are the unit twists (its subtree in its own frame), so its six rows of
+// a column below it are the column's momentum F itself
+template <typename Scalar, bool roots_at_rest = false>
 void composite_rigid_body(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data) {
   // backward pass: accumulate composite inertia into parent
   for (int i = model.nlink - 1; i >= 0; --i) {
@@ -28,12 +31,23 @@ void composite_rigid_body(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data) 
   for (int i = 0; i < model.nlink; ++i) {
     const int v0 = model.joint_v_index[i];
     const int n = joint_nv(model.joint_type[i]);
+    if (roots_at_rest && model.link_parent[i] < 0 && model.joint_type[i] == JointType::kFree) {
+      // a free root's own block, its axes the unit twists: its composite inertia
+      data.D.template block<6, 6>(v0, v0) = data.composite_I_W[i].matrix();
+      continue;
+    }
     for (int k = v0; k < v0 + n; ++k) {
       const Vec6<Scalar> F = data.composite_I_W[i].apply(data.joint_S_W.data() + 6 * k);
       data.D(k, k) = dot6(data.joint_S_W.data() + 6 * k, F);
-      for (int j = data.velocity_parent[k]; j >= 0; j = data.velocity_parent[j]) {
+      const int free_root = roots_at_rest ? data.velocity_free_root[k] : -1;
+      int j = data.velocity_parent[k];
+      for (; j >= 0 && j != free_root; j = data.velocity_parent[j]) {
         data.D(j, k) = dot6(data.joint_S_W.data() + 6 * j, F);
         data.D(k, j) = data.D(j, k);
+      }
+      if (j >= 0) {  // the free root's six velocities, j - 5 .. j
+        data.D.col(k).template segment<6>(j - 5) = F;
+        data.D.row(k).template segment<6>(j - 5) = F.transpose();
       }
     }
   }
@@ -48,7 +62,7 @@ const MatX<Scalar>& compute_mass_matrix(const ModelTpl<Scalar>& model, DataTpl<S
   // D does not depend on the root joints (a rigid motion of a whole subtree
   // keeps its kinetic energy's metric): they are skipped, held at zero
   detail::forward_kinematics<Scalar, true>(model, data, q);
-  detail::composite_rigid_body(model, data);
+  detail::composite_rigid_body<Scalar, true>(model, data);
   return data.D;
 }
 

@@ -73,6 +73,7 @@ DataTpl<Scalar>::DataTpl(const ModelTpl<Scalar>& model)
       reset_qd(VecX<Scalar>::Zero(model.nv)),
       contact_anchor_W(Mat3X<Scalar>::Constant(3, model.ncontact, std::numeric_limits<Scalar>::quiet_NaN())),
       velocity_parent(model.nv, -1),
+      velocity_free_root(model.nv, -1),
       rhs(VecX<Scalar>::Zero(model.nv)),
       D_factor(MatX<Scalar>::Zero(model.nv, model.nv)),
       active_row(static_cast<std::size_t>(model.ncontact_row), 0),
@@ -82,13 +83,16 @@ DataTpl<Scalar>::DataTpl(const ModelTpl<Scalar>& model)
       scratch_v(VecX<Scalar>::Zero(model.nv)) {
   // within a joint its velocities form a chain; a joint's first one hangs
   // from the last velocity of the nearest moving ancestor
-  std::vector<int> last_velocity(model.nlink, -1);
+  std::vector<int> last_velocity(model.nlink, -1), free_root(model.nlink, -1);
   for (int i = 0; i < model.nlink; ++i) {
     const int parent = model.link_parent[i];
     int above = parent >= 0 ? last_velocity[parent] : -1;
     const int v0 = model.joint_v_index[i];
+    if (parent < 0 && model.joint_type[i] == JointType::kFree) free_root[i] = v0 + 5;
+    if (parent >= 0) free_root[i] = free_root[parent];
     for (int k = 0; k < joint_nv(model.joint_type[i]); ++k) {
       velocity_parent[v0 + k] = above;
+      velocity_free_root[v0 + k] = parent >= 0 ? free_root[i] : -1;
       velocity_tree_order.push_back(v0 + k);
       above = v0 + k;
     }
