@@ -41,7 +41,8 @@ std::set<std::string> parse_only(const std::string& text) {
     const auto& known = selectable_terms();
     if (std::find(known.begin(), known.end(), t) == known.end()) {
       throw InputError({"--only", 0}, "unknown term '" + t + "'" + did_you_mean(t, known) +
-                                          "; the terms are P, Pdot, T, U, D, C, Cqd, G, B, tau and the partials dG_dq, dCqd_dq, dCqd_dv, dtau_dq, dtau_dv");
+                                          "; the terms are P, Pdot, T, U, D, C, Cqd, G, B, tau and the partials dG_dq, dCqd_dq, dCqd_dv, dtau_dq, dtau_dv, "
+                                          "dqdd_dq, dqdd_dv, dqdd_dtau");
     }
     only.insert(t);
   }
@@ -50,13 +51,30 @@ std::set<std::string> parse_only(const std::string& text) {
 
 namespace {
 
+// the forward-dynamics partials' size limit, as an error about --only
+void check_fit(const std::set<std::string>& only, int nv) {
+  try {
+    check_partials_fit(only, nv);
+  } catch (const ArgumentError& e) {
+    throw InputError({"--only", 0}, e.what());
+  }
+}
+
+// tau and the partials asked for (the forward dynamics' by cofactors of D, which can grow)
+void add_partials_within_budget(const DeriveOptions& o, Equations& eq, const std::set<std::string>& only) {
+  within_budget(o.budget, {o.model, 0}, "the partials' closed forms",
+                "ask for fewer terms, or evaluate them at a state: eom eval --derivatives",
+                [&] { add_requested_terms(eq, only); });
+}
+
 void run_derive(DeriveOptions& o) {
   const ParameterValues overrides = parse_overrides(o.set);
   const std::set<std::string> only = parse_only(o.only);
   if (is_energy_file(o.model)) {  // the energy route, as `eom lagrange`
     if (o.regressor || o.form != "lagrange") throw InputError({o.model, 0}, "--regressor, --form craig and --form recursive need a model file, not an energy file");
     Equations eq = lagrange_equations(read_energy_yaml(o.model), parse_keep(o.keep, nullptr), overrides);
-    add_requested_terms(eq, only);
+    check_fit(only, static_cast<int>(eq.qd.size()));
+    add_partials_within_budget(o, eq, only);
     select_terms(eq, only);
     write_output(o.output, write_equations(eq, o.format, o.model, o.name));
     return;
@@ -65,6 +83,7 @@ void run_derive(DeriveOptions& o) {
   const std::vector<std::string> contacts = contact_names("--contact", o.contacts, model_options);
   const ModelSpec spec = read_spec_for_cli(o.model, model_options, overrides);
   const SymbolicModel model = build_symbolic_model(spec, parse_keep(o.keep, &spec), overrides);
+  check_fit(only, model.model.nv);
   if (!contacts.empty()) {
     if (o.regressor || o.form != "lagrange") throw InputError({"--contact", 0}, "goes with the Lagrange form, not with --regressor, --form craig or --form recursive");
     std::string why_not;
@@ -79,7 +98,7 @@ void run_derive(DeriveOptions& o) {
       Equations body;
       within_budget(o.budget, {o.model, 0}, "the closed forms", "use --form recursive",
                     [&] { body = derive_equations(model, terms_needed(only)); });
-      add_requested_terms(body, only);
+      add_partials_within_budget(o, body, only);
       select_terms(body, only);
       for (const std::string& t : eq.order) {
         body.order.push_back(t);
@@ -128,7 +147,7 @@ void run_derive(DeriveOptions& o) {
                        : o.form == "craig" ? derive_craig(model, o.partials)
                                            : derive_equations(model, needed);
                 });
-  add_requested_terms(eq, only);
+  add_partials_within_budget(o, eq, only);
   select_terms(eq, only);
   const AngleScope scope(*model.angles);
   write_output(o.output, write_equations(eq, o.format, o.model, o.name));
@@ -166,7 +185,7 @@ Run add_derive(CLI::App& app) {
   add_equation_output_options(sub, o->format, o->output);
   add_function_name_option(sub, o->name);
   sub->add_option("--keep-symbolic", o->keep, "Parameters left as symbols: m_leg,l_leg, all or none (default: the model file's 'symbolic:', else none)");
-  sub->add_option("--only", o->only, "Terms to derive, e.g. D,C,G, or tau (D qdd + C qd + G, with qdd named q1ddot...), or partials dG_dq, dCqd_dq, dCqd_dv, dtau_dq, dtau_dv (default: all but tau and the partials)");
+  sub->add_option("--only", o->only, "Terms to derive, e.g. D,C,G, or tau (D qdd + C qd + G, with qdd named q1ddot...), or partials dG_dq, dCqd_dq, dCqd_dv, dtau_dq, dtau_dv, and the forward dynamics' dqdd_dq, dqdd_dv (at qdd the forward dynamics' acceleration), dqdd_dtau (D^-1), up to 6 velocities (default: all but tau and the partials)");
   sub->add_option("--form", o->form,
                   "lagrange (default: D, C, G, B expanded), craig (M, centrifugal, Coriolis, G), or recursive (D, "
                   "Cqd, G as a sequence of intermediate variables, Newton-Euler style: linear in the links, for big arms)")

@@ -59,18 +59,19 @@ std::string derive_json(const DeriveRequest& r, std::vector<std::string>& notes)
   } else {
     if ((r.regressor || r.form == "craig") && !only.empty()) throw ArgumentError("only goes with the Lagrange form, not with regressor or craig");
     const std::set<std::string> needed = terms_needed(only);
+    check_partials_fit(only, model.model.nv);
     try {
       const WorkBudget cap(r.budget);
       eq = r.base_parameters ? derive_base_parameters(model)
            : r.regressor     ? derive_regressor(model)
            : r.form == "craig" ? derive_craig(model)
                                : derive_equations(model, needed);
+      add_requested_terms(eq, only);
     } catch (const WorkBudgetExceeded&) {
       throw InputError(where, fmt::format("expanding the closed forms of {} exceeds the work budget ({:g} term products, a few "
                                           "seconds): use form='recursive', or raise budget",
                                           model.model.name, r.budget));
     }
-    add_requested_terms(eq, only);
     select_terms(eq, only);
   }
   const AngleScope scope(*model.angles);

@@ -46,8 +46,9 @@ def test_closed_forms_equal_the_numbers(rng):
 
 @pytest.mark.parametrize("path", [example("three_link.yaml"), example("two_link_arm.yaml")])
 def test_closed_form_partials_equal_the_analytic_ones(path, rng):
-    # eom derive --only dtau_dq,...: GiNaC's derivatives of the closed forms = the recursive partials
-    terms = ["dtau_dq", "dtau_dv", "dG_dq", "dCqd_dq", "dCqd_dv"]
+    # eom derive --only dtau_dq,...: GiNaC's derivatives of the closed forms = the recursive partials;
+    # the forward dynamics' (adj D / det D), at qdd the forward dynamics' = the library's at tau = ID(q, qd, qdd)
+    terms = ["dtau_dq", "dtau_dv", "dG_dq", "dCqd_dq", "dCqd_dv", "dqdd_dq", "dqdd_dv", "dqdd_dtau"]
     eq = eom.derive(path, only=terms)
     model = eom.load_model(path)
     data = eom.Data(model)
@@ -64,6 +65,10 @@ def test_closed_form_partials_equal_the_analytic_ones(path, rng):
         np.testing.assert_allclose(closed[3], cq, atol=1e-11)
         np.testing.assert_allclose(closed[4], cv, atol=1e-11)
         assert np.abs(dq).max() > 0.1  # a state where the partials are not zero
+        tau = eom.compute_inverse_dynamics(model, data, q, qd, qdd).copy()
+        forward = [x.copy() for x in eom.compute_forward_dynamics_derivatives(model, data, q, qd, tau)]
+        for got, expected in zip(closed[5:], forward):
+            np.testing.assert_allclose(got, expected, atol=1e-10 * (1 + np.abs(expected).max()))
 
 
 def test_kept_symbols_and_the_recursive_form_of_a_urdf_robot(rng):
@@ -102,6 +107,8 @@ def test_bad_requests_raise():
         eom.derive(robot("panda.urdf"), only=["D"], budget=1e4)
     with pytest.raises(eom.InputError, match="no-such"):
         eom.derive("no-such.yaml")
+    with pytest.raises(eom.ArgumentError, match="at most 6 velocities"):
+        eom.derive(robot("panda.urdf"), only=["dqdd_dtau"])
 
 
 def test_codegen_forward_dynamics_partials_compile_and_agree(tmp_path, rng):

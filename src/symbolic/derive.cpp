@@ -17,6 +17,8 @@
 #include <Eigen/LU>
 #include <Eigen/QR>
 
+#include <functional>
+#include <map>
 #include <random>
 
 #include <fmt/format.h>
@@ -29,7 +31,8 @@ const std::vector<std::string>& standard_term_order() {
 }
 
 const std::vector<std::string>& partial_terms() {
-  static const std::vector<std::string> terms = {"dG_dq", "dCqd_dq", "dCqd_dv", "dtau_dq", "dtau_dv"};
+  static const std::vector<std::string> terms = {"dG_dq",   "dCqd_dq", "dCqd_dv",  "dtau_dq",
+                                                 "dtau_dv", "dqdd_dq", "dqdd_dv", "dqdd_dtau"};
   return terms;
 }
 
@@ -53,12 +56,24 @@ std::pair<std::string, std::string> partial_of(const std::string& partial) {
 
 }  // namespace
 
+void check_partials_fit(const std::set<std::string>& only, int nv) {
+  constexpr int kMaxSize = 6;  // the closed-form forward-dynamics partials stay readable up to this many velocities
+  bool forward = false;
+  for (const std::string& t : only) forward = forward || t.rfind("dqdd_", 0) == 0;
+  if (forward && nv > kMaxSize) {
+    throw ArgumentError(fmt::format("the closed-form forward-dynamics partials are for models of at most {} velocities "
+                                    "(this one has {}; D^-1 by cofactors grows as n!): eom eval --derivatives evaluates "
+                                    "them for any model",
+                                    kMaxSize, nv));
+  }
+}
+
 std::set<std::string> terms_needed(const std::set<std::string>& only) {
   std::set<std::string> needed;
   for (const std::string& t : only) {
     const bool partial = std::find(partial_terms().begin(), partial_terms().end(), t) != partial_terms().end();
     const std::string base = partial ? partial_of(t).first : t;
-    if (base == "tau") {
+    if (base == "tau" || base == "qdd") {
       needed.insert({"D", "Cqd", "G"});
     } else {
       needed.insert(base);
@@ -67,10 +82,128 @@ std::set<std::string> terms_needed(const std::set<std::string>& only) {
   return needed;
 }
 
+namespace {
+
+// d f / d x of a column f, column k by x_k, expanded
+ExMatrix jacobian_of(const ExMatrix& f, const std::vector<GiNaC::symbol>& x) {
+  const int n = static_cast<int>(x.size());
+  ExMatrix out(f.rows, n);
+  for (int i = 0; i < f.rows; ++i) {
+    for (int k = 0; k < n; ++k) out(i, k) = f(i, 0).diff(x[static_cast<std::size_t>(k)]).expand();
+  }
+  return out;
+}
+
+// The cofactors of a symmetric matrix M (D) and its determinant, in TrigPoly
+// arithmetic (so sin^2 + cos^2 = 1 and angle sums recombine as they go, and
+// the work budget counts): each minor by Laplace expansion along its rows,
+// memoised over the set of columns left (n 2^n products per removed row).
+struct Cofactors {
+  std::vector<std::vector<TrigPoly>> C;  // C[i][j] = (-1)^(i+j) det(M without row i, column j)
+  TrigPoly det;
+};
+
+Cofactors cofactors(const std::vector<std::vector<TrigPoly>>& M) {
+  const int n = static_cast<int>(M.size());
+  Cofactors out{std::vector<std::vector<TrigPoly>>(n, std::vector<TrigPoly>(n)), TrigPoly(0)};
+  for (int removed_row = 0; removed_row < n; ++removed_row) {
+    std::vector<int> rows;
+    for (int r = 0; r < n; ++r) {
+      if (r != removed_row) rows.push_back(r);
+    }
+    // det of rows[depth..] on the columns of `mask`, depth = n - 1 - popcount(mask)
+    std::map<unsigned, TrigPoly> memo;
+    const std::function<TrigPoly(unsigned)> minor = [&](unsigned mask) -> TrigPoly {
+      if (mask == 0) return TrigPoly(1);
+      const auto found = memo.find(mask);
+      if (found != memo.end()) return found->second;
+      const int depth = n - 1 - __builtin_popcount(mask);
+      TrigPoly sum(0);
+      int position = 0;
+      for (int c = 0; c < n; ++c) {
+        if ((mask & (1u << c)) == 0) continue;
+        const TrigPoly& entry = M[static_cast<std::size_t>(rows[static_cast<std::size_t>(depth)])][static_cast<std::size_t>(c)];
+        if (!entry.is_zero()) {
+          const TrigPoly term = entry * minor(mask & ~(1u << c));
+          if (position % 2 == 0) sum += term; else sum -= term;
+        }
+        ++position;
+      }
+      return memo.emplace(mask, sum).first->second;
+    };
+    const unsigned all = (1u << n) - 1;
+    for (int c = 0; c < n; ++c) {
+      TrigPoly m = minor(all & ~(1u << c));
+      out.C[static_cast<std::size_t>(removed_row)][static_cast<std::size_t>(c)] = (removed_row + c) % 2 == 0 ? m : -m;
+    }
+  }
+  for (int c = 0; c < n; ++c) out.det += M[0][static_cast<std::size_t>(c)] * out.C[0][static_cast<std::size_t>(c)];
+  return out;
+}
+
+// dqdd/dtau = D^-1 and dqdd/dq, dqdd/dqd = -D^-1 dtau/dq, -D^-1 dtau/dqd at
+// qdd the forward dynamics' acceleration: each entry one numerator over det D
+// (D^-1 = adj D / det D, D symmetric)
+void add_forward_dynamics_partials(Equations& eq, const std::set<std::string>& only) {
+  const ExMatrix& D = eq.terms.at("D");
+  const int n = D.rows;
+  check_partials_fit(only, n);
+  const ExMatrix& tau = eq.terms.at("tau");
+  std::vector<std::pair<std::string, ExMatrix>> wanted;  // numerators' right factors: dtau/dx, or -1 for dtau
+  if (only.count("dqdd_dq") != 0) wanted.emplace_back("dqdd_dq", jacobian_of(tau, eq.q));
+  if (only.count("dqdd_dv") != 0) wanted.emplace_back("dqdd_dv", jacobian_of(tau, eq.qd));
+  if (only.count("dqdd_dtau") != 0) {
+    ExMatrix minus_one(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) minus_one(i, j) = i == j ? -1 : 0;
+    wanted.emplace_back("dqdd_dtau", minus_one);
+  }
+  std::vector<GiNaC::ex> all;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) all.push_back(D(i, j));
+  for (const auto& w : wanted)
+    for (int i = 0; i < w.second.rows; ++i)
+      for (int j = 0; j < w.second.cols; ++j) all.push_back(w.second(i, j));
+  const AngleSet angles(angles_in(all, eq.q));
+  const AngleScope scope(angles);
+  std::vector<std::vector<TrigPoly>> M(static_cast<std::size_t>(n), std::vector<TrigPoly>(static_cast<std::size_t>(n)));
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) M[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = TrigPoly::from_ex(D(i, j));
+  const Cofactors adj = cofactors(M);
+  const GiNaC::ex det = adj.det.to_ex();
+  for (const auto& [name, right] : wanted) {
+    std::vector<std::vector<TrigPoly>> R(static_cast<std::size_t>(n));
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < right.cols; ++k) R[static_cast<std::size_t>(j)].push_back(TrigPoly::from_ex(right(j, k)));
+    ExMatrix out(n, right.cols);
+    for (int i = 0; i < n; ++i) {
+      for (int k = 0; k < right.cols; ++k) {
+        TrigPoly numerator(0);
+        for (int j = 0; j < n; ++j) {
+          const TrigPoly& r = R[static_cast<std::size_t>(j)][static_cast<std::size_t>(k)];
+          if (!r.is_zero()) numerator -= adj.C[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] * r;
+        }
+        out(i, k) = numerator.is_zero() ? GiNaC::ex(0) : numerator.to_ex() / det;
+      }
+    }
+    const std::string by = name == "dqdd_dq" ? "q" : name == "dqdd_dv" ? "qd" : "tau";
+    eq.order.push_back(name);
+    eq.descriptions[name] = "d qdd / d " + by + " of the forward dynamics (column k: by " + by + "_k)" +
+                            (by == "tau" ? ", D^-1" : ", at qdd the forward dynamics' acceleration");
+    eq.terms[name] = out;
+  }
+}
+
+}  // namespace
+
 void add_requested_terms(Equations& eq, const std::set<std::string>& only) {
   bool tau = only.count("tau") != 0;
-  for (const std::string& p : partial_terms()) tau = tau || (only.count(p) != 0 && partial_of(p).first == "tau");
+  for (const std::string& p : partial_terms()) {
+    const std::string of = partial_of(p).first;
+    tau = tau || (only.count(p) != 0 && (of == "tau" || of == "qdd"));
+  }
   if (tau && eq.terms.count("tau") == 0) add_inverse_dynamics(eq);
+  bool forward = false;
   for (const std::string& p : partial_terms()) {
     if (only.count(p) == 0) continue;
     if (eq.q.size() != eq.qd.size()) {
@@ -78,18 +211,16 @@ void add_requested_terms(Equations& eq, const std::set<std::string>& only) {
                           "eom eval --derivatives evaluates it for floating bases");
     }
     const auto [term, by] = partial_of(p);
-    const ExMatrix& f = eq.terms.at(term);
-    const std::vector<GiNaC::symbol>& x = by == "q" ? eq.q : eq.qd;
-    const int n = static_cast<int>(x.size());
-    ExMatrix out(f.rows, n);
-    for (int i = 0; i < f.rows; ++i) {
-      for (int k = 0; k < n; ++k) out(i, k) = f(i, 0).diff(x[static_cast<std::size_t>(k)]).expand();
+    if (term == "qdd") {
+      forward = true;
+      continue;
     }
     eq.order.push_back(p);
     eq.descriptions[p] = "d " + term + " / d " + (by == "q" ? std::string("q") : std::string("qd")) + " (column k: by " +
                          (by == "q" ? std::string("q_k") : std::string("qd_k")) + ")";
-    eq.terms[p] = out;
+    eq.terms[p] = jacobian_of(eq.terms.at(term), by == "q" ? eq.q : eq.qd);
   }
+  if (forward) add_forward_dynamics_partials(eq, only);
 }
 
 void add_inverse_dynamics(Equations& eq) {
@@ -124,7 +255,7 @@ void select_terms(Equations& eq, const std::set<std::string>& only) {
   eq.order = order;
   // accelerations are arguments only where tau (or its partials, or Y) is printed
   if (eq.terms.count("tau") == 0 && eq.terms.count("Y") == 0 && eq.terms.count("dtau_dq") == 0 &&
-      eq.terms.count("dtau_dv") == 0) {
+      eq.terms.count("dtau_dv") == 0 && eq.terms.count("dqdd_dq") == 0 && eq.terms.count("dqdd_dv") == 0) {
     eq.qdd.clear();
   }
 }

@@ -267,6 +267,9 @@ TEST_P(SymbolicBadInput, ExitTwoOneLineNoOutput) { test::expect_clean_failure(Ge
 const std::string kBadEnergy = test::write_temp_file("bad_energy.yaml", "coordinates: [a, a]\nkinetic_energy: adot^2\npotential_energy: 0\n");
 const std::string kVelocityU = test::write_temp_file("velocity_u.yaml", "coordinates: [a]\nkinetic_energy: adot^2\npotential_energy: adot\n");
 const std::string kBadExpr = test::write_temp_file("bad_expr.yaml", "coordinates: [a]\nkinetic_energy: adot^2 +* 2\npotential_energy: 0\n");
+const std::string kSevenMasses = test::write_temp_file(
+    "seven_masses.yaml", "coordinates: [a, b, c, d, e, f, g]\nkinetic_energy: adot^2 + bdot^2 + cdot^2 + ddot^2 + edot^2 + fdot^2 + gdot^2\n"
+                         "potential_energy: a\n");
 // a body with a leg: with --floating-base its root gets a free joint (nq = nv + 1)
 const std::string kHopper = test::write_temp_file(
     "hopper.urdf",
@@ -286,6 +289,8 @@ INSTANTIATE_TEST_SUITE_P(
                "--only: error: the recursive form gives D, Cqd, G, B and tau, not 'dG_dq' (the partials are closed forms of the Lagrange form)"},
         BadRun{"floating_partial", "derive " + kHopper + " --floating-base --only dtau_dq",
                "hopper.urdf:2: error: link 'body' has a free (floating-base) joint: closed-form equations need one coordinate per velocity"},
+        BadRun{"forward_partial_too_big", "derive " + kSevenMasses + " --only dqdd_dtau",
+               "--only: error: the closed-form forward-dynamics partials are for models of at most 6 velocities (this one has 7"},
         BadRun{"unknown_kept", "derive " + kBiped + " --keep-symbolic m_lg", "did you mean 'm_leg'?"},
         BadRun{"unknown_format", "derive " + kBiped + " --format word", "--format"},
         BadRun{"coordinate_twice", "lagrange " + kBadEnergy, "bad_energy.yaml:1: error: coordinate 'a' is named twice"},

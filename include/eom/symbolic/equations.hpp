@@ -91,8 +91,15 @@ const std::vector<std::string>& selectable_terms();
 void add_inverse_dynamics(Equations& eq);
 
 /// The partial derivatives `--only` may also name, each of one term by q or qd:
-/// dG_dq, dCqd_dq, dCqd_dv, dtau_dq, dtau_dv.
+/// dG_dq, dCqd_dq, dCqd_dv, dtau_dq, dtau_dv; and the forward dynamics'
+/// dqdd_dq, dqdd_dv (-D^-1 dtau/dq, -D^-1 dtau/dqd, at qdd the forward
+/// dynamics' acceleration) and dqdd_dtau (D^-1), each entry one numerator
+/// over det D.
 const std::vector<std::string>& partial_terms();
+
+/// Throws ArgumentError if `only` names a forward-dynamics partial and the
+/// model has more than 6 velocities (before anything is derived).
+void check_partials_fit(const std::set<std::string>& only, int nv);
 
 /// The terms to derive for `only`: the standard terms it names, and those
 /// tau and the partials are made from (D, Cqd, G).
@@ -101,7 +108,9 @@ std::set<std::string> terms_needed(const std::set<std::string>& only);
 /// After deriving terms_needed(only): adds tau and the partials `only` names.
 /// A partial's column k is d/dq_k (or d/dqd_k) of the term; that is the
 /// derivative along integrate()'s tangents only when q has no quaternion, so
-/// partials of a model with nq != nv are refused (ArgumentError).
+/// partials of a model with nq != nv are refused (ArgumentError), and the
+/// forward dynamics' for more than 6 velocities (D^-1 by cofactors). Its
+/// TrigPoly arithmetic counts against the current WorkBudget.
 void add_requested_terms(Equations& eq, const std::set<std::string>& only);
 
 /// Keeps only the terms in `only` (all when it is empty), in output order.
