@@ -16,6 +16,15 @@ namespace detail {
 // a column below it are the column's momentum F itself
 template <typename Scalar, bool roots_at_rest = false>
 void composite_rigid_body(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data) {
+  if constexpr (roots_at_rest) {
+    // without a free root, the plain pass (the free roots' branches cost a
+    // two-link arm 8%)
+    bool free_root = false;
+    for (int i = 0; i < model.nlink; ++i) {
+      free_root = free_root || (model.link_parent[i] < 0 && model.joint_type[i] == JointType::kFree);
+    }
+    if (!free_root) return composite_rigid_body<Scalar, false>(model, data);
+  }
   // backward pass: accumulate composite inertia into parent
   for (int i = model.nlink - 1; i >= 0; --i) {
     data.composite_I_W[i] = data.link_I_W[i];
@@ -36,16 +45,25 @@ void composite_rigid_body(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data) 
       data.D.template block<6, 6>(v0, v0) = data.composite_I_W[i].matrix();
       continue;
     }
+    // the free root above link i (the same for each of its velocities), or -1
+    const int free_root = roots_at_rest && n > 0 ? data.velocity_free_root[v0] : -1;
     for (int k = v0; k < v0 + n; ++k) {
       const Vec6<Scalar> F = data.composite_I_W[i].apply(data.joint_S_W.data() + 6 * k);
       data.D(k, k) = dot6(data.joint_S_W.data() + 6 * k, F);
-      const int free_root = roots_at_rest ? data.velocity_free_root[k] : -1;
+      // (two loops, not one with both tests: measured, the one loop made the
+      // plain pass's inlined copy slower, the double pendulum 77 -> 120 ns)
       int j = data.velocity_parent[k];
-      for (; j >= 0 && j != free_root; j = data.velocity_parent[j]) {
-        data.D(j, k) = dot6(data.joint_S_W.data() + 6 * j, F);
-        data.D(k, j) = data.D(j, k);
-      }
-      if (j >= 0) {  // the free root's six velocities, j - 5 .. j
+      if (free_root < 0) {
+        for (; j >= 0; j = data.velocity_parent[j]) {
+          data.D(j, k) = dot6(data.joint_S_W.data() + 6 * j, F);
+          data.D(k, j) = data.D(j, k);
+        }
+      } else {  // up to the free root, an ancestor of k
+        for (; j != free_root; j = data.velocity_parent[j]) {
+          data.D(j, k) = dot6(data.joint_S_W.data() + 6 * j, F);
+          data.D(k, j) = data.D(j, k);
+        }
+        // its six velocities, j - 5 .. j
         data.D.col(k).template segment<6>(j - 5) = F;
         data.D.row(k).template segment<6>(j - 5) = F.transpose();
       }
