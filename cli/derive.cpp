@@ -35,14 +35,18 @@ struct DeriveOptions {
 
 }  // namespace
 
+// the impact map's partial, a term of the contacts' closed forms
+const std::string kImpactPartial = "dqd_plus_dq";
+
 std::set<std::string> parse_only(const std::string& text) {
   std::set<std::string> only;
   for (const std::string& t : split_list(text)) {
-    const auto& known = selectable_terms();
+    std::vector<std::string> known = selectable_terms();
+    known.push_back(kImpactPartial);
     if (std::find(known.begin(), known.end(), t) == known.end()) {
       throw InputError({"--only", 0}, "unknown term '" + t + "'" + did_you_mean(t, known) +
                                           "; the terms are P, Pdot, T, U, D, C, Cqd, G, B, tau and the partials dG_dq, dCqd_dq, dCqd_dv, dtau_dq, dtau_dv, "
-                                          "dqdd_dq, dqdd_dv, dqdd_dtau");
+                                          "dqdd_dq, dqdd_dv, dqdd_dtau, and with --contact the impact map's dqd_plus_dq");
     }
     only.insert(t);
   }
@@ -69,7 +73,11 @@ void add_partials_within_budget(const DeriveOptions& o, Equations& eq, const std
 
 void run_derive(DeriveOptions& o) {
   const ParameterValues overrides = parse_overrides(o.set);
-  const std::set<std::string> only = parse_only(o.only);
+  std::set<std::string> only = parse_only(o.only);
+  const bool impact_partials = only.erase(kImpactPartial) != 0;
+  if (impact_partials && o.contacts.empty()) {
+    throw InputError({"--only", 0}, kImpactPartial + " is the impact map's partial: it goes with --contact (the contacts that strike)");
+  }
   if (is_energy_file(o.model)) {  // the energy route, as `eom lagrange`
     if (o.regressor || o.form != "lagrange") throw InputError({o.model, 0}, "--regressor, --form craig and --form recursive need a model file, not an energy file");
     Equations eq = lagrange_equations(read_energy_yaml(o.model), parse_keep(o.keep, nullptr), overrides);
@@ -89,9 +97,10 @@ void run_derive(DeriveOptions& o) {
     std::string why_not;
     Equations eq;
     within_budget(o.budget, {o.model, 0}, "the contacts' closed forms", "ask for fewer contacts or terms (--only)",
-                  [&] { eq = derive_contacts(model, contacts, true, &why_not); });
+                  [&] { eq = derive_contacts(model, contacts, true, &why_not, impact_partials); });
     if (!why_not.empty()) {
-      report_after_commit("eom derive: note: the impact map Delta is not printed: " + why_not +
+      report_after_commit("eom derive: note: the impact map Delta" + std::string(impact_partials ? " (and dqd_plus_dq)" : "") +
+                          " is not printed: " + why_not +
                           "; eom impact evaluates it at any state");
     }
     if (!only.empty()) {
@@ -185,7 +194,7 @@ Run add_derive(CLI::App& app) {
   add_equation_output_options(sub, o->format, o->output);
   add_function_name_option(sub, o->name);
   sub->add_option("--keep-symbolic", o->keep, "Parameters left as symbols: m_leg,l_leg, all or none (default: the model file's 'symbolic:', else none)");
-  sub->add_option("--only", o->only, "Terms to derive, e.g. D,C,G, or tau (D qdd + C qd + G, with qdd named q1ddot...), or partials dG_dq, dCqd_dq, dCqd_dv, dtau_dq, dtau_dv, and the forward dynamics' dqdd_dq, dqdd_dv (at qdd the forward dynamics' acceleration), dqdd_dtau (D^-1), up to 6 velocities (default: all but tau and the partials)");
+  sub->add_option("--only", o->only, "Terms to derive, e.g. D,C,G, or tau (D qdd + C qd + G, with qdd named q1ddot...), or partials dG_dq, dCqd_dq, dCqd_dv, dtau_dq, dtau_dv, and the forward dynamics' dqdd_dq, dqdd_dv (at qdd the forward dynamics' acceleration), dqdd_dtau (D^-1), up to 6 velocities; with --contact, the impact map's dqd_plus_dq (default: all but tau and the partials)");
   sub->add_option("--form", o->form,
                   "lagrange (default: D, C, G, B expanded), craig (M, centrifugal, Coriolis, G), or recursive (D, "
                   "Cqd, G as a sequence of intermediate variables, Newton-Euler style: linear in the links, for big arms)")

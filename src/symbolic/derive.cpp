@@ -952,7 +952,7 @@ ImpactMap impact_map(const MatX<Sym>& D, const MatX<Sym>& J) {
 }  // namespace
 
 Equations derive_contacts(const SymbolicModel& sm, const std::vector<std::string>& contacts, bool impact,
-                          std::string* why_no_impact_map) {
+                          std::string* why_no_impact_map, bool impact_partials) {
   Derivation d(sm);
   auto& [scope, roundoff, model, eq, data, q, qd] = d;
   ContactSet held;
@@ -1011,6 +1011,22 @@ Equations derive_contacts(const SymbolicModel& sm, const std::vector<std::string
     for (const std::string& c : contacts) names += (names.empty() ? "" : ", ") + c;
     add_term(eq, "Delta", "impact map: qd+ = Delta(q) qd- when " + names + (contacts.size() == 1 ? " strikes" : " strike") + " (plastic impact)", map.delta);
     add_term(eq, "Lambda", "impulse map: the contact impulse (N s) = Lambda(q) qd-", map.impulse);
+    if (impact_partials) {
+      // d qd+ / dq_k = sum_j dDelta_ij/dq_k qd-_j, one denominator again
+      const int n = model.nv;
+      ExMatrix partial(n, n);
+      for (int i = 0; i < n; ++i) {
+        for (int k = 0; k < n; ++k) {
+          GiNaC::ex sum = 0;
+          for (int j = 0; j < n; ++j) {
+            sum += map.delta(i, j).diff(sm.q[static_cast<std::size_t>(k)]) * sm.qd[static_cast<std::size_t>(j)];
+          }
+          partial(i, k) = canonical_ratio(sum);
+        }
+      }
+      add_term(eq, "dqd_plus_dq", "d qd+ / d q of the impact map (column k: by q_k), qd+ = Delta(q) qd- with qd- the velocities qd",
+               partial);
+    }
   }
   return std::move(eq);
 }

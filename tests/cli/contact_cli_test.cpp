@@ -4,6 +4,8 @@
 // Python against the numeric commands, and bad input, one line and exit 2.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -133,6 +135,38 @@ TEST(DeriveContactCli, PythonClosedFormsMatchEvalAndImpact) {
     EXPECT_NEAR(py["b"][r].get<double>(), eval["contact_Jdqd"][r].get<double>(), 1e-12);
   }
   for (int k = 0; k < 5; ++k) EXPECT_NEAR(py["qd_plus"][k].get<double>(), impact["qd_plus"][k].get<double>(), 1e-12);
+}
+
+TEST(DeriveContactCli, ImpactPartialEqualsTheAnalyticOne) {
+  // --only dqd_plus_dq: d(Delta(q) qd-)/dq in closed form = compute_impact_derivatives (eom impact --derivatives)
+  if (std::system("/usr/bin/python3 -c 'import numpy' >/dev/null 2>&1") != 0) GTEST_SKIP() << "python3 with numpy not installed";
+  const std::string compass = std::string(EOM_SOURCE_DIR) + "/examples/compass_biped.yaml";
+  const std::string module = test::write_temp_file("compass_impact.py", "");
+  const test::CommandResult derived = test::run_eom("derive " + compass + " --contact foot2 --only dqd_plus_dq --format python -o " + module);
+  ASSERT_EQ(derived.status, 0) << derived.err;
+  const std::string out = module + ".out";
+  const std::string cmd = "cd $(dirname " + module + ") && /usr/bin/python3 -c 'import json, numpy as np, compass_impact as m; "
+                          "q = np.array([-0.19, 0.98, 0.3, -0.5]); qd = np.array([0.9, 0.3, -1.1, 0.6]); "
+                          "print(json.dumps({\"d\": m.dqd_plus_dq(q, qd, None).tolist()}))' > " + out + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << out;
+  std::ifstream in(out);
+  const nlohmann::json py = nlohmann::json::parse(in);
+  const nlohmann::json impact = parsed_json(test::run_eom(
+      "impact " + compass + " --contact foot2 --q \"-0.19 0.98 0.3 -0.5\" --qd \"0.9 0.3 -1.1 0.6\" --derivatives --format json"));
+  double largest = 0;
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) {
+      const double expected = impact["dqd_plus_dq"][r][c].get<double>();
+      EXPECT_NEAR(py["d"][r][c].get<double>(), expected, 1e-10) << r << "," << c;
+      largest = std::max(largest, std::abs(expected));
+    }
+  }
+  EXPECT_GT(largest, 0.1);  // a state where the partial is not zero
+  // without --contact it is refused
+  const test::CommandResult alone = test::run_eom("derive " + compass + " --only dqd_plus_dq");
+  EXPECT_EQ(alone.status, 2);
+  EXPECT_NE(alone.err.find("--only: error: dqd_plus_dq is the impact map's partial: it goes with --contact"), std::string::npos)
+      << alone.err;
 }
 
 std::string biped_model_with(const std::string& name, const std::string& extra);

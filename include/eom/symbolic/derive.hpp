@@ -119,9 +119,11 @@ Equations derive_jacobian(const SymbolicModel& model, int link, bool at_com, int
 /// the contacts striking together, as rational functions of sines and
 /// cosines with one denominator. The impact map is derived only where its
 /// solve stays small: planar_point contacts of a planar model, nv + rows <= 10,
-/// independent rows; otherwise `why_no_impact_map` says why.
+/// independent rows; otherwise `why_no_impact_map` says why. With
+/// `impact_partials` and the map, also dqd_plus_dq = d(Delta(q) qd-)/dq, with
+/// qd- the velocity symbols (the numeric compute_impact_derivatives' term).
 /// Throws InputError for an unknown contact.
 Equations derive_contacts(const SymbolicModel& model, const std::vector<std::string>& contacts, bool impact_map = true,
-                          std::string* why_no_impact_map = nullptr);
+                          std::string* why_no_impact_map = nullptr, bool impact_partials = false);
 
 }  // namespace eom
