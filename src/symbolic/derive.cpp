@@ -97,7 +97,8 @@ ExMatrix jacobian_of(const ExMatrix& f, const std::vector<GiNaC::symbol>& x) {
 // The cofactors of a symmetric matrix M (D) and its determinant, in TrigPoly
 // arithmetic (so sin^2 + cos^2 = 1 and angle sums recombine as they go, and
 // the work budget counts): each minor by Laplace expansion along its rows,
-// memoised over the set of columns left (n 2^n products per removed row).
+// memoised over the set of columns left (n 2^n products per removed row);
+// M symmetric, so C is too and only its upper triangle is expanded.
 struct Cofactors {
   std::vector<std::vector<TrigPoly>> C;  // C[i][j] = (-1)^(i+j) det(M without row i, column j)
   TrigPoly det;
@@ -132,9 +133,11 @@ Cofactors cofactors(const std::vector<std::vector<TrigPoly>>& M) {
       return memo.emplace(mask, sum).first->second;
     };
     const unsigned all = (1u << n) - 1;
-    for (int c = 0; c < n; ++c) {
+    for (int c = removed_row; c < n; ++c) {
       TrigPoly m = minor(all & ~(1u << c));
-      out.C[static_cast<std::size_t>(removed_row)][static_cast<std::size_t>(c)] = (removed_row + c) % 2 == 0 ? m : -m;
+      const auto i = static_cast<std::size_t>(removed_row), j = static_cast<std::size_t>(c);
+      out.C[i][j] = (removed_row + c) % 2 == 0 ? m : -m;
+      out.C[j][i] = out.C[i][j];
     }
   }
   for (int c = 0; c < n; ++c) out.det += M[0][static_cast<std::size_t>(c)] * out.C[0][static_cast<std::size_t>(c)];

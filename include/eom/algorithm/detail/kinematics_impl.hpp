@@ -13,6 +13,12 @@ namespace eom {
 
 namespace detail {
 
+// Whether joint i's angle turns: a revolute joint, not a root held at rest.
+template <typename Scalar, bool roots_at_rest>
+bool joint_turns(const ModelTpl<Scalar>& model, int i) {
+  return model.joint_type[i] == JointType::kRevolute && !(roots_at_rest && model.link_parent[i] < 0);
+}
+
 // data.joint_cos, joint_sin of every revolute joint's angle, all before the
 // kinematics' loop: for double in one vector call (sin_cos.hpp); other scalars
 // (AutoDiff, symbolic, traced) take their own sin and cos, revolute joints only
@@ -22,15 +28,15 @@ void joint_sin_cos(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const V
   if constexpr (std::is_same_v<Scalar, double>) {
     int turning = 0;  // the revolute joints that move
     for (int i = 0; i < model.nlink; ++i) {
-      const bool revolute = model.joint_type[i] == JointType::kRevolute && !(roots_at_rest && model.link_parent[i] < 0);
-      data.joint_sin[i] = revolute ? q[model.joint_q_index[i]] : 0.0;
-      turning += revolute;
+      const bool turns = joint_turns<Scalar, roots_at_rest>(model, i);
+      data.joint_sin[i] = turns ? q[model.joint_q_index[i]] : 0.0;
+      turning += turns;
     }
     if (turning <= 2) {
       // one or two angles: libm's scalar calls, on those joints only (a pair's
       // latency is lower there than through SLEEF; the rest need none)
       for (int i = 0; turning > 0 && i < model.nlink; ++i) {
-        if (model.joint_type[i] != JointType::kRevolute || (roots_at_rest && model.link_parent[i] < 0)) continue;
+        if (!joint_turns<Scalar, roots_at_rest>(model, i)) continue;
         const double x = data.joint_sin[i];  // one sincos (the compiler fuses the two)
         data.joint_cos[i] = std::cos(x);
         data.joint_sin[i] = std::sin(x);
@@ -44,7 +50,7 @@ void joint_sin_cos(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const V
     using std::cos;
     using std::sin;
     for (int i = 0; i < model.nlink; ++i) {
-      if (model.joint_type[i] != JointType::kRevolute || (roots_at_rest && model.link_parent[i] < 0)) continue;
+      if (!joint_turns<Scalar, roots_at_rest>(model, i)) continue;
       data.joint_cos[i] = cos(q[model.joint_q_index[i]]);
       data.joint_sin[i] = sin(q[model.joint_q_index[i]]);
     }
