@@ -104,6 +104,7 @@ add_library(eom
   src/simulation/ode_integrator.cpp
   src/simulation/controller.cpp
   src/simulation/hybrid_system.cpp
+  src/simulation/check_margins.cpp
   src/simulation/virtual_constraints.cpp
   src/simulation/periodic_gait.cpp
   src/simulation/step_metrics.cpp

@@ -1,8 +1,10 @@
 // eom gait: a periodic orbit of a hybrid system — the fixed point of its
 // Poincaré map on the section after the impact, by Newton's method — with
 // its period, step length, speed and the map's eigenvalues (stability).
+#include <chrono>
 #include <cmath>
 #include <complex>
+#include <iostream>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -14,6 +16,7 @@
 #include "eom/plot/svg_plot.hpp"
 #include "eom/simulation/periodic_gait.hpp"
 #include "output_file.hpp"
+#include "physical_checks_cli.hpp"
 #include "text_table.hpp"
 #include "values.hpp"
 
@@ -26,6 +29,7 @@ struct GaitCliOptions {
   double tolerance = 1e-10;
   std::string format = "text";
   std::string plot;
+  std::string checks;
   int plot_steps = 12;
   std::vector<std::string> set;
 };
@@ -67,14 +71,26 @@ void run_gait(const GaitCliOptions& o) {
   const Model& model = h.system.model;
   set_initial_state(h, o.q0, o.qd0, "initial guess");
   if (!o.plot.empty() && !has_extension(o.plot, ".svg")) throw InputError({"--plot", 0}, "the plot goes to an .svg file");
+  apply_checks_option(h.system, o.checks);
   GaitOptions options;
   options.tolerance = o.tolerance;
+  // progress: a line each Newton iteration once the search takes more than a moment
+  const auto started = std::chrono::steady_clock::now();
+  options.progress = [started](int iteration, double residual) {
+    if (std::chrono::steady_clock::now() - started > std::chrono::seconds(2)) {
+      std::cerr << fmt::format("gait: Newton iteration {}, |P(z) - z| = {:.3g}\n", iteration, residual) << std::flush;
+    }
+  };
   PeriodicGait g;
   try {
     g = find_periodic_gait(h.system, h.initial_domain, h.q0, h.qd0, options);
+  } catch (const GaitError& e) {
+    throw InputError({o.file, 0}, e.what());
   } catch (const ArgumentError& e) {
     throw InputError({o.file, 0}, e.what());
   } catch (const IntegrationError& e) {
+    throw InputError({o.file, 0}, e.what());
+  } catch (const PhysicsError& e) {
     throw InputError({o.file, 0}, e.what());
   }
   std::vector<std::string> names;
@@ -94,6 +110,10 @@ void run_gait(const GaitCliOptions& o) {
   for (Eigen::Index k = 0; k < g.eigenvalues.size(); ++k) eig.push_back({g.eigenvalues[k].real(), g.eigenvalues[k].imag()});
   j["eigenvalues"] = eig;
   j["spectral_radius"] = g.spectral_radius;
+  j["min_normal_force"] = g.min_normal_force;
+  j["max_friction_ratio"] = g.max_friction_ratio;
+  j["min_clearance"] = g.min_clearance;
+  j["violations"] = violations_json(g.violations);
   j["stable"] = g.stable;
   j["iterations"] = g.iterations;
   j["residuals"] = g.residuals;
@@ -142,7 +162,17 @@ void run_gait(const GaitCliOptions& o) {
     t << fmt::format("  {: .6f}{}  |{:.6f}|\n", l.real(), std::abs(l.imag()) > 1e-12 ? fmt::format(" {:+.6f}i", l.imag()) : std::string(),
                      std::abs(l));
   }
-  t << fmt::format("\n{}: spectral radius {:.6f} {} 1\n", g.stable ? "stable" : "unstable", g.spectral_radius, g.stable ? "<" : ">=");
+  const auto maybe = [](double v, const char* unit) { return std::isnan(v) ? std::string("-") : fmt::format("{:.6g}{}", v, unit); };
+  t << fmt::format("\non the orbit: min normal force {}, max friction ratio |t|/n {} (mu {}), min clearance {} (points not held, between the impacts)\n",
+                   maybe(g.min_normal_force, " N"), maybe(g.max_friction_ratio, ""), fmt::format("{:.3g}", h.system.ground.friction),
+                   maybe(g.min_clearance, " m"));
+  for (const CheckViolation& v : g.violations) t << "breaks check " << v.check << " (policy warn): " << v.message << "\n";
+  if (!g.violations.empty()) {
+    t << fmt::format("\nnot a gait: the orbit breaks {} physical check{} (spectral radius {:.6f})\n", g.violations.size(), g.violations.size() == 1 ? "" : "s",
+                     g.spectral_radius);
+  } else {
+    t << fmt::format("\n{}: spectral radius {:.6f} {} 1\n", g.stable ? "stable" : "unstable", g.spectral_radius, g.stable ? "<" : ">=");
+  }
   t << design_text;
   write_output("", t.str());
 }
@@ -160,8 +190,10 @@ Run add_gait(CLI::App& app) {
   sub->add_option("--plot", o->plot, "Plot the map's convergence from nearby starts to an .svg file");
   sub->add_option("--plot-steps", o->plot_steps, "Steps of the map in the plot (default 12)")->check(CLI::Range(1, 1000));
   sub->add_option("--set", o->set, "Override model parameters: m_H=12");
+  add_checks_option(sub, o->checks, " on the orbit found");
   sub->footer("The section: just after the impact into the first domain; the held contacts fix the dependent coordinates.\n"
-              "Exit status 2 on bad input or when Newton's method does not converge.");
+              "The orbit found is run once with the physical checks (docs/hybrid-format.md#checks): one it breaks is never stable.\n"
+              "Exit status 2 on bad input, when Newton's method does not converge, or when the orbit breaks a check under 'error'.");
   return [o, sub] {
     if (sub->parsed()) run_gait(*o);
   };

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "eom/model/lump_fixed_links.hpp"
 #include "eom/eom.hpp"
 #include "eom/io/build_model.hpp"
 #include "output_file.hpp"
@@ -55,6 +56,7 @@ Run add_info(CLI::App& app) {
       j["nv"] = model.nv;
       j["nu"] = model.nu;
       j["nlink"] = model.nlink;
+      j["nlink_lumped"] = lump_fixed_links(model).nlink;  // what eom.load_model and hybrid files keep
       j["coordinates"] = model.coordinate_name;
       j["velocities"] = velocities;
       j["bodies"] = bodies;
@@ -103,9 +105,32 @@ Run add_info(CLI::App& app) {
     text += fmt::format("  {} links, {} with mass: {}\n", model.nlink, bodies.size(), fmt::join(bodies, " "));
     text += fmt::format("  {} inputs: {}\n", model.nu, fmt::join(model.input_name, " "));
     text += fmt::format("  total mass {:.6g} kg, gravity ({:g}, {:g}, {:g}) m/s^2\n", model.total_mass(), model.gravity[0], model.gravity[1], model.gravity[2]);
+    if (const int lumped = lump_fixed_links(model).nlink; lumped != model.nlink) {
+      text += fmt::format("  {} links move apart after lumping the fixed ones (as eom.load_model and hybrid files read the file; same dynamics)\n", lumped);
+    }
+    // joint limits, one line a limited joint (URDF's <limit>, model files' limits:)
+    std::string limit_text;
     int limited = 0;
-    for (int k = 0; k < model.nq; ++k) limited += std::isfinite(model.position_lower[k]) || std::isfinite(model.position_upper[k]);
-    text += fmt::format("  {} coordinates with position limits (--format json lists them)\n", limited);
+    const auto show = [](double x) { return std::isfinite(x) ? fmt::format("{:.6g}", x) : std::string("-"); };
+    for (int i = 0; i < model.nlink; ++i) {
+      if (model.joint_type[i] != JointType::kRevolute && model.joint_type[i] != JointType::kPrismatic) continue;
+      const int k = model.joint_q_index[i], v = model.joint_v_index[i];
+      if (!std::isfinite(model.position_lower[k]) && !std::isfinite(model.position_upper[k]) && !std::isfinite(model.velocity_limit[v]) &&
+          !std::isfinite(model.effort_limit[v])) {
+        continue;
+      }
+      ++limited;
+      const bool prismatic = model.joint_type[i] == JointType::kPrismatic;
+      limit_text += fmt::format("    {:<16} {:>10} {:>10} {:>10} {:>10}  ({})\n", model.coordinate_name[k], show(model.position_lower[k]),
+                                show(model.position_upper[k]), show(model.velocity_limit[v]), show(model.effort_limit[v]),
+                                prismatic ? "m, m/s, N" : "rad, rad/s, N m");
+    }
+    if (limited == 0) {
+      text += "  no joint limits\n";
+    } else {
+      text += fmt::format("  joint limits ({} joints; simulate and gait check them):\n    {:<16} {:>10} {:>10} {:>10} {:>10}\n{}", limited, "coordinate",
+                          "lower", "upper", "velocity", "effort", limit_text);
+    }
     if (model.ncontact > 0) {
       std::vector<std::string> contacts;
       for (int c = 0; c < model.ncontact; ++c) {

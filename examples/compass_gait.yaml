@@ -12,11 +12,19 @@ domains:
 transitions:
   - from: single_support
     to: single_support
-    guard: {contact: foot2, after: 0.05, min_step: 0.05}   # the swing foot scuffs at mid-stance
+    guard: {contact: foot2, after: 0.05, min_step: 0.05}   # the swing foot scuffs at mid-stance (below)
     reset: {impact: [foot2], release: [foot1], relabel: true}
 initial:
   domain: single_support
-  # foot 1 at the origin just landed ahead, leg 2 just lifted behind
-  q: [-sin(0.2), cos(0.2), 0.2, -0.2]
-  qd: [cos(0.2), sin(0.2), -1.0, 0.5]
+  # foot 1 at the origin just landed ahead, leg 2 just lifted behind, the
+  # legs 0.2 rad either side of the slope's normal (so both feet are on it)
+  q: [-sin(0.2 - 3deg), cos(0.2 - 3deg), 0.2 - 3deg, -0.2 - 3deg]
+  qd: [cos(0.2 - 3deg), sin(0.2 - 3deg), -1.0, 0.5]
+# A kneeless swing leg passes under the ground at mid-stance: walkers built
+# like this fold or retract the foot there (McGeer's did). The rule, stated:
+# a point not held may be up to 1 cm under the ground between impacts (the
+# orbit goes 3.6 mm under; 7 mm while the first steps settle). Every other
+# check keeps its default (error).
+checks:
+  penetration: {tolerance: 0.01}
 simulate: {tf: 30}

@@ -37,4 +37,10 @@ transitions:
 # dynamics, as if the stance leg had swept at 1 rad/s before it; the gait
 # (0.92 m/s) is faster, and the steps converge to it
 initial: {domain: single_support}
+# The kneeless swing leg passes 1.2 mm under the ground at mid-stance (the
+# crossing the guard's min_step passes over): a real walker folds or
+# retracts its foot there. The rule, stated: a point not held may be up to
+# 2 mm under the ground between impacts. Every other check keeps its default.
+checks:
+  penetration: {tolerance: 0.002}
 simulate: {tf: 20}

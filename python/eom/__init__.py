@@ -6,13 +6,17 @@
     D = eom.compute_mass_matrix(model, data, model.neutral())
 
 Numeric algorithms are named as in C++ (compute_mass_matrix,
-compute_inverse_dynamics, compute_forward_dynamics, ...) and each has a short
-alias without "compute_" (eom.mass_matrix). They take NumPy arrays (float64
-arrays are used in place) and return read-only views of Data's memory: no
-copy, and the next call overwrites them. Closed forms come as SymPy matrices
+compute_inverse_dynamics, compute_forward_dynamics, ...): they take NumPy
+arrays (float64 arrays are used in place) and return read-only views of
+Data's memory: no copy, and the next call overwrites them. Each has a short
+name without "compute_" (eom.mass_matrix) that returns arrays of its own (a
+copy), so eom.inverse_dynamics(m, d, q + h, ...) - eom.inverse_dynamics(m, d,
+q - h, ...) is what it reads. Closed forms come as SymPy matrices
 (eom.derive), hybrid systems run with eom.simulate and eom.gait. Errors are
 eom.InputError (with the command line's 'file:line: error: ...' message) and
-eom.ArgumentError, both ValueErrors. See docs/python.md.
+eom.ArgumentError, both ValueErrors; eom.IntegrationError, eom.PhysicsError
+(a motion physics forbids) and eom.GaitError (no gait), RuntimeErrors. See
+docs/python.md.
 """
 import sys as _sys
 
@@ -44,7 +48,7 @@ def _find_numpy():
 _find_numpy()
 
 from ._eom import *  # noqa: F401,F403
-from ._eom import (Data, HybridSystem, Model, InputError, ArgumentError, IntegrationError,  # noqa: F401
+from ._eom import (Data, HybridSystem, Model, InputError, ArgumentError, IntegrationError, GaitError, PhysicsError,  # noqa: F401
                    load_model, load_hybrid, add_contact, generate_dynamics_header)
 from ._sympy import derive, Equations  # noqa: F401
 from ._hybrid import simulate, gait, Trajectory, Event, PeriodicGait  # noqa: F401
@@ -62,8 +66,33 @@ def codegen(model, name, derivatives=False, only=(), contacts=(), restitution=0.
     return generate_dynamics_header(model, name, derivatives, list(only), list(contacts), restitution)
 
 
-# the short names: eom.mass_matrix is eom.compute_mass_matrix
+def _owned(result):
+    """A result the caller owns: NumPy views of Data copied (tuples and dicts
+    of them too), numbers as they are."""
+    import numpy as np
+    if isinstance(result, np.ndarray):
+        return np.array(result)
+    if isinstance(result, tuple):
+        return tuple(_owned(r) for r in result)
+    if isinstance(result, dict):
+        return {k: _owned(v) for k, v in result.items()}
+    return result
+
+
+def _copying(function, name):
+    import functools
+
+    @functools.wraps(function)
+    def short(*args, **kwargs):
+        return _owned(function(*args, **kwargs))
+    short.__name__ = short.__qualname__ = name
+    short.__doc__ = (f"{function.__name__}, returning arrays of its own (a copy: the next call does not overwrite "
+                     f"them). {function.__name__} returns views of Data instead (no copy).\n\n" + (function.__doc__ or ""))
+    return short
+
+
+# the short names: eom.mass_matrix is eom.compute_mass_matrix returning its own arrays
 for _name in dir(_eom):
     if _name.startswith("compute_"):
-        globals()[_name[len("compute_"):]] = getattr(_eom, _name)
+        globals()[_name[len("compute_"):]] = _copying(getattr(_eom, _name), _name[len("compute_"):])
 del _name

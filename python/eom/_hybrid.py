@@ -1,6 +1,7 @@
 """eom.simulate and eom.gait: hybrid simulation and periodic gaits, with
 results as plain dataclasses of NumPy arrays (they pickle, so they come back
 from worker processes as they are)."""
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -38,6 +39,13 @@ class Trajectory:
     events: list
     t_final: float
     rhs_evaluations: int
+    contact_force: np.ndarray = None   # N x ncontact_row: held contacts' forces on the robot (0 where not held)
+    contact_height: np.ndarray = None  # N x ncontact: every contact's height above the ground
+    contact_name: list = field(default_factory=list)
+    warnings: list = field(default_factory=list)  # checks failed under policy 'warn' (dicts: check, subject, t, worst, t_worst, message)
+    end: str = "tf"                    # what ended the run: tf, steps, integrator step budget, event budget
+    end_message: str = ""
+    integrator_steps: int = 0
     coordinate_name: list = field(default_factory=list)
     velocity_name: list = field(default_factory=list)
     input_name: list = field(default_factory=list)
@@ -63,6 +71,10 @@ class PeriodicGait:
     jacobian: np.ndarray
     eigenvalues: np.ndarray
     spectral_radius: float
+    min_normal_force: float     # N, over the orbit's held contacts (NaN: none held)
+    max_friction_ratio: float   # |tangential| / normal force, held contacts
+    min_clearance: float        # m, the lowest point not held between the impacts (< 0: under the ground)
+    violations: list            # checks the orbit breaks under policy 'warn' (then stable is False)
     stable: bool
     iterations: int
     residuals: list
@@ -76,22 +88,52 @@ def _system(system):
     return _eom.load_hybrid(system) if isinstance(system, str) else system
 
 
-def simulate(system, q0=None, qd0=None, t_final=None, steps=None, sample_dt=None, domain=None):
+_UNSET = object()
+
+
+def _renamed(value, old_value, old, new):
+    """The value of keyword `new`, or of its old name (kept one release, with a warning)."""
+    if old_value is _UNSET:
+        return value
+    warnings.warn(f"eom: the keyword '{old}' is now '{new}' (as the command line's --{new}); '{old}' goes in the next release",
+                  DeprecationWarning, stacklevel=3)
+    if value is not None:
+        raise TypeError(f"give '{new}' or '{old}', not both")
+    return old_value
+
+
+def simulate(system, q0=None, qd0=None, tf=None, steps=None, dt=None, domain=None, checks=None,
+             t_final=_UNSET, sample_dt=_UNSET):
     """Runs a hybrid system (eom simulate): a HybridSystem, or the path of a
     hybrid system file. From (q0, qd0) in `domain` (default: the file's
-    initial state) until t_final s or `steps` impacts. Returns a Trajectory.
-    Raises eom.IntegrationError when CVODE fails."""
+    initial state) until tf s or `steps` impacts (never past tf), sampled
+    every dt s (the names of eom simulate's options). `checks` sets the
+    physical checks' policy: 'error', 'warn', 'off', or a dict
+    {'penetration': 'warn', ...} (default: the file's, else 'error').
+    Returns a Trajectory; checks failed under 'warn' are in its warnings and
+    are also issued as Python warnings. Raises eom.PhysicsError when a
+    check under 'error' fails, eom.IntegrationError when CVODE fails.
+    (t_final and sample_dt: the old names of tf and dt.)"""
+    tf = _renamed(tf, t_final, "t_final", "tf")
+    dt = _renamed(dt, sample_dt, "sample_dt", "dt")
     system = _system(system)
-    d = _eom._simulate(system, q0, qd0, domain, float(t_final or 0), -1 if steps is None else int(steps), float(sample_dt or 0))
+    d = _eom._simulate(system, q0, qd0, domain, tf, steps, dt, checks)
     d["domain"] = np.asarray(d["domain"], dtype=int)
     d["events"] = [Event(**e) for e in d["events"]]
+    for w in d["warnings"]:
+        warnings.warn(f"eom.simulate: {w['check']}: {w['message']}", RuntimeWarning, stacklevel=2)
+    if d["end"] not in ("tf", "steps"):
+        warnings.warn(f"eom.simulate: {d['end_message']}", RuntimeWarning, stacklevel=2)
     return Trajectory(**d)
 
 
-def gait(system, q0=None, qd0=None, domain=None, tolerance=1e-10, max_iterations=30):
+def gait(system, q0=None, qd0=None, domain=None, tolerance=1e-10, max_iterations=30, checks=None):
     """The periodic gait of a hybrid system (eom gait): Newton's method on its
     Poincaré map from (q0, qd0) (default: the file's initial state), then the
-    eigenvalues of the map's Jacobian. Returns a PeriodicGait. Raises
-    eom.ArgumentError when Newton does not converge (a fall, no orbit)."""
+    eigenvalues of the map's Jacobian, and one step of the orbit run with the
+    physical checks (`checks` as in simulate). Returns a PeriodicGait (its
+    `stable` is False when the orbit breaks a check under 'warn'). Raises
+    eom.GaitError when Newton does not converge (a fall, no orbit) or the
+    orbit breaks a check under 'error'."""
     system = _system(system)
-    return PeriodicGait(**_eom._gait(system, q0, qd0, domain, float(tolerance), int(max_iterations)))
+    return PeriodicGait(**_eom._gait(system, q0, qd0, domain, tolerance, max_iterations, checks))

@@ -164,8 +164,11 @@ x y z qx qy qz qw first (7 coordinates, 6 velocities). Models pickle.)");
 
 floating_base: a free joint replaces the root's weld to the world.
 set: model-file parameters to change, {"m_torso": 12} (YAML files).
-lump_fixed_links: merge links welded by fixed joints (same dynamics, faster);
-  they stay reachable as frames.
+lump_fixed_links: merge links welded by fixed joints (same D, C, G, faster:
+  iCub's 55 links become 30); they stay reachable as frames. What it drops:
+  links welded to the world never move, so their mass leaves the dynamics
+  (total_mass() still counts it, as eom info does) and their constant
+  potential energy leaves U; False reads every link, as eom eval does.
 strict: refuse degenerate inertias instead of warning.
 Warnings become Python UserWarnings; bad input raises eom.InputError whose
 message is the command line's 'file:line: error: ...'.)");

@@ -3,6 +3,7 @@
 #include "bindings.hpp"
 
 #include "eom/simulation/ode_integrator.hpp"
+#include "eom/simulation/periodic_gait.hpp"
 #include "eom/symbolic/trig_poly.hpp"
 
 namespace eom::python {
@@ -11,6 +12,8 @@ namespace {
 PyObject* input_error = nullptr;
 PyObject* argument_error = nullptr;
 PyObject* integration_error = nullptr;
+PyObject* gait_error = nullptr;
+PyObject* physics_error = nullptr;
 }  // namespace
 
 void bind_errors(py::module_& m) {
@@ -26,7 +29,18 @@ void bind_errors(py::module_& m) {
                                                 PyExc_RuntimeError, nullptr);
   m.add_object("InputError", py::handle(input_error));
   m.add_object("ArgumentError", py::handle(argument_error));
+  gait_error = PyErr_NewExceptionWithDoc("eom.GaitError",
+                                         "No periodic gait: Newton's method did not converge, a step never ended, or the orbit "
+                                         "found breaks a physical check (the message says which, where and by how much).",
+                                         PyExc_RuntimeError, nullptr);
+  physics_error = PyErr_NewExceptionWithDoc("eom.PhysicsError",
+                                            "A simulated motion that physics forbids (a ground that pulls, a foot that slips or goes "
+                                            "through the floor, a fall, a joint past its limit) under a check whose policy is 'error'. "
+                                            "e.check, e.subject, e.t, e.worst say which, on what, when and by how much.",
+                                            PyExc_RuntimeError, nullptr);
   m.add_object("IntegrationError", py::handle(integration_error));
+  m.add_object("GaitError", py::handle(gait_error));
+  m.add_object("PhysicsError", py::handle(physics_error));
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
@@ -41,6 +55,16 @@ void bind_errors(py::module_& m) {
       PyErr_SetString(argument_error, e.what());
     } catch (const IntegrationError& e) {
       PyErr_SetString(integration_error, e.what());
+    } catch (const GaitError& e) {
+      PyErr_SetString(gait_error, e.what());
+    } catch (const PhysicsError& e) {
+      const CheckViolation& v = e.violation();
+      py::object error = py::reinterpret_borrow<py::object>(physics_error)(v.message);
+      error.attr("check") = v.check;
+      error.attr("subject") = v.subject;
+      error.attr("t") = v.t;
+      error.attr("worst") = v.worst;
+      PyErr_SetObject(physics_error, error.ptr());
     } catch (const std::bad_alloc&) {
       PyErr_SetString(PyExc_MemoryError, "a number in this model is too large to compute exactly, or memory ran out");
     }

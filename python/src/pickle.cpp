@@ -53,6 +53,7 @@ py::tuple model_state(const Model& x) {
   d["joint_placement"] = transforms(x.joint_placement);
   d["joint_axis"] = x.joint_axis;
   d["link_mass"] = x.link_mass;
+  d["world_welded_mass"] = x.world_welded_mass;
   d["link_com"] = x.link_com;
   d["link_inertia"] = x.link_inertia;
   d["gravity"] = Eigen::Vector3d(x.gravity);
@@ -100,6 +101,7 @@ Model model_from_state(const py::tuple& state) {
   x.joint_placement = transforms_from(take<py::list>(d, "joint_placement"));
   x.joint_axis = take<std::vector<Vec3<double>>>(d, "joint_axis");
   x.link_mass = take<std::vector<double>>(d, "link_mass");
+  x.world_welded_mass = d.contains("world_welded_mass") ? d["world_welded_mass"].cast<double>() : 0.0;  // older pickles: none
   x.link_com = take<std::vector<Vec3<double>>>(d, "link_com");
   x.link_inertia = take<std::vector<Mat3<double>>>(d, "link_inertia");
   x.gravity = take<Eigen::Vector3d>(d, "gravity");

@@ -100,6 +100,57 @@ py::dict controller_dict(const Controller& c) {
   return d;
 }
 
+// Arguments from Python: a wrong type is a TypeError that names the argument
+double number_argument(const py::object& x, const char* what) {
+  if (!py::isinstance<py::float_>(x) && !py::isinstance<py::int_>(x) && !py::hasattr(x, "__float__")) {
+    throw py::type_error(fmt::format("{} must be a number, not {}", what, py::str(py::type::of(x).attr("__name__")).cast<std::string>()));
+  }
+  const double v = x.cast<double>();
+  if (!std::isfinite(v)) throw ArgumentError(fmt::format("{} must be finite, not {}", what, v));
+  return v;
+}
+
+int count_argument(const py::object& x, const char* what) {
+  const double v = number_argument(x, what);
+  if (v != std::floor(v) || v < 0 || v > 1e9) throw ArgumentError(fmt::format("{} must be a whole number from 0 to 10^9, not {:.6g}", what, v));
+  return static_cast<int>(v);
+}
+
+Eigen::VectorXd vector_argument(const py::object& x, const char* what) {
+  try {
+    return x.cast<Eigen::VectorXd>();
+  } catch (const py::cast_error&) {
+    throw py::type_error(fmt::format("{} must be a sequence of numbers, not {}", what, py::str(py::type::of(x).attr("__name__")).cast<std::string>()));
+  }
+}
+
+CheckPolicy policy_argument(const py::handle& x, const std::string& what) {
+  if (!py::isinstance<py::str>(x)) throw py::type_error(what + " must be 'error', 'warn' or 'off'");
+  const std::string p = x.cast<std::string>();
+  if (p == "error") return CheckPolicy::kError;
+  if (p == "warn") return CheckPolicy::kWarn;
+  if (p == "off") return CheckPolicy::kOff;
+  throw ArgumentError("unknown policy '" + p + "' for " + what + "; the policies are error, warn and off");
+}
+
+// checks=None (the file's), a policy for all, or {check: policy}
+void set_checks(PhysicalChecks& c, const py::object& checks) {
+  if (checks.is_none()) return;
+  if (py::isinstance<py::str>(checks)) {
+    c.set_all(policy_argument(checks, "checks"));
+    return;
+  }
+  if (!py::isinstance<py::dict>(checks)) throw py::type_error("checks must be a policy ('error', 'warn', 'off') or a dict of them");
+  const std::vector<std::string> names = {"lift_off", "slip", "penetration", "impact", "fall", "joint_limits", "start"};
+  CheckPolicy* slots[] = {&c.lift_off, &c.slip, &c.penetration, &c.impact, &c.fall, &c.joint_limits, &c.start};
+  for (const auto& [key, value] : checks.cast<py::dict>()) {
+    const std::string k = py::str(key).cast<std::string>();
+    const auto it = std::find(names.begin(), names.end(), k);
+    if (it == names.end()) throw ArgumentError("unknown check '" + k + "'" + did_you_mean(k, names));
+    *slots[it - names.begin()] = policy_argument(value, "check '" + k + "'");
+  }
+}
+
 int domain_argument(const HybridSystem& s, const py::handle& domain) {
   if (py::isinstance<py::str>(domain)) {
     const std::string name = domain.cast<std::string>();
@@ -110,6 +161,7 @@ int domain_argument(const HybridSystem& s, const py::handle& domain) {
     }
     throw ArgumentError("the hybrid system has no domain '" + name + "'" + did_you_mean(name, names));
   }
+  if (!py::isinstance<py::int_>(domain)) throw py::type_error("domain must be a domain's name or index");
   const int k = domain.cast<int>();
   if (k < 0 || k >= static_cast<int>(s.domains.size())) throw ArgumentError(fmt::format("domain index {} is out of range", k));
   return k;
@@ -163,11 +215,27 @@ Eigen::MatrixXd rows_of(const std::vector<Eigen::VectorXd>& items, Eigen::Index 
 
 void initial_state(const PyHybrid& h, const py::object& q0, const py::object& qd0, Eigen::VectorXd& q, Eigen::VectorXd& qd) {
   const Model& model = h.file.system.model;
-  q = q0.is_none() ? h.file.q0 : q0.cast<Eigen::VectorXd>();
-  qd = qd0.is_none() ? (h.file.qd0.size() > 0 ? h.file.qd0 : Eigen::VectorXd::Zero(model.nv)) : qd0.cast<Eigen::VectorXd>();
+  q = q0.is_none() ? h.file.q0 : vector_argument(q0, "q0");
+  qd = qd0.is_none() ? (h.file.qd0.size() > 0 ? h.file.qd0 : Eigen::VectorXd::Zero(model.nv)) : vector_argument(qd0, "qd0");
+  if (!q.allFinite() || !qd.allFinite()) throw ArgumentError("q0 and qd0 must be finite");
   if (q.size() == 0) throw InputError({h.hybrid_name, 0}, "no initial state: give 'initial: {q: [...], qd: [...]}' in the file or q0 and qd0");
   if (q.size() != model.nq) throw ArgumentError(fmt::format("q0 has {} values; {} has nq = {}", q.size(), model.name, model.nq));
   if (qd.size() != model.nv) throw ArgumentError(fmt::format("qd0 has {} values; {} has nv = {}", qd.size(), model.name, model.nv));
+}
+
+py::list violations_list(const std::vector<CheckViolation>& vs) {
+  py::list out;
+  for (const CheckViolation& v : vs) {
+    py::dict d;
+    d["check"] = v.check;
+    d["subject"] = v.subject;
+    d["t"] = v.t;
+    d["worst"] = v.worst;
+    d["t_worst"] = v.t_worst;
+    d["message"] = v.message;
+    out.append(d);
+  }
+  return out;
 }
 
 py::dict trajectory_dict(const HybridSystem& s, const HybridTrajectory& r) {
@@ -198,6 +266,13 @@ py::dict trajectory_dict(const HybridSystem& s, const HybridTrajectory& r) {
     events.append(x);
   }
   d["events"] = events;
+  d["contact_force"] = rows_of(r.contact_force, model.ncontact_row);
+  d["contact_height"] = rows_of(r.contact_height, model.ncontact);
+  d["contact_name"] = model.contact_name;
+  d["warnings"] = violations_list(r.warnings);
+  d["end"] = std::string(run_end_name(r.end));
+  d["end_message"] = r.end_message;
+  d["integrator_steps"] = r.integrator_steps;
   d["t_final"] = r.t_final;
   d["rhs_evaluations"] = r.rhs_evaluations;
   d["coordinate_name"] = model.coordinate_name;
@@ -221,6 +296,10 @@ py::dict gait_dict(const Model& model, const PeriodicGait& g) {
   d["jacobian"] = g.jacobian;
   d["eigenvalues"] = g.eigenvalues;
   d["spectral_radius"] = g.spectral_radius;
+  d["min_normal_force"] = g.min_normal_force;
+  d["max_friction_ratio"] = g.max_friction_ratio;
+  d["min_clearance"] = g.min_clearance;
+  d["violations"] = violations_list(g.violations);
   d["stable"] = g.stable;
   d["iterations"] = g.iterations;
   d["residuals"] = g.residuals;
@@ -289,41 +368,47 @@ two files, its parameter values and the controller gains set since (a few kB).)"
 
   m.def(
       "_simulate",
-      [](const PyHybrid& h, const py::object& q0, const py::object& qd0, const py::object& domain, double t_final, int max_events,
-         double sample_dt) {
+      [](const PyHybrid& h, const py::object& q0, const py::object& qd0, const py::object& domain, const py::object& tf, const py::object& steps,
+         const py::object& dt, const py::object& checks) {
         Eigen::VectorXd q, qd;
         initial_state(h, q0, qd0, q, qd);
         SimulationOptions options = h.file.options;
-        if (t_final > 0) options.t_final = t_final;
-        if (max_events >= 0) options.max_events = max_events;
-        if (sample_dt > 0) options.sample_dt = sample_dt;
+        if (!tf.is_none()) options.t_final = number_argument(tf, "tf");
+        if (!steps.is_none()) options.max_events = count_argument(steps, "steps");
+        if (!dt.is_none()) options.sample_dt = number_argument(dt, "dt");
         const int d0 = domain.is_none() ? h.file.initial_domain : domain_argument(h.file.system, domain);
+        HybridSystem system = h.file.system;
+        set_checks(system.checks, checks);
         HybridTrajectory r;
         {
           const py::gil_scoped_release release;
-          r = simulate(h.file.system, d0, q, qd, options);
+          r = simulate(system, d0, q, qd, options);
         }
-        return trajectory_dict(h.file.system, r);
+        return trajectory_dict(system, r);
       },
-      py::arg("system"), py::arg("q0"), py::arg("qd0"), py::arg("domain"), py::arg("t_final"), py::arg("max_events"), py::arg("sample_dt"));
+      py::arg("system"), py::arg("q0"), py::arg("qd0"), py::arg("domain"), py::arg("tf"), py::arg("steps"), py::arg("dt"), py::arg("checks"));
 
   m.def(
       "_gait",
-      [](const PyHybrid& h, const py::object& q0, const py::object& qd0, const py::object& domain, double tolerance, int max_iterations) {
+      [](const PyHybrid& h, const py::object& q0, const py::object& qd0, const py::object& domain, const py::object& tolerance,
+         const py::object& max_iterations, const py::object& checks) {
         Eigen::VectorXd q, qd;
         initial_state(h, q0, qd0, q, qd);
         GaitOptions options;
-        options.tolerance = tolerance;
-        options.max_iterations = max_iterations;
+        options.tolerance = number_argument(tolerance, "tolerance");
+        options.max_iterations = count_argument(max_iterations, "max_iterations");
+        if (!(options.tolerance > 0)) throw ArgumentError(fmt::format("tolerance must be positive, not {:.6g}", options.tolerance));
         const int d0 = domain.is_none() ? h.file.initial_domain : domain_argument(h.file.system, domain);
+        HybridSystem system = h.file.system;
+        set_checks(system.checks, checks);
         PeriodicGait g;
         {
           const py::gil_scoped_release release;
-          g = find_periodic_gait(h.file.system, d0, q, qd, options);
+          g = find_periodic_gait(system, d0, q, qd, options);
         }
-        return gait_dict(h.file.system.model, g);
+        return gait_dict(system.model, g);
       },
-      py::arg("system"), py::arg("q0"), py::arg("qd0"), py::arg("domain"), py::arg("tolerance"), py::arg("max_iterations"));
+      py::arg("system"), py::arg("q0"), py::arg("qd0"), py::arg("domain"), py::arg("tolerance"), py::arg("max_iterations"), py::arg("checks"));
 }
 
 }  // namespace eom::python

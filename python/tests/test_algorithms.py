@@ -267,10 +267,35 @@ def test_regressor_times_the_parameters_is_the_inverse_dynamics(rng):
     np.testing.assert_allclose(Y @ eom.inertial_parameters(model), eom.compute_inverse_dynamics(model, data, q, qd, qdd), atol=1e-10)
 
 
-def test_short_names_are_the_same_functions():
-    assert eom.mass_matrix is eom.compute_mass_matrix
-    assert eom.inverse_dynamics is eom.compute_inverse_dynamics
-    assert eom.forward_dynamics is eom.compute_forward_dynamics
+def test_short_names_return_arrays_of_their_own(rng):
+    model = eom.load_model(example("three_link.yaml"))
+    data = eom.Data(model)
+    q, qd, qdd = random_state(model, rng)
+    h = 1e-6 * np.ones(model.nq)
+    # the functional names copy: a difference of two calls is what it reads
+    diff = eom.inverse_dynamics(model, data, q + h, qd, qdd) - eom.inverse_dynamics(model, data, q - h, qd, qdd)
+    assert np.abs(diff).max() > 1e-7
+    a = eom.mass_matrix(model, data, q)
+    b = eom.mass_matrix(model, data, q + 0.1)
+    assert not np.allclose(a, b) and a.flags.writeable and a.base is None
+    # the compute_ names write into Data and return its views (no copy): the next call overwrites them
+    v = eom.compute_mass_matrix(model, data, q)
+    eom.compute_mass_matrix(model, data, q + 0.1)
+    np.testing.assert_array_equal(v, b)
+    # tuples come back copied too, and equal to the views
+    dq, dv = eom.inverse_dynamics_derivatives(model, data, q, qd, qdd)
+    vq, vv = eom.compute_inverse_dynamics_derivatives(model, data, q, qd, qdd)
+    np.testing.assert_array_equal(dq, vq) and np.testing.assert_array_equal(dv, vv)
+    assert dq is not vq and eom.mass_matrix.__name__ == "mass_matrix" and "copy" in eom.mass_matrix.__doc__
+
+
+def test_lumping_keeps_the_weight():
+    # links welded to the world leave the dynamics, not the robot's mass (eom info counts the same)
+    lumped, whole = eom.load_model(robot("panda.urdf")), eom.load_model(robot("panda.urdf"), lump_fixed_links=False)
+    assert lumped.nlink < whole.nlink
+    assert lumped.total_mass() == pytest.approx(whole.total_mass(), rel=1e-14)
+    info = cli_json("info", robot("panda.urdf"))
+    assert info["total_mass"] == pytest.approx(lumped.total_mass(), rel=1e-12) and info["nlink_lumped"] == lumped.nlink
 
 
 @pytest.mark.parametrize("name,floating", CASES)

@@ -76,5 +76,62 @@ def test_bad_input_raises():
     with pytest.raises(eom.InputError, match="m_torsoo"):
         system.with_parameters({"m_torsoo": 3})
     fall = system.with_parameters({"m_torso": 3})
-    with pytest.raises((eom.ArgumentError, eom.IntegrationError)):
+    with pytest.raises(eom.GaitError):
         eom.gait(fall)  # no gait: it falls
+
+
+def test_gait_reports_the_orbits_forces_and_clearance():
+    g = eom.gait(WALKING)
+    ref = cli_json("gait", WALKING)
+    assert g.min_normal_force == pytest.approx(ref["min_normal_force"], rel=1e-9) and g.min_normal_force > 100
+    assert 0 < g.max_friction_ratio < 1 and g.max_friction_ratio == pytest.approx(ref["max_friction_ratio"], rel=1e-9)
+    # the kneeless swing foot dips 1.4 mm at mid-stance, inside the file's stated 2 mm
+    assert -0.002 < g.min_clearance < 0 and g.violations == [] and g.stable
+
+
+def test_a_run_that_physics_forbids_raises_or_warns(tmp_path):
+    # the stance knee... the hip motor pulls the stance foot off the ground: the ground cannot pull
+    path = tmp_path / "pull.yaml"
+    path.write_text("model: %s\nground: {friction: inf}\n"
+                    "domains:\n  - {name: stance, contacts: [foot1], controller: {type: torque, u: ['-300', '0']}}\n"
+                    "initial: {q: [0, 1, pi, pi, 0], qd: [0, 0, 0, 0, 0]}\n" % example("three_link.yaml"))
+    with pytest.raises(eom.PhysicsError, match="foot1: the normal force would be -") as e:
+        eom.simulate(str(path), tf=1)
+    assert e.value.check == "lift_off" and e.value.subject == "foot1" and 0 < e.value.t < 0.1 and e.value.worst < 0
+    with pytest.warns(RuntimeWarning, match="lift_off"):
+        run = eom.simulate(str(path), tf=0.2, checks="warn")
+    assert run.warnings[0]["check"] == "lift_off" and run.warnings[0]["worst"] < 0
+    # the forces the ground applies are in the trajectory: normal (y) force negative past the lift-off
+    assert run.contact_force.shape == (len(run.t), 4) and run.contact_force[:, 1].min() < 0
+    assert run.contact_height.shape == (len(run.t), 2) and run.contact_name == ["foot1", "foot2"]
+    run = eom.simulate(str(path), tf=0.2, checks={"lift_off": "off"})
+    assert run.warnings == [] and run.end == "tf"
+
+
+def test_a_contact_free_gait_returns_or_raises(tmp_path):
+    # a pendulum swinging through a guard: no contacts held (it crashed the interpreter before)
+    path = tmp_path / "pendulum.yaml"
+    path.write_text("model: %s\ndomains:\n  - {name: swing}\n"
+                    "transitions:\n  - {from: swing, guard: {expression: th1, direction: rising}}\n"
+                    "initial: {q: [0, 1, 0.3, 0], qd: [0, 0, 0, 0]}\n" % example("compass_biped.yaml"))
+    with pytest.raises(eom.GaitError):
+        eom.gait(str(path))  # the free hip falls: no periodic orbit, one line why
+
+
+def test_keywords_are_the_command_lines_and_wrong_types_are_type_errors():
+    with pytest.warns(DeprecationWarning, match="'t_final' is now 'tf'"):
+        old = eom.simulate(WALKING, t_final=0.3, sample_dt=0.1)
+    new = eom.simulate(WALKING, tf=0.3, dt=0.1)
+    np.testing.assert_array_equal(old.t, new.t)
+    with pytest.raises(TypeError, match="q0 must be a sequence of numbers"):
+        eom.simulate(WALKING, q0="upright")
+    with pytest.raises(TypeError, match="tf must be a number"):
+        eom.simulate(WALKING, tf="long")
+    with pytest.raises(eom.ArgumentError, match="steps must be a whole number"):
+        eom.simulate(WALKING, steps=2.5)
+    with pytest.raises(eom.ArgumentError, match="tf must be a finite time >= 0"):
+        eom.simulate(WALKING, tf=-1)
+    with pytest.raises(eom.ArgumentError, match="samples, beyond the budget"):
+        eom.simulate(WALKING, tf=10, dt=1e-12)
+    with pytest.raises(eom.ArgumentError, match="unknown check 'slipp'"):
+        eom.simulate(WALKING, checks={"slipp": "off"})

@@ -1,8 +1,11 @@
 // Hybrid system files: YAML nodes to a HybridSystem, every problem at its line.
 #include "eom/io/hybrid_file.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <functional>
+
+#include <fmt/format.h>
 
 #include <yaml-cpp/yaml.h>
 
@@ -17,8 +20,10 @@
 namespace eom {
 namespace {
 
-const std::vector<std::string> kTopKeys = {"name", "model", "parameters", "ground", "domains", "transitions", "initial", "integrator", "simulate"};
-const std::vector<std::string> kGroundKeys = {"height", "slope"};
+const std::vector<std::string> kTopKeys = {"name", "model", "parameters", "ground", "domains", "transitions", "initial", "integrator", "simulate",
+                                           "checks"};
+const std::vector<std::string> kGroundKeys = {"height", "slope", "friction"};
+const std::vector<std::string> kCheckKeys = {"all", "lift_off", "slip", "penetration", "impact", "fall", "joint_limits", "start"};
 const std::vector<std::string> kDomainKeys = {"name", "contacts", "controller"};
 const std::vector<std::string> kControllerKeys = {"type", "joints", "kp", "kd", "reference", "u", "phase", "outputs", "desired",
                                                   "epsilon", "torque_limit"};
@@ -31,9 +36,66 @@ const std::vector<std::string> kIntegratorKeys = {"rtol", "atol", "method", "max
 const std::vector<std::string> kSimulateKeys = {"tf", "steps", "dt"};
 
 double number(const Reader& r, const YAML::Node& node, const std::string& what) {
-  const double v = expression_value(r.expression(node, what, {}));
+  double v = 0;
+  try {
+    v = expression_value(r.expression(node, what, {}));
+  } catch (const ExpressionError& e) {
+    r.fail(node, what + " '" + r.text(node, what) + "': " + e.what());
+  }
   if (!std::isfinite(v)) r.fail(node, what + " is not finite");
   return v;
+}
+
+// A number >= `low` (or > low when `strict`).
+double bounded(const Reader& r, const YAML::Node& node, const std::string& what, double low, bool strict) {
+  const double v = number(r, node, what);
+  if (strict ? !(v > low) : !(v >= low)) r.fail(node, fmt::format("{} must be {} {}, not {:.6g}", what, strict ? ">" : ">=", low, v));
+  return v;
+}
+
+CheckPolicy policy(const Reader& r, const YAML::Node& node, const std::string& what) {
+  const std::string p = r.text(node, what);
+  if (p == "error") return CheckPolicy::kError;
+  if (p == "warn") return CheckPolicy::kWarn;
+  if (p == "off") return CheckPolicy::kOff;
+  r.fail(node, "unknown policy '" + p + "' for " + what + did_you_mean(p, {"error", "warn", "off"}) + "; the policies are error, warn and off");
+}
+
+// checks: {lift_off: warn, penetration: {policy: error, tolerance: 0.01}, fall: {link: torso, height: 0.3}, ...}
+void read_checks(const Reader& r, const YAML::Node& node, const Model& model, PhysicalChecks& c) {
+  r.expect_map(node, "the checks", kCheckKeys);
+  if (node["all"]) c.set_all(policy(r, node["all"], "all checks"));
+  const auto one = [&](const char* key, CheckPolicy& p, const std::vector<std::string>& settings, const std::function<void(const YAML::Node&)>& read) {
+    const YAML::Node n = node[key];
+    if (!n) return;
+    if (n.IsScalar()) {
+      p = policy(r, n, std::string("check '") + key + "'");
+      return;
+    }
+    std::vector<std::string> keys = settings;
+    keys.push_back("policy");
+    r.expect_map(n, std::string("check '") + key + "'", keys);
+    if (n["policy"]) p = policy(r, n["policy"], std::string("check '") + key + "'");
+    if (read) read(n);
+  };
+  one("lift_off", c.lift_off, {}, {});
+  one("slip", c.slip, {}, {});
+  one("impact", c.impact, {}, {});
+  one("joint_limits", c.joint_limits, {}, {});
+  one("penetration", c.penetration, {"tolerance"}, [&](const YAML::Node& n) {
+    if (n["tolerance"]) c.penetration_tolerance = bounded(r, n["tolerance"], "penetration tolerance", 0, false);
+  });
+  one("start", c.start, {"tolerance"}, [&](const YAML::Node& n) {
+    if (n["tolerance"]) c.start_tolerance = bounded(r, n["tolerance"], "start tolerance", 0, false);
+  });
+  one("fall", c.fall, {"link", "height"}, [&](const YAML::Node& n) {
+    if (n["link"]) {
+      const std::string link = r.text(n["link"], "fall link");
+      c.fall_link = model.link_index(link);
+      if (c.fall_link < 0) r.fail(n["link"], "no link '" + link + "'" + did_you_mean(link, model.link_name));
+    }
+    if (n["height"]) c.fall_height = number(r, n["height"], "fall height");
+  });
 }
 
 Eigen::VectorXd numbers(const Reader& r, const YAML::Node& node, const std::string& what, int size) {
@@ -272,12 +334,27 @@ Controller controller(const Reader& r, const YAML::Node& node, const Model& mode
 
 HybridFile read_hybrid_yaml(const std::string& path, const ParameterValues& overrides) {
   const std::string text = read_text_file(path, "hybrid system file");
+  if (const auto first = text.find_first_not_of(" \t\r\n"); first != std::string::npos && text[first] == '<') {
+    throw InputError({path, 1}, "this is an XML file (a URDF model?); simulate and gait take a hybrid system file (YAML) that names a "
+                                "model file and adds domains, guards and resets (docs/hybrid-format.md)");
+  }
   const YAML::Node root = load_yaml(text, path);
   HybridFile out;
   out.file = path;
   try {
     const Reader r(path, root);
     if (!root.IsDefined() || root.IsNull()) throw InputError({path, 1}, "the hybrid system file is empty");
+    const auto model_like = [&] {
+      if (!root.IsMap() || root["domains"]) return false;
+      for (const char* key : {"links", "coordinates", "dh", "kinetic_energy", "potential_energy", "gravity"}) {
+        if (root[key]) return true;
+      }
+      return false;
+    };
+    if (model_like()) {
+      throw InputError({path, 1}, "this is a model file; simulate and gait take a hybrid system file, which names a model file and adds "
+                                  "domains, guards and resets (docs/hybrid-format.md)");
+    }
     r.expect_map(root, "the hybrid system", kTopKeys);
     if (!root["model"]) r.fail(root, "the hybrid system needs 'model: FILE' (a model file, relative to this one)");
     const std::filesystem::path model_path = std::filesystem::path(path).parent_path() / r.text(root["model"], "model file");
@@ -292,6 +369,12 @@ HybridFile read_hybrid_yaml(const std::string& path, const ParameterValues& over
       }
     }
     HybridSystem& s = out.system;
+    {
+      std::error_code ec;
+      const auto status = std::filesystem::status(model_path, ec);
+      if (!std::filesystem::exists(status)) r.fail(root["model"], "the model file '" + r.text(root["model"], "model file") + "' is not there (looked for " + out.model_file + ")");
+      if (std::filesystem::is_directory(status)) r.fail(root["model"], "the model file '" + out.model_file + "' is a directory");
+    }
     try {
       s.model = load_model(out.model_file, values);
     } catch (const InputError& e) {
@@ -308,7 +391,23 @@ HybridFile read_hybrid_yaml(const std::string& path, const ParameterValues& over
       const double slope = g["slope"] ? number(r, g["slope"], "ground slope") : 0.0;
       s.ground = Ground::sloped(model, slope);
       if (g["height"]) s.ground.point = number(r, g["height"], "ground height") * ground_normal(model);
+      if (g["friction"]) {
+        // one coefficient for every contact, or a map of contacts to theirs
+        const YAML::Node f = g["friction"];
+        if (f.IsMap()) {
+          s.contact_friction.assign(static_cast<std::size_t>(model.ncontact), NAN);
+          for (const auto& item : f) {
+            const std::string name = r.text(item.first, "contact name");
+            const int c = model.contact_index(name);
+            if (c < 0) r.fail(item.first, "ground friction: no contact '" + name + "'" + did_you_mean(name, model.contact_name));
+            s.contact_friction[static_cast<std::size_t>(c)] = bounded(r, item.second, "friction of '" + name + "'", 0, false);
+          }
+        } else {
+          s.ground.friction = f.IsScalar() && f.Scalar() == "inf" ? INFINITY : bounded(r, f, "ground friction", 0, false);
+        }
+      }
     }
+    if (root["checks"]) read_checks(r, root["checks"], model, s.checks);
 
     if (!root["domains"] || !root["domains"].IsSequence() || root["domains"].size() == 0) {
       r.fail(root["domains"] ? root["domains"] : root, "the hybrid system needs a list of 'domains'");
@@ -359,7 +458,7 @@ HybridFile read_hybrid_yaml(const std::string& path, const ParameterValues& over
             else r.fail(g["direction"], "unknown guard direction '" + d + "'; the directions are falling, rising and either");
           }
         }
-        if (g["after"]) t.ignore_before = number(r, g["after"], "guard 'after'");
+        if (g["after"]) t.ignore_before = bounded(r, g["after"], "guard 'after'", 0, false);
         if (g["min_step"]) t.min_step = number(r, g["min_step"], "guard 'min_step'");
         t.arriving = guard;
         if (node["reset"]) {
@@ -392,7 +491,7 @@ HybridFile read_hybrid_yaml(const std::string& path, const ParameterValues& over
       r.expect_map(i, "the integrator", kIntegratorKeys);
       if (i["rtol"]) out.options.integrator.rtol = number(r, i["rtol"], "rtol");
       if (i["atol"]) out.options.integrator.atol = number(r, i["atol"], "atol");
-      if (i["max_step"]) out.options.integrator.max_step = number(r, i["max_step"], "max_step");
+      if (i["max_step"]) out.options.integrator.max_step = bounded(r, i["max_step"], "max_step", 0, false);
       if (i["method"]) {
         const std::string m = r.text(i["method"], "integrator method");
         if (m == "adams") out.options.integrator.method = IntegratorOptions::Method::kAdams;
@@ -426,9 +525,19 @@ HybridFile read_hybrid_yaml(const std::string& path, const ParameterValues& over
     if (root["simulate"]) {
       const YAML::Node sim = root["simulate"];
       r.expect_map(sim, "the simulation settings", kSimulateKeys);
-      if (sim["tf"]) out.options.t_final = number(r, sim["tf"], "tf");
-      if (sim["steps"]) out.options.max_events = static_cast<int>(number(r, sim["steps"], "steps"));
-      if (sim["dt"]) out.options.sample_dt = number(r, sim["dt"], "dt");
+      if (sim["tf"]) out.options.t_final = bounded(r, sim["tf"], "tf", 0, false);
+      if (sim["steps"]) {
+        const double steps = bounded(r, sim["steps"], "steps", 0, false);
+        if (steps != std::floor(steps) || steps > out.options.event_budget) {
+          r.fail(sim["steps"], fmt::format("steps must be a whole number of impacts from 0 to {}, not {:.6g}", out.options.event_budget, steps));
+        }
+        out.options.max_events = static_cast<int>(steps);
+      }
+      if (sim["dt"]) out.options.sample_dt = bounded(r, sim["dt"], "dt", 0, true);
+      if (out.options.t_final / out.options.sample_dt > static_cast<double>(out.options.sample_budget)) {
+        r.fail(sim, fmt::format("tf / dt = {:.3g} samples, beyond the budget of {} (a larger dt or a shorter tf)",
+                                out.options.t_final / out.options.sample_dt, out.options.sample_budget));
+      }
     }
   } catch (const YAML::Exception& e) {
     throw InputError({path, e.mark.line >= 0 ? e.mark.line + 1 : 0}, e.msg);

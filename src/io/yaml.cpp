@@ -2,10 +2,12 @@
 // turns every problem into one "file:line: ..." message.
 #include "eom/io/yaml.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include "eom/io/expression.hpp"
@@ -23,7 +25,8 @@ const std::vector<std::string> kContactKeys = {"name", "link", "point", "type"};
 const std::vector<std::string> kDhKeys = {"convention", "rows"};
 const std::vector<std::string> kDhRowKeys = {"name", "joint", "coordinate", "mass", "com", "inertia"};
 const std::vector<std::string> kLinkKeys = {"name", "parent", "joint", "mass", "com", "inertia"};
-const std::vector<std::string> kJointKeys = {"type", "axis", "origin", "coordinate"};
+const std::vector<std::string> kJointKeys = {"type", "axis", "origin", "coordinate", "limits"};
+const std::vector<std::string> kLimitKeys = {"lower", "upper", "velocity", "effort"};
 const std::vector<std::string> kOriginKeys = {"xyz", "rpy"};
 const std::vector<std::string> kInertiaKeys = {"ixx", "iyy", "izz", "ixy", "ixz", "iyz"};
 
@@ -69,6 +72,29 @@ LinkSpec read_link(const Reader& r, const YAML::Node& node, const SymbolTable& p
     link.coordinate = r.text(joint["coordinate"], "coordinate name");
   } else if (link.joint_type != JointType::kFixed) {
     link.coordinate = link.name;
+  }
+  if (joint["limits"]) {
+    // as URDF's <limit>: numbers (pi, units and arithmetic allowed; no parameters)
+    const YAML::Node limits = joint["limits"];
+    if (!has_axis) r.fail(limits, "a " + type + " joint has no limits (revolute and prismatic joints have)");
+    r.expect_map(limits, "the joint limits of " + what, kLimitKeys);
+    const auto value = [&](const char* key) {
+      const YAML::Node n = limits[key];
+      double v = 0;
+      try {
+        v = expression_value(r.expression(n, std::string("joint limit '") + key + "'", {}));
+      } catch (const ExpressionError& e) {
+        r.fail(n, std::string("joint limit '") + key + "' of " + what + ": " + e.what() + " (limits are numbers, like 90deg)");
+      }
+      if (!std::isfinite(v)) r.fail(n, std::string("joint limit '") + key + "' of " + what + " is not finite");
+      return v;
+    };
+    if (limits["lower"]) link.lower = value("lower");
+    if (limits["upper"]) link.upper = value("upper");
+    if (!(link.lower < link.upper)) r.fail(limits, fmt::format("the joint limits of {}: lower {:.6g} is not below upper {:.6g}", what, link.lower, link.upper));
+    if (limits["velocity"]) link.velocity_limit = value("velocity");
+    if (limits["effort"]) link.effort_limit = value("effort");
+    if (!(link.velocity_limit > 0) || !(link.effort_limit > 0)) r.fail(limits, "the velocity and effort limits of " + what + " must be positive");
   }
   if (joint["origin"]) {
     const YAML::Node origin = joint["origin"];

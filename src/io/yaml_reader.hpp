@@ -79,6 +79,10 @@ class Reader {
  private:
   void index(const YAML::Node& node, int depth) {
     if (depth > 600) return;  // yaml-cpp refuses 500 levels already
+    // an alias is the node it names: visit each collection once (a YAML
+    // alias bomb nests aliases, 9 levels of 9 are 9^9 visits otherwise)
+    // (an alias has its anchor's mark: the position identifies the node)
+    if ((node.IsMap() || node.IsSequence()) && !visited_.insert(node.Mark().pos).second) return;
     if (node.IsMap()) {
       for (const auto& item : node) {
         if (item.second.IsMap() || item.second.IsSequence()) {
@@ -93,6 +97,7 @@ class Reader {
 
   std::string file_;
   std::map<int, int> key_line_;  // position of a collection value -> line of its key
+  std::set<int> visited_;        // positions of the collections indexed
 };
 
 /// Parses YAML text; a syntax error becomes "file:line: malformed YAML: ...".

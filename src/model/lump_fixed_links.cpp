@@ -8,6 +8,7 @@ namespace eom {
 Model lump_fixed_links(const Model& model) {
   Model out;
   out.name = model.name;
+  out.world_welded_mass = model.world_welded_mass;
   out.nq = model.nq;
   out.nv = model.nv;
   out.nu = model.nu;
@@ -47,7 +48,8 @@ Model lump_fixed_links(const Model& model) {
       out.joint_axis.push_back(model.joint_axis[i]);
       inertia.emplace_back();
     }
-    // the link's mass joins its owner's, moved into the owner's frame
+    // the link's mass joins its owner's, moved into the owner's frame; the world's is only weighed
+    if (owner[i] < 0) out.world_welded_mass += model.link_mass[i];
     if (owner[i] >= 0 && model.link_mass[i] > 0) {
       const Transform<double>& X = X_owner[i];
       inertia[owner[i]] += BodyInertia<double>::from_com(model.link_mass[i], X.act(model.link_com[i]),

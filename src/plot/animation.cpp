@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "eom/algorithm/check.hpp"
@@ -72,6 +73,19 @@ function draw(k) {
   }
   for (const d of D.dots) {
     ctx.fillStyle = d[1]; ctx.beginPath(); ctx.arc(X(f[d[0]][0]), Y(f[d[0]][1]), d[2], 0, 2 * Math.PI); ctx.fill();
+  }
+  if (D.forces) {  // the contact forces on the robot, arrows from the points
+    ctx.strokeStyle = "#e07b00"; ctx.fillStyle = "#e07b00"; ctx.lineWidth = 2;
+    D.forces[k].forEach((F, c) => {
+      const len = Math.hypot(F[0], F[1]) * D.force_scale;
+      if (len < 1e-6) return;
+      const p = f[D.first_contact_point + c], x0 = X(p[0]), y0 = Y(p[1]);
+      const x1 = X(p[0] + F[0] * D.force_scale), y1 = Y(p[1] + F[1] * D.force_scale), a = Math.atan2(y1 - y0, x1 - x0);
+      ctx.beginPath(); ctx.moveTo(x0, y0); ctx.lineTo(x1, y1); ctx.stroke();
+      ctx.beginPath(); ctx.moveTo(x1, y1); ctx.lineTo(x1 - 9 * Math.cos(a - 0.4), y1 - 9 * Math.sin(a - 0.4));
+      ctx.lineTo(x1 - 9 * Math.cos(a + 0.4), y1 - 9 * Math.sin(a + 0.4)); ctx.closePath(); ctx.fill();
+    });
+    ctx.fillText("contact force: " + D.force_legend, 10, 38);
   }
   ctx.fillStyle = "#222"; ctx.font = "14px sans-serif";
   ctx.fillText("t = " + D.t[k].toFixed(3) + " s", 10, 20);
@@ -180,6 +194,34 @@ std::string html_animation(const Model& model, const std::vector<double>& t, con
   d["segments"] = segments;
   d["dots"] = dots;
   d["events"] = scene.events;
+  if (!scene.contact_force.empty()) {
+    if (scene.contact_force.size() != t.size()) throw ArgumentError("html_animation: one set of contact forces per time");
+    nlohmann::json forces = nlohmann::json::array();
+    double largest = 0, lo = INFINITY, hi = -INFINITY;
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      detail::check_size("html_animation", "contact_force", scene.contact_force[k].size(), "ncontact_row", model.ncontact_row);
+      nlohmann::json f = nlohmann::json::array();
+      for (int c = 0; c < model.ncontact; ++c) {
+        Vec3<double> F = Vec3<double>::Zero();
+        for (int r = 0; r < contact_dim(model.contact_type[static_cast<std::size_t>(c)]); ++r) F[r] = scene.contact_force[k][model.contact_row[static_cast<std::size_t>(c)] + r];
+        f.push_back({across.dot(F), up.dot(F)});
+        largest = std::max(largest, F.norm());
+      }
+      forces.push_back(f);
+    }
+    for (const auto& frame : points) {
+      for (const auto& p : frame) {
+        lo = std::min(lo, p[1].get<double>());
+        hi = std::max(hi, p[1].get<double>());
+      }
+    }
+    if (largest > 0 && std::isfinite(largest)) {
+      d["forces"] = forces;
+      d["force_scale"] = std::max(hi - lo, 0.1) / 3 / largest;  // m per N
+      d["first_contact_point"] = first_contact_point;
+      d["force_legend"] = fmt::format("{:.4g} N at the longest", largest);
+    }
+  }
   if (scene.ground_normal.norm() > 0) {
     // the ground's line in the drawing plane: height = y0 + slope * across
     const Vec3<double> n = scene.ground_normal.normalized();

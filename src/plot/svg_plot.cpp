@@ -69,6 +69,7 @@ std::string svg_plot(const Plot& plot) {
     double lo = INFINITY, hi = -INFINITY;
     for (const PlotSeries& s : panel.series)
       for (double v : s.y) {
+        if (!std::isfinite(v)) continue;
         lo = std::min(lo, v);
         hi = std::max(hi, v);
       }
@@ -102,10 +103,18 @@ std::string svg_plot(const Plot& plot) {
     for (std::size_t s = 0; s < panel.series.size(); ++s) {
       const PlotSeries& series = panel.series[s];
       const char* color = kColors[s % (sizeof kColors / sizeof *kColors)];
+      // a value that is not finite (NaN: not defined there) is a gap in the curve
       std::string points;
       const std::vector<double>& xs = series.x.empty() ? plot.x : series.x;
-      for (std::size_t i = 0; i < xs.size() && i < series.y.size(); ++i) points += fmt::format("{:.2f},{:.2f} ", sx(xs[i]), sy(series.y[i]));
-      out += fmt::format("<polyline fill=\"none\" stroke=\"{}\" stroke-width=\"2\" points=\"{}\"/>\n", color, points);
+      const auto flush = [&] {
+        if (!points.empty()) out += fmt::format("<polyline fill=\"none\" stroke=\"{}\" stroke-width=\"2\" points=\"{}\"/>\n", color, points);
+        points.clear();
+      };
+      for (std::size_t i = 0; i < xs.size() && i < series.y.size(); ++i) {
+        if (std::isfinite(xs[i]) && std::isfinite(series.y[i])) points += fmt::format("{:.2f},{:.2f} ", sx(xs[i]), sy(series.y[i]));
+        else flush();
+      }
+      flush();
       const double ly = y_top + 14 + 18 * static_cast<double>(s);
       out += fmt::format("<line x1=\"{0}\" x2=\"{1}\" y1=\"{2}\" y2=\"{2}\" stroke=\"{3}\" stroke-width=\"3\"/>\n", left + plot_width + 12,
                          left + plot_width + 34, ly, color);

@@ -28,6 +28,9 @@ struct OdeIntegrator::Impl {
   SUNLinearSolver linear = nullptr;
   SUNNonlinearSolver nonlinear = nullptr;
   bool started = false;
+  long steps_before = 0;  // steps of the integrations before the last reset
+  long step_limit = -1;   // set_step_limit
+  realtype t_last = 0;    // where advance() last returned (state() is there)
   std::exception_ptr error;  // thrown by f or g inside CVODE: rethrown after it returns
   std::string cvode_message;
 
@@ -115,6 +118,7 @@ void OdeIntegrator::reset(double t0, const ConstRef& x0, double first_step) {
   if (!x0.allFinite()) throw IntegrationError(fmt::format("initial state at t = {} is not finite", t0));
   Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(m.y), m.n) = x0;
   x_ = x0;
+  m.t_last = t0;
   if (!m.started) {
     check(CVodeInit(m.cvode, &Impl::rhs, t0, m.y), "CVodeInit");
     check(CVodeSetUserData(m.cvode, &m), "CVodeSetUserData");
@@ -137,6 +141,9 @@ void OdeIntegrator::reset(double t0, const ConstRef& x0, double first_step) {
     }
     m.started = true;
   } else {
+    long n = 0;
+    CVodeGetNumSteps(m.cvode, &n);  // CVodeReInit counts from 0 again
+    m.steps_before += n;
     check(CVodeReInit(m.cvode, t0, m.y), "CVodeReInit");
   }
   check(CVodeSetInitStep(m.cvode, first_step), "CVodeSetInitStep");  // 0: CVODE's own estimate
@@ -148,10 +155,36 @@ OdeIntegrator::Stop OdeIntegrator::advance(double t_out) {
   realtype t = 0;
   m.error = nullptr;
   m.cvode_message.clear();
+  // the step budget: this call may take what is left of it, if less than max_steps
+  bool soft = false;
+  long limit = m.options.max_steps;
+  if (m.step_limit >= 0) {
+    const long left = m.step_limit - steps();
+    if (left <= 0) {
+      Stop stop;
+      stop.t = m.t_last;
+      stop.fired.assign(static_cast<std::size_t>(m.nroots), 0);
+      stop.out_of_steps = true;
+      return stop;
+    }
+    if (left < limit) {
+      limit = left;
+      soft = true;
+    }
+  }
+  check(CVodeSetMaxNumSteps(m.cvode, limit), "CVodeSetMaxNumSteps");
   const int flag = CVode(m.cvode, t_out, m.y, &t, CV_NORMAL);
   Eigen::Map<const Eigen::VectorXd> y(N_VGetArrayPointer(m.y), m.n);
   x_ = y;
+  m.t_last = t;
   if (m.error) std::rethrow_exception(m.error);
+  if (flag == CV_TOO_MUCH_WORK && soft) {
+    Stop stop;
+    stop.t = t;
+    stop.fired.assign(static_cast<std::size_t>(m.nroots), 0);
+    stop.out_of_steps = true;
+    return stop;
+  }
   if (flag < 0) {
     realtype now = 0;
     CVodeGetCurrentTime(m.cvode, &now);
@@ -181,8 +214,16 @@ void OdeIntegrator::interpolate(double t, Ref x) const {
 
 long OdeIntegrator::steps() const {
   long n = 0;
-  CVodeGetNumSteps(impl_->cvode, &n);
-  return n;
+  if (impl_->started) CVodeGetNumSteps(impl_->cvode, &n);
+  return impl_->steps_before + n;
+}
+
+void OdeIntegrator::set_step_limit(long steps) { impl_->step_limit = steps; }
+
+double OdeIntegrator::current_time() const {
+  realtype t = 0;
+  if (impl_->started) CVodeGetCurrentTime(impl_->cvode, &t);
+  return t;
 }
 
 long OdeIntegrator::rhs_evaluations() const {

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "eom/algorithm/check.hpp"
+#include "eom/simulation/step_metrics.hpp"
 
 namespace eom {
 namespace {
@@ -78,6 +79,7 @@ void section_state(const HybridSystem& system, const PoincareSection& section, c
   }
   const std::vector<int> rows = held_rows(model, system.domains[static_cast<std::size_t>(section.domain)].contacts);
   const auto m = static_cast<Eigen::Index>(rows.size());
+  if (m == 0) return;  // nothing held: every coordinate is free
   Data data(model);
   // targets: where the held contacts are at the guess, moved so that the first sits at the ground's origin
   compute_contact_kinematics(model, data, q_guess, Eigen::VectorXd::Zero(model.nv));
@@ -128,13 +130,16 @@ Eigen::VectorXd poincare_map(const HybridSystem& system, const PoincareSection& 
   sim.sample_dt = options.max_step_time;  // no samples needed
   sim.integrator.rtol = 1e-11;
   sim.integrator.atol = 1e-12;
-  sim.integrator.max_steps = options.max_integrator_steps;
+  sim.step_budget = options.max_integrator_steps;
   const HybridTrajectory traj = simulate(system, section.domain, q, qd, sim);
   if (traj.events.empty()) {
-    throw ArgumentError(fmt::format("the step from this state never ends: no guard fired within {} s", options.max_step_time));
+    throw GaitError(traj.end == RunEnd::kIntegratorBudget
+                        ? fmt::format("the step from this state does not end within {} integrator steps (t = {:.6g} s; GaitOptions::max_integrator_steps)",
+                                      options.max_integrator_steps, traj.t_final)
+                        : fmt::format("the step from this state never ends: no guard fired within {:.6g} s", options.max_step_time));
   }
   const HybridEvent& e = traj.events.front();
-  if (e.to != section.domain) throw ArgumentError("the step ends in another domain than it started: a multi-domain gait");
+  if (e.to != section.domain) throw GaitError("the step ends in another domain than it started: a multi-domain gait");
   if (period != nullptr) *period = e.t;
   if (step_length != nullptr) *step_length = eom::step_length(system, e);
   const auto ni = static_cast<Eigen::Index>(section.independent.size());
@@ -158,8 +163,42 @@ Eigen::MatrixXd poincare_jacobian(const HybridSystem& system, const PoincareSect
   return DP;
 }
 
-PeriodicGait find_periodic_gait(const HybridSystem& system, int domain, const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0,
+namespace {
+
+// One step of the orbit from z, sampled, with the system's checks: its
+// contact forces and clearance, and what it breaks.
+void check_orbit(const HybridSystem& system, PeriodicGait& g, const GaitOptions& options) {
+  SimulationOptions sim;
+  sim.t_final = options.max_step_time;
+  sim.max_events = 1;
+  sim.sample_dt = g.period > 0 ? g.period / 400 : options.max_step_time;
+  sim.integrator.rtol = 1e-11;
+  sim.integrator.atol = 1e-12;
+  sim.step_budget = options.max_integrator_steps;
+  HybridTrajectory traj;
+  try {
+    traj = simulate(system, g.section.domain, g.q, g.qd, sim);
+  } catch (const PhysicsError& e) {
+    throw GaitError(fmt::format("the periodic orbit found (period {:.6g} s, spectral radius {:.4g}) is not physical; from the start of its "
+                                "step: {}",
+                                g.period, g.spectral_radius, e.what()));
+  }
+  const std::vector<StepMetrics> m = step_metrics(system, traj);
+  if (!m.empty()) {
+    g.min_normal_force = m.front().min_normal_force;
+    g.max_friction_ratio = m.front().max_friction_ratio;
+    g.min_clearance = m.front().min_clearance;
+  }
+  g.violations = traj.warnings;
+}
+
+}  // namespace
+
+PeriodicGait find_periodic_gait(const HybridSystem& checked_system, int domain, const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0,
                                 const GaitOptions& options) {
+  // Newton's iterates need not be physical; the orbit it finds must be
+  HybridSystem system = checked_system;
+  system.checks.set_all(CheckPolicy::kOff);
   PeriodicGait g;
   g.section = poincare_section(system, domain, q0);
   const auto ni = static_cast<Eigen::Index>(g.section.independent.size());
@@ -180,6 +219,7 @@ PeriodicGait find_periodic_gait(const HybridSystem& system, int domain, const Ei
   bool fresh = false;
   for (g.iterations = 0; g.iterations < options.max_iterations; ++g.iterations) {
     g.residuals.push_back(residual);
+    if (options.progress) options.progress(g.iterations, residual);
     if (residual < options.tolerance) break;
     if (A.size() == 0) {
       A = poincare_jacobian(system, g.section, z, q0, options.fd_step, options) - I;
@@ -194,7 +234,10 @@ PeriodicGait find_periodic_gait(const HybridSystem& system, int domain, const Ei
         const Eigen::VectorXd trial = z + step;
         r_trial = poincare_map(system, g.section, trial, q0, options) - trial;
         better = r_trial.norm() < residual;
-      } catch (const std::exception&) {
+      } catch (const GaitError&) {  // the trial step falls or never ends
+      } catch (const PhysicsError&) {
+      } catch (const IntegrationError&) {
+      } catch (const ArgumentError&) {  // a trial that maps off the guard, a singular decoupling matrix
       }
       if (!better) step /= 2;
     }
@@ -212,7 +255,7 @@ PeriodicGait find_periodic_gait(const HybridSystem& system, int domain, const Ei
     residual = r.norm();
   }
   if (!(residual < options.tolerance)) {
-    throw ArgumentError(fmt::format("no periodic gait found: Newton's method stopped at |P(z) - z| = {:.3g} after {} iterations "
+    throw GaitError(fmt::format("no periodic gait found: Newton's method stopped at |P(z) - z| = {:.3g} after {} iterations "
                                     "(start nearer a gait)",
                                     residual, g.iterations));
   }
@@ -222,8 +265,9 @@ PeriodicGait find_periodic_gait(const HybridSystem& system, int domain, const Ei
   g.speed = g.period > 0 ? g.step_length / g.period : 0;
   g.jacobian = poincare_jacobian(system, g.section, z, q0, options.fd_step, options);
   g.eigenvalues = g.jacobian.eigenvalues();
-  g.spectral_radius = g.eigenvalues.cwiseAbs().maxCoeff();
-  g.stable = g.spectral_radius < 1;
+  g.spectral_radius = g.eigenvalues.size() > 0 ? g.eigenvalues.cwiseAbs().maxCoeff() : 0.0;
+  check_orbit(checked_system, g, options);
+  g.stable = g.spectral_radius < 1 && g.violations.empty();
   return g;
 }
 

@@ -53,14 +53,16 @@ TEST(SimulateCli, WalkingBipedWritesAnimationAndPlot) {
   std::ifstream in(csv);
   std::string header;
   std::getline(in, header);
-  EXPECT_EQ(header, "t,x,y,q1,q2,q3,xdot,ydot,q1dot,q2dot,q3dot,u_q1,u_q2,y1,y2,domain");
+  EXPECT_EQ(header, "t,x,y,q1,q2,q3,xdot,ydot,q1dot,q2dot,q3dot,u_q1,u_q2,y1,y2,force_foot1_x,force_foot1_y,force_foot2_x,force_foot2_y,"
+                    "height_foot1,height_foot2,domain");
 }
 
 TEST(SimulateCli, TorqueAndPdControllersAndExpressionGuards) {
   // the compass biped with a hip motor: a torque expression, then PD on a named joint
   const std::string model = test::write_temp_file("compass_motor.yaml", read_file(std::string(EOM_SOURCE_DIR) + "/examples/compass_biped.yaml") +
                                                                             "actuated: [th2 - th1]\n");
-  const std::string head = "model: " + model + "\n";
+  // the kneeless swing foot scuffs: the rule the examples state
+  const std::string head = "model: " + model + "\nchecks: {penetration: {tolerance: 0.01}}\n";
   const std::string start = "initial: {q: [-0.19866933, 0.98006658, 0.2, -0.2], qd: [0.98006658, 0.19866933, -1.0, 0.5]}\n";
   const std::string torque = test::write_temp_file(
       "torque.yaml", head + "domains:\n  - {name: ss, contacts: [foot1], controller: {type: torque, u: ['2*sin(3*t) - 0.5*(th2dot - th1dot)']}}\n" +
@@ -128,7 +130,7 @@ TEST(SimulateCli, SamplesAsCsv) {
   std::ifstream in(csv);
   std::string header;
   std::getline(in, header);
-  EXPECT_EQ(header, "t,x,y,th1,th2,xdot,ydot,th1dot,th2dot,domain");
+  EXPECT_EQ(header, "t,x,y,th1,th2,xdot,ydot,th1dot,th2dot,force_foot1_x,force_foot1_y,force_foot2_x,force_foot2_y,height_foot1,height_foot2,domain");
   int rows = 0;
   for (std::string line; std::getline(in, line);) ++rows;
   EXPECT_GT(rows, 30);
@@ -156,8 +158,8 @@ INSTANTIATE_TEST_SUITE_P(
         test::BadRun{"controller", "simulate " + hybrid("k.yaml", "domains:\n  - {name: ss, contacts: [foot1], controller: mpc}\n" + kStart),
                      "unknown controller 'mpc'"},
         test::BadRun{"no_initial", "simulate " + hybrid("i.yaml", kDomain), "no initial state"},
-        test::BadRun{"never_triggers", "simulate " + hybrid("n.yaml", kDomain + "transitions:\n  - {from: ss, guard: {contact: foot2, min_step: 100}, reset: {release: [foot1]}}\n" + kStart) + " --steps 2 --tf 3",
-                     "only 0 of 2 steps: no guard fired"},
+        test::BadRun{"never_triggers", "simulate " + hybrid("n.yaml", kDomain + "transitions:\n  - {from: ss, guard: {contact: foot2, min_step: 100}, reset: {release: [foot1]}}\n" + kStart) + " --steps 2 --tf 3 --checks off",
+                     "only 0 of 2 steps by tf = 3 s: no guard fired"},
         test::BadRun{"off_the_guard", "simulate " + hybrid("o.yaml", kDomain + "transitions:\n  - {from: ss, guard: {contact: foot2}}\n" + "initial: {q: [-0.19866933, 0.98006658, 0.2, -0.2], qd: [0.98006658, 0.19866933, -1.0, 3]}\n"),
                      "maps off the guard"},
         test::BadRun{"unknown_key", "simulate " + hybrid("u.yaml", kDomain + "guards: []\n" + kStart), "u.yaml:4: error: unknown key 'guards'"},

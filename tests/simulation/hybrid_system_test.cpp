@@ -33,8 +33,9 @@ Eigen::Vector3d contact_position(const Model& model, const Eigen::VectorXd& q, i
 struct CompassStart {
   Eigen::VectorXd q, qd;
 };
-CompassStart compass_start() {
-  const double th1 = 0.2, th2 = -0.2, w1 = -1.0, w2 = 0.5, l = 1.0;
+// on a slope: the legs either side of its normal, both feet on it
+CompassStart compass_start(double slope = 0) {
+  const double th1 = 0.2 - slope, th2 = -0.2 - slope, w1 = -1.0, w2 = 0.5, l = 1.0;
   CompassStart s;
   s.q.resize(4);
   s.q << -l * std::sin(th1), l * std::cos(th1), th1, th2;
@@ -57,12 +58,14 @@ HybridSystem compass_walker(double slope) {
   heel_strike.releasing = s.model.contacts({"foot1"});
   heel_strike.relabel = true;
   s.transitions.push_back(heel_strike);
+  s.checks.penetration_tolerance = 0.01;  // the kneeless swing foot scuffs (examples/compass_gait.yaml states the same)
   return s;
 }
 
 TEST(HybridSystem, PassiveSwingConservesEnergyAndHoldsTheFoot) {
   HybridSystem s = compass_walker(0);
-  s.transitions.clear();  // one long swing, no impact
+  s.transitions.clear();  // one long swing, no impact: the swing leg passes through the ground
+  s.checks.penetration = CheckPolicy::kOff;
   const CompassStart start = compass_start();
   SimulationOptions options;
   options.t_final = 0.6;
@@ -80,7 +83,7 @@ TEST(HybridSystem, PassiveSwingConservesEnergyAndHoldsTheFoot) {
 
 TEST(HybridSystem, CompassGaitStepsDownASlope) {
   const HybridSystem s = compass_walker(3.0 * M_PI / 180);
-  const CompassStart start = compass_start();
+  const CompassStart start = compass_start(3.0 * M_PI / 180);
   SimulationOptions options;
   options.t_final = 10;
   options.max_events = 4;

@@ -79,7 +79,12 @@ struct ModelTpl {
   // `relabel:`); empty when the model has none
   RelabelMap relabel;
 
-  // joint limits (from URDF), +-infinity where there are none; not part of the dynamics
+  // mass welded to the world by fixed joints (a fixed base's pedestal), which
+  // lump_fixed_links merged into the world: it never moves, so no algorithm
+  // sees it, but the robot weighs it (total_mass counts it), kg
+  double world_welded_mass = 0;
+
+  // joint limits (from URDF or model files' `limits:`), +-infinity where there are none; not part of the dynamics
   VecX<double> position_lower, position_upper;  // rad or m                  (nq)
   VecX<double> velocity_limit, effort_limit;    // rad/s or m/s; N m or N    (nv)
 
@@ -113,7 +118,7 @@ struct ModelTpl {
   int velocity_index(const std::string& name) const;
   /// The number of free-flyer joints (each adds one coordinate more than velocities).
   int free_joint_count() const;
-  /// Total mass, kg.
+  /// Total mass, kg: every link's, and what lumping welded to the world.
   Scalar total_mass() const;
 };
 

@@ -15,6 +15,10 @@ struct AnimationScene {
   /// The ground plane, drawn as a line (a normal of zero: no ground).
   Vec3<double> ground_point = Vec3<double>::Zero(), ground_normal = Vec3<double>::Zero();
   std::vector<double> events;  // impact times, marked on the slider
+  /// Per frame (empty: none), the contact forces on the robot as stacked
+  /// contact rows (HybridTrajectory::contact_force): drawn as arrows at the
+  /// points, the largest a third of the robot's height long.
+  std::vector<Eigen::VectorXd> contact_force;
 };
 
 /// The page for configurations q[k] at times t[k]. The view is the plane of

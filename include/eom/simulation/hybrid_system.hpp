@@ -4,6 +4,7 @@
 // Plain data; simulate() runs it with CVODE and its event location.
 #pragma once
 
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <string>
@@ -14,6 +15,7 @@
 #include "eom/model/model.hpp"
 #include "eom/simulation/controller.hpp"
 #include "eom/simulation/ode_integrator.hpp"
+#include "eom/simulation/physical_checks.hpp"
 
 namespace eom {
 
@@ -30,6 +32,9 @@ struct Ground {
   double height_of(const Vec3<double>& p) const { return normal.dot(p - point); }
   /// The unit direction along the plane towards world +x (forward, for walkers).
   Vec3<double> forward() const;
+  /// Coulomb's friction coefficient of every contact on it (MuJoCo's default
+  /// 1); infinite: the slip checks are off.
+  double friction = 1;
 };
 
 /// Continuous motion with `contacts` held on the ground.
@@ -68,6 +73,16 @@ struct HybridSystem {
   std::vector<Domain> domains;
   std::vector<Transition> transitions;
   ConstraintOptions stabilisation{100, 20};  // Baumgarte on the held contacts
+  /// What physics forbids, checked in simulate() and find_periodic_gait().
+  PhysicalChecks checks;
+  /// Per contact, its friction coefficient where it differs from the
+  /// ground's (NaN: the ground's); empty: the ground's for all.
+  std::vector<double> contact_friction;
+  /// Contact c's friction coefficient.
+  double friction(int c) const {
+    const auto k = static_cast<std::size_t>(c);
+    return k < contact_friction.size() && !std::isnan(contact_friction[k]) ? contact_friction[k] : ground.friction;
+  }
 };
 
 /// An impact: when, from where to where, the state before and after.
@@ -80,12 +95,27 @@ struct HybridEvent {
   double guard_height = 0;               // the striking point's height at the event
 };
 
+/// What ended a run: what was asked (the time, the number of impacts), or a budget.
+enum class RunEnd { kTime, kSteps, kIntegratorBudget, kEventBudget };
+
+/// "tf", "steps", "integrator step budget", "event budget".
+const char* run_end_name(RunEnd end);
+
 struct HybridTrajectory {
   std::vector<double> t;
   std::vector<Eigen::VectorXd> q, qd, u;
   std::vector<Eigen::VectorXd> y;  // HZD outputs (virtual constraints) where the domain has them, else empty
   std::vector<int> domain;
+  /// Per sample: the held contacts' forces on the robot (lambda, N: the
+  /// stacked contact rows, 0 on contacts not held) and every contact's
+  /// height above the ground (m).
+  std::vector<Eigen::VectorXd> contact_force, contact_height;
   std::vector<HybridEvent> events;
+  /// Checks that failed under policy `warn` (policy `error` throws PhysicsError).
+  std::vector<CheckViolation> warnings;
+  RunEnd end = RunEnd::kTime;
+  std::string end_message;  // one line: what ended the run, when
+  long integrator_steps = 0;
   double t_final = 0;
   long rhs_evaluations = 0;    // right-hand sides CVODE asked for (the cost of a run)
   long guard_evaluations = 0;  // evaluations of the guards (root finding)
@@ -96,13 +126,21 @@ struct SimulationOptions {
   int max_events = -1;        // stop after this many impacts (-1: no limit)
   double sample_dt = 0.01;    // s between samples (events are always sampled)
   IntegratorOptions integrator;
+  /// Budgets: every run ends. CVODE steps over the whole run, impacts, and
+  /// samples (t_final / sample_dt beyond it is refused before the run).
+  long step_budget = 1000000;
+  int event_budget = 100000;
+  long sample_budget = 1000000;
   /// Called after every sample and impact with (t, impacts so far): progress reports.
   std::function<void(double, int)> progress;
 };
 
 /// Runs the hybrid system from (q0, qd0) in domain `domain0` until t_final
-/// or max_events. Throws ArgumentError for a system that does not fit its
-/// model (nq != nv, indices out of range), IntegrationError when CVODE fails.
+/// or max_events, or until a budget is spent (trajectory.end says which).
+/// Throws ArgumentError for a system that does not fit its model (nq != nv,
+/// indices out of range) or options that are not finite, positive and
+/// within the budgets, IntegrationError when CVODE fails, PhysicsError when
+/// a check whose policy is `error` fails (system.checks).
 HybridTrajectory simulate(const HybridSystem& system, int domain0, const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0,
                           const SimulationOptions& options = {});
 

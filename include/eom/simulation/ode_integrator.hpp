@@ -56,6 +56,7 @@ class OdeIntegrator {
     double t = 0;            // where it stopped
     bool event = false;      // an event function crossed zero at t
     std::vector<int> fired;  // per event function: +1 rising, -1 falling, 0 not
+    bool out_of_steps = false;  // the step limit (set_step_limit) was reached before t_out: t is where
   };
   /// Integrates towards t_out; stops at t_out or at the first event (located
   /// by CVODE's root finding to within ~1e-14 |t| of its time).
@@ -66,7 +67,15 @@ class OdeIntegrator {
   /// The state at any t within the last step (CVODE's interpolant).
   void interpolate(double t, Ref x) const;
 
+  /// Steps taken since the first reset() (all resets included).
   long steps() const;
+  /// A budget of steps (counted as steps() counts them): advance() stops
+  /// with out_of_steps when it is spent. -1: none. (IntegratorOptions::
+  /// max_steps, the most steps one advance() may take, is an error instead.)
+  void set_step_limit(long steps);
+  /// The end of CVODE's last internal step (>= the time advance() returned:
+  /// at an event, the step that went past it).
+  double current_time() const;
   long rhs_evaluations() const;
 
  private:

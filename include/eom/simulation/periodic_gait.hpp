@@ -4,11 +4,20 @@
 #pragma once
 
 #include <complex>
+#include <functional>
+#include <stdexcept>
 #include <vector>
 
 #include "eom/simulation/hybrid_system.hpp"
 
 namespace eom {
+
+/// No periodic gait: Newton's method did not converge, a step never ended,
+/// or the orbit found breaks a physical check whose policy is `error`.
+class GaitError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 struct GaitOptions {
   double tolerance = 1e-10;  // |P(z) - z| at the fixed point
@@ -20,6 +29,8 @@ struct GaitOptions {
   /// limits is given up in well under a second instead of crawling to
   /// max_step_time (IntegrationError).
   long max_integrator_steps = 20000;
+  /// Called after every Newton iteration with (iteration, |P(z) - z|): progress reports.
+  std::function<void(int, double)> progress;
 };
 
 /// The section's coordinates: just after a reset into `domain`, the held
@@ -39,7 +50,12 @@ struct PeriodicGait {
   Eigen::MatrixXd jacobian;   // dP/dz at the fixed point
   Eigen::VectorXcd eigenvalues;
   double spectral_radius = 0;
-  bool stable = false;        // all |eigenvalues| < 1
+  /// The orbit's held contact forces and clearance (StepMetrics over one
+  /// step of it, sampled 400 times; NaN where nothing is held or free).
+  double min_normal_force = NAN, max_friction_ratio = NAN, min_clearance = NAN;
+  /// Checks the orbit breaks under policy `warn` (under `error` the search throws).
+  std::vector<CheckViolation> violations;
+  bool stable = false;        // all |eigenvalues| < 1, and no check broken
   int iterations = 0;
   std::vector<double> residuals;  // |P(z) - z| per Newton iteration
 };
@@ -54,14 +70,18 @@ void section_state(const HybridSystem& system, const PoincareSection& section, c
                    const Eigen::VectorXd& q_guess, Eigen::VectorXd& q, Eigen::VectorXd& qd);
 
 /// One step of the Poincaré map: from z through one impact back to the
-/// section. Returns P(z); `period` and `step_length` when given.
+/// section. Returns P(z); `period` and `step_length` when given. Throws
+/// GaitError when the step does not end (within options' time and steps).
 Eigen::VectorXd poincare_map(const HybridSystem& system, const PoincareSection& section, const Eigen::VectorXd& z,
                              const Eigen::VectorXd& q_guess, const GaitOptions& options, double* period = nullptr,
                              double* step_length = nullptr);
 
 /// Newton's method for P(z) = z from the state (q0, qd0) in `domain` (taken
-/// onto the section first), then the Jacobian's eigenvalues. Throws
-/// ArgumentError when Newton does not converge (saying the last residual).
+/// onto the section first), then the Jacobian's eigenvalues, and one step of
+/// the orbit run with system.checks (the iterations run without them). Throws
+/// GaitError when Newton does not converge (saying the last residual) or
+/// the orbit breaks a check whose policy is `error` (saying which, where in
+/// the step and by how much).
 PeriodicGait find_periodic_gait(const HybridSystem& system, int domain, const Eigen::VectorXd& q0,
                                 const Eigen::VectorXd& qd0, const GaitOptions& options = {});
 

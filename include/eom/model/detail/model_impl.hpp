@@ -82,7 +82,7 @@ int ModelTpl<Scalar>::free_joint_count() const {
 
 template <typename Scalar>
 Scalar ModelTpl<Scalar>::total_mass() const {
-  Scalar m = Scalar(0);
+  Scalar m = Scalar(world_welded_mass);
   for (const Scalar& mi : link_mass) m += mi;
   return m;
 }
