@@ -47,6 +47,7 @@ add_executable(eom_tests
   simulation/hybrid_system_test.cpp
   simulation/periodic_gait_test.cpp
   simulation/hzd_test.cpp
+  simulation/physical_checks_test.cpp
   symbolic/expression_program_test.cpp
   plot/animation_test.cpp
 )

@@ -2,6 +2,7 @@
 // command line (text, JSON, CSV samples), and bad hybrid files fail cleanly.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -39,6 +40,55 @@ TEST(GaitCli, WalkingBipedHasAStableGait) {
   EXPECT_NE(read_file(svg).find("nearby starts"), std::string::npos);
 }
 
+// The acceptance commands of the physical-checks issue.
+TEST(SimulateCli, AKneeTorqueThatPullsTheStanceFootStops) {
+  const std::string file = test::write_temp_file(
+      "pull.yaml", "model: " + std::string(EOM_SOURCE_DIR) + "/examples/three_link.yaml\nground: {friction: inf}\n" +
+                       "domains:\n  - {name: stance, contacts: [foot1], controller: {type: torque, u: ['-300', '0']}}\n" +
+                       "initial: {q: [0, 1, pi, pi, 0], qd: [0, 0, 0, 0, 0]}\n");
+  const std::string dir = std::filesystem::path(file).parent_path().string();
+  const test::CommandResult r = test::run_eom("simulate " + file + " --tf 1 -o " + dir + "/pulled.csv --plot " + dir + "/pulled.svg");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("foot1: the normal force would be -"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("N at t = 0.02"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(the ground cannot pull"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/pulled.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/pulled.svg"));
+  // under warn it runs, says so, and the samples show the pull
+  const test::CommandResult w = test::run_eom("simulate " + file + " --tf 0.1 --checks warn --format json");
+  ASSERT_EQ(w.status, 0) << w.err;
+  EXPECT_NE(w.err.find("warning: lift_off: foot1"), std::string::npos) << w.err;
+  const nlohmann::json j = nlohmann::json::parse(w.out);
+  EXPECT_EQ(j["warnings"][0]["check"], "lift_off");
+  EXPECT_EQ(j["end"], "tf");
+}
+
+TEST(GaitCli, TheWalkingBipedsOrbitIsPhysical) {
+  const test::CommandResult r = test::run_eom("gait " + kBiped + " --format json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["stable"].get<bool>());
+  EXPECT_GT(j["min_normal_force"].get<double>(), 100);  // N: the stance foot pushes all along
+  EXPECT_GT(j["max_friction_ratio"].get<double>(), 0);
+  EXPECT_LT(j["max_friction_ratio"].get<double>(), 0.5);
+  EXPECT_LT(j["min_clearance"].get<double>(), 0);  // the kneeless scuff the file allows: 2 mm
+  EXPECT_GT(j["min_clearance"].get<double>(), -0.002);
+  EXPECT_TRUE(j["violations"].empty());
+  const test::CommandResult text = test::run_eom("gait " + kBiped);
+  EXPECT_NE(text.out.find("on the orbit: min normal force 155."), std::string::npos) << text.out;
+}
+
+TEST(GaitCli, AContactFreeSystemSaysWhyNot) {
+  const std::string file = test::write_temp_file(
+      "free.yaml", "model: " + std::string(EOM_SOURCE_DIR) + "/examples/compass_biped.yaml\ndomains:\n  - {name: swing}\n" +
+                       "transitions:\n  - {from: swing, guard: {expression: th1, direction: rising}}\ninitial: {q: [0, 1, 0.3, 0], qd: [0, 0, 0, 0]}\n");
+  const test::CommandResult r = test::run_eom("gait " + file);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("free.yaml: error: the step from this state never ends"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
 TEST(SimulateCli, WalkingBipedWritesAnimationAndPlot) {
   const std::string html = test::write_temp_file("walk.html", ""), svg = test::write_temp_file("walk.svg", "");
   const std::string csv = test::write_temp_file("walk_biped.csv", "");
@@ -50,6 +100,9 @@ TEST(SimulateCli, WalkingBipedWritesAnimationAndPlot) {
   EXPECT_GT(page.size(), 100000u);  // ~900 frames of points
   EXPECT_NE(plot.find("HZD outputs y"), std::string::npos);
   EXPECT_NE(plot.find("q (rad)"), std::string::npos);  // the phase portrait's axis
+  EXPECT_NE(plot.find("normal force (N), held contacts"), std::string::npos);
+  EXPECT_NE(plot.find("height above the ground (m)"), std::string::npos);
+  EXPECT_NE(page.find("\"force_scale\""), std::string::npos);  // the contact forces drawn as arrows
   std::ifstream in(csv);
   std::string header;
   std::getline(in, header);
