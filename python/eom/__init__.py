@@ -81,10 +81,12 @@ def _owned(result):
 
 def _copying(function, name):
     import functools
+    from numpy import ndarray
 
     @functools.wraps(function)
     def short(*args, **kwargs):
-        return _owned(function(*args, **kwargs))
+        result = function(*args, **kwargs)
+        return result.copy() if type(result) is ndarray else _owned(result)  # the common case first: one array
     short.__name__ = short.__qualname__ = name
     short.__doc__ = (f"{function.__name__}, returning arrays of its own (a copy: the next call does not overwrite "
                      f"them). {function.__name__} returns views of Data instead (no copy).\n\n" + (function.__doc__ or ""))
