@@ -144,6 +144,25 @@ void placement(const InertiaOptions& o, SymbolTable& symbols, Mat3<S>& R, Vec3<S
 
 std::string labelled(const std::string& title, const Mat3<S>& m) { return title + "\n" + format_matrix(cells(m)); }
 
+// Results a double cannot hold are refused, naming the entry: an exact
+// product of huge inputs (--mass 1e308 --size "1e308 1 1") is no inertia
+void check_representable(const std::string& what, const Mat3<S>& m) {
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      const GiNaC::ex e = GiNaC::evalf(m(r, c).to_ex());
+      if (!GiNaC::is_a<GiNaC::numeric>(e) || std::isfinite(GiNaC::ex_to<GiNaC::numeric>(e).to_double())) continue;
+      std::ostringstream magnitude;
+      magnitude << GiNaC::ex_to<GiNaC::numeric>(e);
+      std::string text = magnitude.str();
+      if (const auto dot = text.find('.'); dot != std::string::npos && text.find_first_of("eE") != std::string::npos) {
+        text = text.substr(0, std::min(dot + 5, text.find_first_of("eE"))) + text.substr(text.find_first_of("eE"));
+      }
+      throw InputError({"--mass", 0}, fmt::format("the {}'s entry ({}, {}) = {} kg m^2 overflows a double (the largest is 1.8e308): the "
+                                                  "mass and the dimensions are too large together",
+                                                  what, r + 1, c + 1, text));
+    }
+}
+
 void print(const InertiaOptions& o, const std::string& text, const nlohmann::json& json) {
   write_output("", o.format == "json" ? json.dump(2) + "\n" : text);
 }
@@ -171,6 +190,7 @@ void run_solid(const std::string& kind, const InertiaOptions& o) {
     I = Mat3<S>::Zero();
     what = "point mass";
   }
+  check_representable("inertia", I);
   nlohmann::json j;
   j["shape"] = kind;
   j["mass"] = json_value(m);
@@ -187,6 +207,8 @@ void run_transform(const InertiaOptions& o) {
   Vec3<S> p;
   placement(o, symbols, R, p);
   const Mat3<S> pa = parallel_axis_term<S>(m, p);
+  check_representable("parallel-axis term", pa);
+  check_representable("inertia", R * I_in * R.transpose() + pa);
   nlohmann::json j;
   j["mass"] = json_value(m);
   std::string text;
@@ -235,6 +257,7 @@ void run_composite(const InertiaOptions& o) {
   }
   if (parts.empty()) throw InputError({"--part", 0}, "give at least one --part");
   const MassProperties<S> total = composite(parts);
+  check_representable("composite inertia", total.inertia);
   std::string text = "total mass: " + format_value(total.mass) + " kg\n";
   text += "centre of mass: " + format_value(total.com[0]) + " " + format_value(total.com[1]) + " " + format_value(total.com[2]) + "\n";
   text += labelled("inertia about the centre of mass:", total.inertia);

@@ -1,6 +1,7 @@
 #include "output_file.hpp"
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <utility>
@@ -33,10 +34,15 @@ void commit_outputs() {
   std::vector<std::pair<std::string, std::string>> outputs = std::move(staged());
   staged().clear();
   std::vector<std::string> temporaries;
-  const auto fail = [&](const std::string& path) {
+  const auto fail = [&](const std::string& path, const std::string& why = "cannot write the output file") {
     for (const std::string& t : temporaries) std::remove(t.c_str());
-    throw InputError({path, 0}, "cannot write the output file");
+    throw InputError({path, 0}, why);
   };
+  // what a rename cannot replace, found before any file is in place: all or none
+  for (const auto& [path, text] : outputs) {
+    std::error_code ec;
+    if (!path.empty() && std::filesystem::is_directory(path, ec)) fail(path, "cannot write the output file: it is a directory");
+  }
   for (const auto& [path, text] : outputs) {
     if (path.empty()) continue;
     const std::string temp = path + ".eom-partial";

@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <set>
+#include <cmath>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -98,7 +99,7 @@ std::string format_value(const TrigPoly& value, int precision) {
   const GiNaC::ex e = value.to_ex();
   if (GiNaC::is_a<GiNaC::numeric>(e)) {
     const GiNaC::numeric n = GiNaC::ex_to<GiNaC::numeric>(e);
-    if (n.is_integer()) {
+    if (n.is_integer() && GiNaC::abs(n) < GiNaC::numeric("1000000000000000")) {
       std::ostringstream s;
       s << n;
       return s.str();
@@ -106,7 +107,10 @@ std::string format_value(const TrigPoly& value, int precision) {
   }
   const GiNaC::ex v = GiNaC::evalf(e);
   if (GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_real()) {
-    std::string s = fmt::format("{:.{}f}", GiNaC::ex_to<GiNaC::numeric>(v).to_double(), precision);
+    const double x = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+    // large or tiny: significant digits, not hundreds of places
+    if (x != 0 && (!(std::abs(x) < 1e15) || std::abs(x) < std::pow(10.0, -precision))) return fmt::format("{:.{}g}", x, precision);
+    std::string s = fmt::format("{:.{}f}", x, precision);
     s.erase(s.find_last_not_of('0') + 1);
     if (s.back() == '.') s.pop_back();
     if (s == "-0") s = "0";

@@ -271,6 +271,8 @@ GiNaC::ex parse_expression(std::string_view text, const SymbolTable& symbols,
     // the checks above should leave nothing for GiNaC to reject (e.g. atan2(1))
     std::string what = e.what();
     what = what.substr(0, what.find('\n'));
+    // GiNaC simplifies as it reads: x/0, 0^-1, (q1 - q1)^-1 fail there
+    if (what.find("division by zero") != std::string::npos) throw ExpressionError(1, "division by zero in '" + std::string(text) + "'");
     throw ExpressionError(1, "malformed expression: " + what);
   }
 }

@@ -223,6 +223,14 @@ ModelSpec read(const YAML::Node& root, const std::string& file) {
   ModelSpec spec;
   spec.file = file;
   if (!root.IsDefined() || root.IsNull()) throw InputError({file, 1}, "the model file is empty");
+  if (root.IsMap() && !root["links"] && !root["dh"]) {
+    for (const char* key : {"kinetic_energy", "potential_energy"}) {
+      if (root[key]) {
+        r.fail(root[key], std::string("'") + key + "': this is an energy file; eom eval, derive, lagrange and transform read it (it needs "
+                          "kinetic_energy:), this command needs a model file with links (docs/model-format.md)");
+      }
+    }
+  }
   r.expect_map(root, "the model", kTopKeys);
   if (root["name"]) spec.name = r.text(root["name"], "model name");
 

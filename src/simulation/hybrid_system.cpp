@@ -167,7 +167,7 @@ class HybridRun {
         g_(Eigen::VectorXd::Zero(margins_.size())),
         ode_(
             2 * n_, [this](double t, OdeIntegrator::ConstRef x, OdeIntegrator::Ref xd) { rhs(t, x, xd); }, nt_ + margins_.size(),
-            [this](double t, OdeIntegrator::ConstRef x, OdeIntegrator::Ref g) { roots(t, x, g); }, directions(), options.integrator) {
+            [this](double t, OdeIntegrator::ConstRef x, OdeIntegrator::Ref g) { roots(t, x, g); }, directions(), bounded(options.integrator)) {
     for (const Domain& d : s_.domains) {
       workspaces_.emplace_back(m_, d.controller);
       forces_needed_.push_back(false);
@@ -180,6 +180,14 @@ class HybridRun {
   HybridTrajectory run(int domain0, const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0);
 
  private:
+  // CVODE's first step, estimated towards a far sample time (dt: 1e299), can
+  // be absurd and pass its error test: no step of a robot's motion is longer
+  // than kMaxStep unless the file says so
+  static constexpr double kMaxStep = 1;  // s
+  static IntegratorOptions bounded(IntegratorOptions o) {
+    if (o.max_step == 0) o.max_step = kMaxStep;
+    return o;
+  }
   std::vector<int> directions() const {
     std::vector<int> d;
     for (const Transition& tr : s_.transitions) d.push_back(tr.guard_contact >= 0 ? -1 : tr.guard_direction);
@@ -226,12 +234,24 @@ class HybridRun {
   }
   void rhs(double t, OdeIntegrator::ConstRef x, OdeIntegrator::Ref xd) {
     ++rhs_count_;
-    const ControllerWorkspace* w = inputs(t, x);
-    xd.head(n_) = x.tail(n_);
-    if (w->qdd_valid) {
-      xd.tail(n_) = w->qdd;  // the HZD controller solved the constrained dynamics already
-    } else {
-      xd.tail(n_) = compute_constrained_dynamics(m_, data_, x.head(n_), x.tail(n_), u_, domain().contacts, s_.stabilisation);
+    if (!x.allFinite()) {  // a trial step that overflowed: CVODE retries a smaller one (the dynamics would blame the model)
+      xd.setConstant(std::numeric_limits<double>::quiet_NaN());
+      return;
+    }
+    try {
+      const ControllerWorkspace* w = inputs(t, x);
+      xd.head(n_) = x.tail(n_);
+      if (w->qdd_valid) {
+        xd.tail(n_) = w->qdd;  // the HZD controller solved the constrained dynamics already
+      } else {
+        xd.tail(n_) = compute_constrained_dynamics(m_, data_, x.head(n_), x.tail(n_), u_, domain().contacts, s_.stabilisation);
+      }
+    } catch (const ArgumentError& e) {
+      // at a trial state of CVODE's (an accepted state was checked by the
+      // samples): a recoverable failure, so that it tries a smaller step;
+      // if none works, the integrator's error says this
+      rhs_failure_ = fmt::format("at t = {:.9g}: {}", t, e.what());
+      xd.setConstant(std::numeric_limits<double>::quiet_NaN());
     }
   }
   // the checks' margins at x into g_ (forces and inputs as they need, then world kinematics)
@@ -246,6 +266,10 @@ class HybridRun {
   }
   void roots(double t, OdeIntegrator::ConstRef x, OdeIntegrator::Ref g) {
     ++guard_count_;
+    if (!x.allFinite()) {
+      g.setOnes();
+      return;
+    }
     margins(t, x, false);
     for (int k = 0; k < nt_; ++k) {
       g[k] = s_.transitions[static_cast<std::size_t>(k)].from == domain_ ? guard_value(k, x) : 1.0;  // inactive: never crosses
@@ -272,6 +296,7 @@ class HybridRun {
   int domain_ = 0;
   double t_enter_ = 0;
   long rhs_count_ = 0, guard_count_ = 0;
+  std::string rhs_failure_;  // the last right-hand side the dynamics refused
   HybridTrajectory out_;
   std::map<int, std::size_t> warned_;  // check key -> out_.warnings index
   OdeIntegrator ode_;
@@ -438,7 +463,14 @@ HybridTrajectory HybridRun::run(int domain0, const Eigen::VectorXd& q0, const Ei
   int ignored = 0;
   out_.end = RunEnd::kTime;
   while (t < o_.t_final) {
-    const OdeIntegrator::Stop stop = ode_.advance(std::min(next_sample, o_.t_final));
+    OdeIntegrator::Stop stop;
+    try {
+      stop = ode_.advance(std::min(next_sample, o_.t_final));
+    } catch (const IntegrationError& e) {
+      if (rhs_failure_.empty()) throw;
+      throw IntegrationError(std::string(e.what()) + "; the dynamics last refused a trial state " + rhs_failure_);
+    }
+    rhs_failure_.clear();
     t = stop.t;
     x = ode_.state();
     if (stop.out_of_steps) {

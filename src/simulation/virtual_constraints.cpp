@@ -15,13 +15,15 @@ namespace eom {
 
 namespace {
 
-// Bernstein form: sum_k alpha_k C(M, k) s^k (1 - s)^(M - k)
+// Bernstein form: sum_k alpha_k C(M, k) s^k (1 - s)^(M - k), in doubles:
+// the exact rationals of 53-bit numbers raised to the degree (2^-52 to the
+// 21st) leave a double's range once GiNaC combines them (a degree-21 curve
+// compiled to constants of 1e-308 and beyond)
 GiNaC::ex bezier(const Eigen::VectorXd& alpha, const GiNaC::ex& s) {
   const int m = static_cast<int>(alpha.size()) - 1;
   GiNaC::ex b = 0;
   for (int k = 0; k <= m; ++k) {
-    b += exact_double(alpha[k]) * GiNaC::binomial(GiNaC::numeric(m), GiNaC::numeric(k)) * GiNaC::pow(s, k) *
-         GiNaC::pow(1 - s, m - k);
+    b += GiNaC::numeric(alpha[k]) * GiNaC::binomial(GiNaC::numeric(m), GiNaC::numeric(k)) * GiNaC::pow(s, k) * GiNaC::pow(1 - s, m - k);
   }
   return b;
 }
@@ -36,7 +38,7 @@ std::vector<GiNaC::symbol> concat(std::vector<GiNaC::symbol> a, const std::vecto
 std::vector<GiNaC::ex> VirtualConstraints::desired_of_q() const {
   std::vector<GiNaC::ex> hd;
   if (alpha.size() > 0) {
-    const GiNaC::ex s = (phase - exact_double(theta_plus)) / exact_double(theta_minus - theta_plus);
+    const GiNaC::ex s = (phase - GiNaC::numeric(theta_plus)) * GiNaC::numeric(1 / (theta_minus - theta_plus));
     for (int i = 0; i < alpha.rows(); ++i) hd.push_back(bezier(alpha.row(i).transpose(), s));
   } else {
     for (const GiNaC::ex& e : desired) hd.push_back(e.subs(theta == phase));

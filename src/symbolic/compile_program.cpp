@@ -1,6 +1,7 @@
 #include "eom/symbolic/compile_program.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <sstream>
 
@@ -78,11 +79,45 @@ class Compiler {
     return os.str();
   }
 
+  // An exact constant beyond a double's range (CLN flushes 1e-308 to 0)
+  static bool out_of_range(const GiNaC::numeric& n) {
+    if (n.is_zero()) return false;
+    const double v = n.to_double();
+    return !std::isfinite(v) || std::abs(v) < 1e-300;
+  }
+
   int build(const GiNaC::ex& e) {
     if (GiNaC::is_a<GiNaC::numeric>(e)) {
       const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(e);
       if (!n.is_real()) throw ArgumentError("expression: the complex number " + text(e) + " cannot be evaluated as a real");
+      if (out_of_range(n)) {
+        throw ArgumentError("expression: the constant " + text(GiNaC::evalf(e)) + " is beyond a double's range (1e-308 to 1.8e308) in " +
+                            "the compiled form");
+      }
       return constant(n.to_double());
+    }
+    if (GiNaC::is_a<GiNaC::mul>(e)) {
+      // GiNaC reads (q + 1e-22)^14 as 1e-308 (1 + 1e22 q)^14: the coefficient
+      // underflows. Give it back to the power it came out of: (c^(1/n) s)^n
+      for (std::size_t i = 0; i < e.nops(); ++i) {
+        if (!GiNaC::is_a<GiNaC::numeric>(e.op(i)) || !out_of_range(GiNaC::ex_to<GiNaC::numeric>(e.op(i)))) continue;
+        const GiNaC::numeric c = GiNaC::ex_to<GiNaC::numeric>(e.op(i));
+        for (std::size_t j = 0; j < e.nops(); ++j) {
+          const GiNaC::ex f = e.op(j);
+          if (!GiNaC::is_a<GiNaC::power>(f) || !GiNaC::is_a<GiNaC::add>(f.op(0)) || !GiNaC::is_a<GiNaC::numeric>(f.op(1))) continue;
+          const GiNaC::numeric n = GiNaC::ex_to<GiNaC::numeric>(f.op(1));
+          if (!n.is_pos_integer()) continue;
+          const GiNaC::ex root = GiNaC::pow(c.is_negative() && n.is_even() ? -c : c, GiNaC::numeric(1) / n);
+          if (!GiNaC::is_a<GiNaC::numeric>(root) || !GiNaC::ex_to<GiNaC::numeric>(root).is_rational()) continue;
+          GiNaC::ex rest = c.is_negative() && n.is_even() ? GiNaC::ex(-1) : GiNaC::ex(1);
+          for (std::size_t k = 0; k < e.nops(); ++k) {
+            if (k != i && k != j) rest *= e.op(k);
+          }
+          // the power held unevaluated, or GiNaC pulls the coefficient out again
+          const GiNaC::ex inner = (root * f.op(0)).expand();
+          return emit(Op::kMul, compile(rest), emit(Op::kPowInt, compile(inner), -1, n.to_double()));
+        }
+      }
     }
     if (GiNaC::is_a<GiNaC::constant>(e)) return build(e.evalf());
     if (GiNaC::is_a<GiNaC::symbol>(e)) {
@@ -102,7 +137,7 @@ class Compiler {
       }
       return s;
     }
-    if (GiNaC::is_a<GiNaC::mul>(e)) {
+    if (GiNaC::is_a<GiNaC::mul>(e)) {  // the rest of the products
       // numerator factors times, denominator factors (negative powers) divide
       int num = -1, den = -1;
       bool negate = false;

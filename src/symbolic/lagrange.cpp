@@ -139,7 +139,7 @@ bool is_energy_file(const std::string& path) {
   try {
     // bounded read: a device or a huge file is the model reader's to refuse
     const YAML::Node root = YAML::Load(read_text_file(path));
-    return root.IsMap() && root["kinetic_energy"];
+    return root.IsMap() && (root["kinetic_energy"] || root["potential_energy"]);  // the energy reader says what is missing
   } catch (const std::exception&) {
     return false;  // the model reader will say what is wrong
   }

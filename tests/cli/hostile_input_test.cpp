@@ -3,6 +3,8 @@
 // silent NaN. Inputs are made here, big and deep enough to have crashed eom.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <fstream>
 #include <sstream>
 
@@ -114,6 +116,13 @@ INSTANTIATE_TEST_SUITE_P(
                "eval " + test::write_temp_file("noinputs.yaml", "name: m\nlinks:\n  - {name: a, parent: world, joint: {type: revolute, axis: [0, 0, 1]}, mass: 1, com: [1, 0, 0], inertia: {ixx: 1, iyy: 1, izz: 1}}\n") +
                    " --q 0 --u 1",
                "the model has no inputs: list the actuated coordinates under 'actuated:'"},
+        BadRun{"division_by_zero", "eval " + kBiped + " --q \"0/0 0 0 0 0\"", "--q: error: value 1 (x) '0/0': division by zero in '0/0'"},
+        BadRun{"overflowing_inertia", "inertia box --mass 1e308 --size \"1e308 1 1\"",
+               "--mass: error: the inertia's entry (2, 2) = 8.3333E922 kg m^2 overflows a double"},
+        BadRun{"energy_file_without_kinetic_energy", "eval " + test::write_temp_file("u_only.yaml", "coordinates: [q1]\npotential_energy: 9.81*sin(q1)\n") + " --q 0",
+               "u_only.yaml:1: error: the energy file has no 'kinetic_energy'"},
+        BadRun{"energy_file_for_a_model_command", "info " + test::write_temp_file("energy.yaml", "coordinates: [q1]\nkinetic_energy: q1dot^2/2\n"),
+               "energy.yaml:2: error: 'kinetic_energy': this is an energy file"},
         BadRun{"floating_base_hint",
                "eval " + test::write_temp_file("one.urdf", pendulum_urdf(kLimit, kInertial)) + " --q \"0 0 0 0 0 0 1 0\"",
                "with --floating-base the base's 7 coordinates (x y z qx qy qz qw) come first"}),

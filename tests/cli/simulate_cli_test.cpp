@@ -144,6 +144,17 @@ TEST(SimulateCli, FailedRunsLeaveNoFiles) {
   EXPECT_FALSE(std::filesystem::exists(csv));
 }
 
+TEST(SimulateCli, AllOutputsOrNone) {
+  // the plot's path is a directory: the samples, staged first, are not left behind
+  const std::string dir = std::filesystem::path(test::write_temp_file("probe2", "")).parent_path().string();
+  std::filesystem::create_directories(dir + "/a_directory.svg");
+  const test::CommandResult r = test::run_eom("simulate " + kWalk + " --steps 1 -o " + dir + "/samples.csv --plot " + dir + "/a_directory.svg");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("a_directory.svg: error: cannot write the output file: it is a directory"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/samples.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/samples.csv.eom-partial"));
+}
+
 TEST(SimulateCli, CompassGaitWalksTwentySteps) {
   const test::CommandResult r = test::run_eom("simulate " + kWalk + " --steps 20 --format json");
   ASSERT_EQ(r.status, 0) << r.err;

@@ -10,6 +10,7 @@
 #include "eom/io/build_model.hpp"
 #include "eom/io/expression.hpp"
 #include "eom/io/hybrid_file.hpp"
+#include "../../fuzz/hybrid_case.hpp"
 #include "eom/io/urdf.hpp"
 #include "eom/io/yaml.hpp"
 
@@ -33,16 +34,7 @@ void run_target(const std::string& target, const std::string& text) {
       }
       const std::string path = (dir / "fuzz_hybrid.yaml").string();
       std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
-      HybridFile h = read_hybrid_yaml(path);
-      if (h.q0.size() != h.system.model.nq) h.q0 = Eigen::VectorXd::Zero(h.system.model.nq);
-      if (h.qd0.size() != h.system.model.nv) h.qd0 = Eigen::VectorXd::Zero(h.system.model.nv);
-      h.options.t_final = std::min(h.options.t_final, 0.05);
-      h.options.max_events = 3;
-      try {
-        simulate(h.system, h.initial_domain, h.q0, h.qd0, h.options);
-      } catch (const ArgumentError&) {
-      } catch (const IntegrationError&) {
-      }
+      fuzz::run_hybrid_case(path);
     } else if (target == "urdf") {
       std::vector<std::string> warnings;
       build_model(read_model_urdf_string(text, "fuzz.urdf", &warnings), {}, &warnings);

@@ -10,6 +10,7 @@
 #include <random>
 
 #include <Eigen/Eigenvalues>
+#include <fmt/format.h>
 
 #include "eom/algorithm/check.hpp"
 #include "eom/io/hybrid_file.hpp"
@@ -17,6 +18,7 @@
 #include "eom/simulation/virtual_constraints.hpp"
 #include "support/malloc_counter.hpp"
 #include "support/matrix_near.hpp"
+#include "support/run_command.hpp"
 
 namespace eom {
 namespace {
@@ -210,6 +212,40 @@ TEST(Hzd, TorqueLimitsSaturate) {
   double peak = 0;
   for (const Eigen::VectorXd& u : traj.u) peak = std::max(peak, u.cwiseAbs().maxCoeff());
   EXPECT_NEAR(peak, 5.0, 1e-12);  // the unlimited controller asks for ~40 N m at the start
+}
+
+// A degree-21 Bezier curve, the example's compiled cubic raised by degree
+// elevation, is the same curve: the same gait (its exact constants left a
+// double's range once: "rcond nan")
+TEST(Hzd, HighDegreeBezierIsTheSameCurve) {
+  HybridFile cubic = walking();
+  const PeriodicGait g3 = find_periodic_gait(cubic.system, cubic.initial_domain, cubic.q0, cubic.qd0);
+  Eigen::MatrixXd a = cubic.system.domains[0].controller.bezier_alpha;  // as impact invariance chose it
+  while (a.cols() < 22) {  // elevation: b_i = i/(n+1) a_(i-1) + (1 - i/(n+1)) a_i
+    const Eigen::Index n = a.cols() - 1;
+    Eigen::MatrixXd b(a.rows(), n + 2);
+    b.col(0) = a.col(0);
+    b.col(n + 1) = a.col(n);
+    for (Eigen::Index i = 1; i <= n; ++i) b.col(i) = (double(i) / double(n + 1)) * a.col(i - 1) + (1 - double(i) / double(n + 1)) * a.col(i);
+    a = b;
+  }
+  std::string text = test::read_file(std::string(EOM_SOURCE_DIR) + "/examples/three_link_walking.yaml");
+  const auto row = [&](Eigen::Index i) {
+    std::string r = "[";
+    for (Eigen::Index k = 0; k < a.cols(); ++k) r += fmt::format("{}{:.17g}", k > 0 ? ", " : "", a(i, k));
+    return r + "]";
+  };
+  for (const auto& [old, i] : {std::pair<std::string, Eigen::Index>{"[0, 0, 0.2, 0.2]", 0}, {"[0, 0, pi - 0.1333, pi - 0.2]", 1}}) {
+    ASSERT_NE(text.find(old), std::string::npos);
+    text.replace(text.find(old), old.size(), row(i));
+  }
+  text.replace(text.find("model: three_link.yaml"), 22, "model: " + std::string(EOM_SOURCE_DIR) + "/examples/three_link.yaml");
+  const HybridFile high = read_hybrid_yaml(test::write_temp_file("degree21.yaml", text));
+  EXPECT_EQ(high.system.domains[0].controller.bezier_alpha.cols(), 22);
+  const PeriodicGait g21 = find_periodic_gait(high.system, high.initial_domain, high.q0, high.qd0);
+  EXPECT_NEAR(g21.period, g3.period, 1e-8);
+  EXPECT_NEAR(g21.spectral_radius, g3.spectral_radius, 1e-5);
+  EXPECT_TRUE(g21.stable);
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 // subexpressions, refuse what they cannot evaluate, and allocate nothing.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <random>
 
 #include "eom/algorithm/check.hpp"
@@ -48,6 +50,24 @@ TEST(ExpressionProgram, SharesRepeatedSubexpressions) {
   const ExpressionProgram once = compile_program({s}, {x, y});
   EXPECT_EQ(once.num_instructions(), 2);
   EXPECT_EQ(p.num_instructions(), once.num_instructions() + 3);
+}
+
+TEST(ExpressionProgram, ExactConstantsBeyondADoubleKeepTheirValue) {
+  // GiNaC reads (q + 1e-22)^14 as 1e-308 (1 + 1e22 q)^14: the coefficient alone underflows a double (it compiled to 0)
+  const GiNaC::symbol q("q");
+  const GiNaC::ex e = GiNaC::pow(q + GiNaC::numeric(1) / GiNaC::pow(GiNaC::numeric(10), 22), 14);
+  const ExpressionProgram p = compile_program({e}, {q});
+  std::vector<double> work(static_cast<std::size_t>(p.workspace_size()));
+  double in = 0.2, out = 0;
+  p.evaluate(&in, &out, work.data());
+  EXPECT_NEAR(out, std::pow(0.2, 14), 1e-15 * std::pow(0.2, 14));
+  // a constant no rewriting saves is refused, not flushed to 0
+  try {
+    compile_program({q * GiNaC::pow(GiNaC::numeric(10), -400)}, {q});
+    FAIL() << "1e-400 q compiled";
+  } catch (const ArgumentError& e) {
+    EXPECT_NE(std::string(e.what()).find("beyond a double's range"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ExpressionProgram, RefusesWhatItCannotEvaluate) {
