@@ -31,9 +31,9 @@ struct PyHybrid {
   ParameterValues set;
 };
 
-PyHybrid load_hybrid(const std::string& path, const ParameterValues& set) {
+PyHybrid load_hybrid(const std::string& path, const ParameterValues& set, const std::string& required_model = "") {
   PyHybrid h;
-  h.file = read_hybrid_yaml(path, set);
+  h.file = read_hybrid_yaml(path, set, required_model);
   h.hybrid_name = path;
   h.set = set;
   h.hybrid_text = read_text_file(path, "hybrid system file");
@@ -71,9 +71,20 @@ PyHybrid restore_hybrid(const std::string& name, const std::string& relpath, con
   };
   write(model_path, model_text);
   write(hybrid_path, hybrid_text);
-  PyHybrid h = load_hybrid(hybrid_path.string(), set);
-  h.hybrid_name = name;
-  return h;
+  // errors name the user's files, not the private folder's copies
+  const std::string model_name = (fs::path(name).parent_path() / relpath).lexically_normal().string();
+  try {
+    PyHybrid h = load_hybrid(hybrid_path.string(), set, model_path.string());
+    h.hybrid_name = name;
+    return h;
+  } catch (const InputError& e) {
+    const std::string file = e.where().file == hybrid_path.string() ? name : e.where().file == model_path.string() ? model_name : e.where().file;
+    std::string message = e.message();
+    for (const auto& [from, to] : {std::pair{hybrid_path.string(), name}, std::pair{model_path.string(), model_name}}) {
+      for (std::size_t at = message.find(from); at != std::string::npos; at = message.find(from, at + to.size())) message.replace(at, from.size(), to);
+    }
+    throw InputError({file, e.where().line}, message);
+  }
 }
 
 // the gains a user may set (set_gains), which a pickle carries
@@ -363,7 +374,7 @@ two files, its parameter values and the controller gains set since (a few kB).)"
             return h;
           }));
 
-  m.def("load_hybrid", &load_hybrid, py::arg("path"), py::arg("set") = ParameterValues{},
+  m.def("load_hybrid", [](const std::string& path, const ParameterValues& set) { return load_hybrid(path, set); }, py::arg("path"), py::arg("set") = ParameterValues{},
         "Reads a hybrid system file (what eom simulate and eom gait run); set changes model parameters, {\"m_torso\": 12}.");
 
   m.def(

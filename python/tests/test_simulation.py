@@ -135,3 +135,17 @@ def test_keywords_are_the_command_lines_and_wrong_types_are_type_errors():
         eom.simulate(WALKING, tf=10, dt=1e-12)
     with pytest.raises(eom.ArgumentError, match="unknown check 'slipp'"):
         eom.simulate(WALKING, checks={"slipp": "off"})
+
+
+def test_errors_name_the_users_files_and_a_tampered_pickle_reads_nothing_else():
+    system = eom.load_hybrid(WALKING)
+    with pytest.raises(eom.InputError) as e:
+        system.with_parameters({"m_torsoo": 3})
+    assert "eom-hybrid-" not in str(e.value) and e.value.file in (WALKING, example("three_link.yaml"))
+    state = list(system.__getstate__())
+    text = bytes(state[3]).decode()
+    assert "model: three_link.yaml" in text
+    state[3] = text.replace("model: three_link.yaml", "model: /etc/passwd").encode()
+    tampered = eom.HybridSystem.__new__(eom.HybridSystem)
+    with pytest.raises(eom.InputError, match="must be the one this system carries"):
+        tampered.__setstate__(tuple(state))

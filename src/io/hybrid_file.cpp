@@ -332,7 +332,7 @@ Controller controller(const Reader& r, const YAML::Node& node, const Model& mode
 
 }  // namespace
 
-HybridFile read_hybrid_yaml(const std::string& path, const ParameterValues& overrides) {
+HybridFile read_hybrid_yaml(const std::string& path, const ParameterValues& overrides, const std::string& required_model) {
   const std::string text = read_text_file(path, "hybrid system file");
   if (const auto first = text.find_first_not_of(" \t\r\n"); first != std::string::npos && text[first] == '<') {
     throw InputError({path, 1}, "this is an XML file (a URDF model?); simulate and gait take a hybrid system file (YAML) that names a "
@@ -359,6 +359,9 @@ HybridFile read_hybrid_yaml(const std::string& path, const ParameterValues& over
     if (!root["model"]) r.fail(root, "the hybrid system needs 'model: FILE' (a model file, relative to this one)");
     const std::filesystem::path model_path = std::filesystem::path(path).parent_path() / r.text(root["model"], "model file");
     out.model_file = model_path.lexically_normal().string();
+    if (!required_model.empty() && out.model_file != required_model) {
+      r.fail(root["model"], "the model file must be the one this system carries, not '" + r.text(root["model"], "model file") + "'");
+    }
     ParameterValues values = overrides;
     if (root["parameters"]) {
       const YAML::Node p = root["parameters"];

@@ -24,6 +24,9 @@ struct HybridFile {
 /// Throws InputError at the offending line: unknown keys, domains or
 /// contacts, a controller whose gains do not fit the inputs, a relabelling
 /// transition on a model without a relabel map.
-HybridFile read_hybrid_yaml(const std::string& path, const ParameterValues& overrides = {});
+/// With `required_model` (a lexically normal path): the file's `model:`
+/// must resolve to it, checked before any model file is read (a pickled
+/// system carries its model; a tampered one must not read another file).
+HybridFile read_hybrid_yaml(const std::string& path, const ParameterValues& overrides = {}, const std::string& required_model = "");
 
 }  // namespace eom
