@@ -185,7 +185,7 @@ Run add_gait(CLI::App& app) {
   sub->add_option("FILE", o->file, "Hybrid system file (.yaml), see docs/hybrid-format.md")->required();
   sub->add_option("--q0", o->q0, "Initial guess, configuration (default: the file's 'initial:')");
   sub->add_option("--qd0", o->qd0, "Initial guess, velocity");
-  sub->add_option("--tolerance", o->tolerance, "|P(z) - z| at the fixed point (default 1e-10)")->check(CLI::PositiveNumber);
+  sub->add_option("--tolerance", o->tolerance, "|P(z) - z| at the fixed point (default 1e-10)")->check(positive_number());
   sub->add_option("--format", o->format, "text or json")->check(CLI::IsMember({"text", "json"}));
   sub->add_option("--plot", o->plot, "Plot the map's convergence from nearby starts to an .svg file");
   sub->add_option("--plot-steps", o->plot_steps, "Steps of the map in the plot (default 12)")->check(CLI::Range(1, 1000));

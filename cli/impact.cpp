@@ -203,7 +203,7 @@ Run add_impact(CLI::App& app) {
                 "Also the impact map's analytic partials dqd_plus_dq (along q's tangent directions) and "
                 "dqd_plus_dqd_minus");
   sub->add_option("--mu", o->mu, "Friction coefficient: warn when an impulse leaves the friction cone")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number());
   sub->add_option("--restitution", o->restitution, "Restitution e in [0, 1] (default 0: plastic impact)");
   sub->add_option("--format", o->format, "text or json")->check(CLI::IsMember({"text", "json"}));
   sub->add_option("--precision", o->precision, "Decimals in text (default 4)")->check(CLI::Range(0, 17));

@@ -324,9 +324,9 @@ Run add_simulate(CLI::App& app) {
   auto o = std::make_shared<SimulateOptions>();
   CLI::App* sub = app.add_subcommand("simulate", "Run a hybrid system (a walking robot): impacts, per-step metrics, samples");
   sub->add_option("FILE", o->file, "Hybrid system file (.yaml), see docs/hybrid-format.md")->required();
-  sub->add_option("--steps", o->steps, "Stop after this many impacts")->check(CLI::NonNegativeNumber);
-  sub->add_option("--tf", o->tf, "Stop at this time, s (default: the file's, else 10); --steps never runs past it")->check(CLI::NonNegativeNumber);
-  sub->add_option("--dt", o->dt, "Time between samples, s (default 0.01; impacts are always sampled)")->check(CLI::PositiveNumber);
+  sub->add_option("--steps", o->steps, "Stop after this many impacts")->check(non_negative_number());
+  sub->add_option("--tf", o->tf, "Stop at this time, s (default: the file's, else 10); --steps never runs past it")->check(non_negative_number());
+  sub->add_option("--dt", o->dt, "Time between samples, s (default 0.01; impacts are always sampled)")->check(positive_number());
   add_checks_option(sub, o->checks, "");
   sub->add_option("--q0", o->q0, "Initial configuration (default: the file's 'initial:')");
   sub->add_option("--qd0", o->qd0, "Initial velocity (default: the file's, else zero)");

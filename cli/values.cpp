@@ -1,6 +1,8 @@
 #include "values.hpp"
 
 #include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -237,7 +239,7 @@ void add_budget_option(CLI::App* sub, double& budget) {
   sub->add_option("--budget", budget,
                   fmt::format("Work budget for expanding closed forms, in term products (default {:g}, a few seconds); "
                               "past it the command stops and says what to do instead", kDefaultBudget))
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
 }
 
 void add_exact_options(CLI::App* sub, ModelOptions& options) {
@@ -259,6 +261,24 @@ ModelSpec read_spec_for_cli(const std::string& path, const ModelOptions& options
   read_and_build(path, options, overrides, spec, warnings, true);
   return spec;
 }
+
+namespace {
+CLI::Validator number_at_least(double low, bool strict, const char* name) {
+  return CLI::Validator(
+      [low, strict, name](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (end == text.c_str() || *end != '\0' || !std::isfinite(v) || (strict ? !(v > low) : !(v >= low))) {
+          return fmt::format("must be a finite {} number, not '{}'", name, text.size() > 40 ? text.substr(0, 40) + "..." : text);
+        }
+        return "";
+      },
+      strict ? "POSITIVE" : "NONNEGATIVE");
+}
+}  // namespace
+
+CLI::Validator non_negative_number() { return number_at_least(0, false, "non-negative"); }
+CLI::Validator positive_number() { return number_at_least(0, true, "positive"); }
 
 Model load_model_for_cli(const std::string& path, const ModelOptions& options, const ParameterValues& overrides,
                          std::vector<std::string>* warnings) {

@@ -19,6 +19,11 @@ struct HybridFile;
 
 namespace eom::cli {
 
+/// Validators for numeric options: finite, >= 0 (or > 0). CLI11's own
+/// NonNegativeNumber and PositiveNumber print DBL_MAX in 309 digits.
+CLI::Validator non_negative_number();
+CLI::Validator positive_number();
+
 /// Splits "D, C,G" at commas into trimmed, non-empty items.
 std::vector<std::string> split_list(const std::string& text);
 

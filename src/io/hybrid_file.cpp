@@ -46,6 +46,13 @@ double number(const Reader& r, const YAML::Node& node, const std::string& what) 
   return v;
 }
 
+bool boolean(const Reader& r, const YAML::Node& node, const std::string& what) {
+  const std::string v = r.text(node, what);
+  if (v == "true" || v == "yes" || v == "on") return true;
+  if (v == "false" || v == "no" || v == "off") return false;
+  r.fail(node, what + " is true or false, not '" + (v.size() > 40 ? v.substr(0, 40) + "..." : v) + "'");
+}
+
 // A number >= `low` (or > low when `strict`).
 double bounded(const Reader& r, const YAML::Node& node, const std::string& what, double low, bool strict) {
   const double v = number(r, node, what);
@@ -221,7 +228,7 @@ HzdSpec hzd_spec(const Reader& r, const YAML::Node& node, const Model& model, co
     const YAML::Node b = desired["bezier"];
     r.expect_map(b, "the Bezier polynomials", kBezierKeys);
     if (!b["phase"] || !b["alpha"]) r.fail(b, "bezier needs 'phase: [theta+, theta-]' (the phase at the start and end of a step) and 'alpha'");
-    if (b["impact_invariant"]) spec.impact_invariant = b["impact_invariant"].as<bool>();
+    if (b["impact_invariant"]) spec.impact_invariant = boolean(r, b["impact_invariant"], "impact_invariant");
     const YAML::Node phase = b["phase"];
     if (spec.impact_invariant && phase.IsScalar()) {
       vc.theta_minus = number(r, phase, "bezier phase");  // theta+ follows from the impact
@@ -469,7 +476,7 @@ HybridFile read_hybrid_yaml(const std::string& path, const ParameterValues& over
           r.expect_map(reset, "the reset", kResetKeys);
           if (reset["impact"]) t.arriving = contacts(r, reset["impact"], model, "reset impact");
           if (reset["release"]) t.releasing = contacts(r, reset["release"], model, "reset release");
-          if (reset["relabel"]) t.relabel = reset["relabel"].as<bool>();
+          if (reset["relabel"]) t.relabel = boolean(r, reset["relabel"], "relabel");
           if (t.relabel && model.relabel.empty()) {
             r.fail(reset["relabel"], "the model has no relabel map (add 'relabel:' to " + out.model_file + ")");
           }

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "support/bad_run.hpp"
@@ -239,6 +240,41 @@ INSTANTIATE_TEST_SUITE_P(
                      "the guard's contact 'foot1' is held in domain 'ss'"},
         test::BadRun{"guard_never_counts", "simulate " + hybrid("gz.yaml", kDomain + "transitions:\n  - {from: ss, guard: {expression: 'sin(100000*th1)', after: 100}}\n" + kStart) + " --tf 5",
                      "without counting"},
+        test::BadRun{"relabel_not_a_boolean", "simulate " + hybrid("rb.yaml", kDomain + "transitions:\n  - {from: ss, guard: {contact: foot2}, reset: {relabel: 1e9}}\n" + kStart),
+                     "rb.yaml:5: error: relabel is true or false, not '1e9'"},
+        test::BadRun{"tf_not_finite", "simulate " + hybrid("tf.yaml", kDomain + kStart + "simulate: {tf: 1e400}\n"), "tf.yaml:5: error: tf '1e400': value is not finite"},
+        test::BadRun{"tf_negative", "simulate " + hybrid("tn.yaml", kDomain + kStart + "simulate: {tf: -1}\n"), "tn.yaml:5: error: tf must be >= 0, not -1"},
+        test::BadRun{"steps_fraction", "simulate " + hybrid("sf.yaml", kDomain + kStart + "simulate: {steps: 2.5}\n"), "steps must be a whole number of impacts"},
+        test::BadRun{"dt_zero", "simulate " + hybrid("dz.yaml", kDomain + kStart + "simulate: {dt: 0}\n"), "dz.yaml:5: error: dt must be > 0, not 0"},
+        test::BadRun{"dt_tiny", "simulate " + hybrid("dtt.yaml", kDomain + kStart + "simulate: {dt: 1e-12}\n"), "samples, beyond the budget of 1000000"},
+        test::BadRun{"after_negative", "simulate " + hybrid("an.yaml", kDomain + "transitions:\n  - {from: ss, guard: {contact: foot2, after: -1}}\n" + kStart),
+                     "an.yaml:5: error: guard 'after' must be >= 0, not -1"},
+        test::BadRun{"max_step_negative", "simulate " + hybrid("ms.yaml", kDomain + kStart + "integrator: {max_step: -1}\n"), "max_step must be >= 0, not -1"},
+        test::BadRun{"epsilon_complex", "simulate " + test::write_temp_file("ec.yaml", [] {
+                       std::string t = read_file(kBiped);
+                       t.replace(t.find("epsilon: 0.1"), 12, "epsilon: sqrt(-1)");
+                       t.replace(t.find("model: three_link.yaml"), 22, "model: " + std::string(EOM_SOURCE_DIR) + "/examples/three_link.yaml");
+                       return t;
+                     }()),
+                     "hzd epsilon 'sqrt(-1)': value is not a real number"},
+        test::BadRun{"steps_beyond_the_budget", "simulate " + kWalk + " --steps 1000000000", "1000000000 steps asked, beyond the budget of 100000 impacts"},
+        test::BadRun{"a_model_file", "simulate " + std::string(EOM_SOURCE_DIR) + "/examples/three_link.yaml",
+                     "this is a model file; simulate and gait take a hybrid system file"},
+        test::BadRun{"missing_model_located", "gait " + test::write_temp_file("mm.yaml", "name: x\nmodel: nowhere/robot.yaml\n" + kDomain),
+                     "mm.yaml:2: error: the model file 'nowhere/robot.yaml' is not there"},
+        test::BadRun{"alias_bomb", "simulate " + test::write_temp_file("bomb.yaml", [] {
+                       // 9 levels of 9 aliases: 9^9 nodes if each alias were visited anew
+                       std::string t = "a0: &a0 [x, x, x, x, x, x, x, x, x]\n";
+                       for (int k = 1; k < 10; ++k) {
+                         std::string items;
+                         for (int i = 0; i < 9; ++i) items += fmt::format("{}*a{}", i > 0 ? ", " : "", k - 1);
+                         t += fmt::format("a{0}: &a{0} [{1}]\n", k, items);
+                       }
+                       return t;
+                     }()),
+                     "unknown key 'a0' in the hybrid system"},
+        test::BadRun{"mu_negative", "impact " + std::string(EOM_SOURCE_DIR) + "/examples/three_link.yaml --contact foot2 --q '0 0 0 0 0' --qd '0 0 0 0 0' --mu -1",
+                     "--mu: must be a finite non-negative number, not '-1'"},
         test::BadRun{"guard_both", "simulate " + hybrid("b.yaml", kDomain + "transitions:\n  - {from: ss, guard: {contact: foot2, expression: th1}}\n" + kStart),
                      "the guard needs either 'contact'"},
         test::BadRun{"guard_symbol", "simulate " + hybrid("e.yaml", kDomain + "transitions:\n  - {from: ss, guard: {expression: th7 - 1}}\n" + kStart),

@@ -25,7 +25,9 @@ inline constexpr bool is_comparable_v = is_comparable<S>::value;
 // Why D is singular, in the user's names: the joint whose subtree carries no
 // mass or inertia along it (built only on the error path).
 template <typename Scalar>
-[[noreturn]] void throw_singular(const char* function, const ModelTpl<Scalar>& model, int link) {
+[[noreturn]] void throw_singular(const char* function, const ModelTpl<Scalar>& model, int link, bool finite = true) {
+  // not a number: the state (a huge or non-finite coordinate), not the model
+  if (!finite) throw ArgumentError(std::string(function) + ": the mass matrix is not finite at this configuration (a coordinate too large?)");
   const bool free = model.joint_type[link] == JointType::kFree;
   throw ArgumentError(std::string(function) + ": the mass matrix is singular: " +
                       (free ? "the free joint" : "coordinate '" + model.coordinate_name[model.joint_q_index[link]] + "'") + " of link '" +
@@ -52,7 +54,11 @@ void factor_mass_matrix(const char* function, const ModelTpl<Scalar>& model, Dat
   for (auto t = data.velocity_tree_order.rbegin(); t != data.velocity_tree_order.rend(); ++t) {
     const int k = *t;
     if constexpr (is_comparable_v<Scalar>) {
-      if (!(H(k, k) > 0)) throw_singular(function, model, link_of_velocity(model, k));
+      if (!(H(k, k) > 0)) {
+        bool finite = true;
+        if constexpr (std::is_same_v<Scalar, double>) finite = data.D.allFinite();
+        throw_singular(function, model, link_of_velocity(model, k), finite);
+      }
     }
     for (int i = parent[k]; i >= 0; i = parent[i]) {
       const Scalar a = H(k, i) / H(k, k);
