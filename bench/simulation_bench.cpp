@@ -73,17 +73,21 @@ double scipy_seconds(double* strike_time, int* rhs_calls) {
   return seconds;
 }
 
+// range(0) = 1: the physical checks on, as users run it (their margins are
+// root functions: a constrained dynamics per root evaluation); 0: off
 void walker_one_step(benchmark::State& state) {
   const Walker& w = walker();
+  eom::HybridSystem system = w.file.system;
+  if (state.range(0) == 0) system.checks.set_all(eom::CheckPolicy::kOff);
   eom::SimulationOptions options = w.file.options;
   options.max_events = 1;
   options.t_final = 10;
-  options.sample_dt = 0;  // no samples between impacts: the step only
+  options.sample_dt = options.t_final;  // no samples between impacts: the step only
   double t = 0, total = 0;
   long calls = 0;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
-    const eom::HybridTrajectory traj = eom::simulate(w.file.system, w.file.initial_domain, w.gait.q, w.gait.qd, options);
+    const eom::HybridTrajectory traj = eom::simulate(system, w.file.initial_domain, w.gait.q, w.gait.qd, options);
     total += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     t = traj.t_final;
     calls = traj.rhs_evaluations;
@@ -103,7 +107,7 @@ void walker_one_step(benchmark::State& state) {
     state.SetLabel("SciPy: absent or failed");
   }
 }
-BENCHMARK(walker_one_step)->Unit(benchmark::kMicrosecond);
+BENCHMARK(walker_one_step)->ArgName("checks")->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
 
 void walker_fixed_point(benchmark::State& state) {
   const Walker& w = walker();

@@ -12,7 +12,7 @@ export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp"
 export UBSAN_OPTIONS="print_stacktrace=1"
 status=0
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-  -DEOM_BUILD_FUZZ=ON -DEOM_BUILD_TESTS=OFF -DEOM_BUILD_BENCH=OFF -DEOM_BUILD_CLI=OFF \
+  -DEOM_BUILD_FUZZ=ON -DEOM_BUILD_TESTS=OFF -DEOM_BUILD_BENCH=OFF -DEOM_BUILD_CLI=OFF -DEOM_BUILD_PYTHON=OFF \
   -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined" >/dev/null
 cmake --build build-fuzz -j "$(nproc)"
 declare -A max_len=([yaml]=65536 [urdf]=65536 [expression]=8192 [hybrid]=16384)

@@ -180,8 +180,9 @@ int domain_argument(const HybridSystem& s, const py::handle& domain) {
 
 void set_gains(HybridSystem& s, int domain, const py::dict& gains) {
   Controller& c = s.domains[static_cast<std::size_t>(domain)].controller;
-  for (const auto& [key, value] : gains) {
-    const std::string k = key.cast<std::string>();
+  for (const auto& item : gains) {
+    const py::handle value = item.second;  // a name the lambdas below may capture (not a structured binding)
+    const std::string k = item.first.cast<std::string>();
     const auto vector = [&](Eigen::VectorXd& v, Eigen::Index size, const char* what) {
       Eigen::VectorXd x = value.cast<Eigen::VectorXd>();
       // empty: none (no PD gains on an HZD controller, no torque limit)

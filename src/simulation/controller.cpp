@@ -25,6 +25,7 @@ ControllerWorkspace::ControllerWorkspace(const Model& model, const Controller& c
   zero_input.setZero(nu);
   actuated_rate.setZero(nu);
   qdd.setZero(n);
+  force.setZero(model.ncontact_row);
   lu = Eigen::PartialPivLU<Eigen::MatrixXd>(nu);
 }
 
@@ -97,6 +98,8 @@ void compute_controller_inputs(const Model& model, Data& data, const Controller&
   if (c.kind == Controller::Kind::kHzd) {
     w.qdd = w.a0;
     w.qdd.noalias() += data.qdd_du * u;  // dqdd/du from hzd_inputs, still in data
+    w.force = data.contact_force;        // lambda at u = 0, from the same solve
+    w.force.noalias() += data.contact_force_du * u;
     w.qdd_valid = true;
   }
   for (int i = 0; i < u.size(); ++i) {

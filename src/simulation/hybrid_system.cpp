@@ -224,9 +224,13 @@ class HybridRun {
   }
   // u and the held contacts' forces at x (the constrained dynamics at u)
   void forces(double t, const OdeIntegrator::ConstRef& x) {
-    inputs(t, x);
+    const ControllerWorkspace* w = inputs(t, x);
     if (domain().contacts.empty()) {
       force_.setZero();
+      return;
+    }
+    if (w->qdd_valid) {  // the HZD controller's solve has them already
+      force_ = w->force;
       return;
     }
     compute_constrained_dynamics(m_, data_, x.head(n_), x.tail(n_), u_, domain().contacts, s_.stabilisation);

@@ -45,7 +45,9 @@ const VecX<Scalar>& compute_constrained_dynamics(const ModelTpl<Scalar>& model, 
 ///   dqdd/du = (D^-1 - D^-1 J^T (J D^-1 J^T)^-1 J D^-1) B,
 /// from the factors already there (the constrained dynamics are affine in u:
 /// qdd(u) = qdd(0) + dqdd/du u) — nu solves, no new factorisation. What
-/// input-output linearisation needs. Into data.qdd_du (nv x nu); overwrites
+/// input-output linearisation needs. Into data.qdd_du (nv x nu), and the
+/// contact forces' response into data.contact_force_du (ncontact_row x nu:
+/// lambda(u) = lambda(0) + dlambda/du u, 0 on rows not held); overwrites
 /// the scratch data.rhs and data.contact_rhs. No allocation.
 template <typename Scalar>
 const MatX<Scalar>& compute_constrained_input_response(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, ContactSet active);

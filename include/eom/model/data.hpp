@@ -84,6 +84,7 @@ struct DataTpl {
   VecX<Scalar> contact_force;    // lambda, N: D qdd + C qd + G = B u + J^T lambda (ncontact_row)
   VecX<Scalar> contact_impulse;  // Lambda, N s: D (qd+ - qd-) = J^T Lambda (ncontact_row)
   MatX<Scalar> qdd_du;           // dqdd/du with the contacts held (compute_constrained_input_response) (nv x nu)
+  MatX<Scalar> contact_force_du; // dlambda/du with them held, the same call: lambda(u) = lambda(0) + this u (ncontact_row x nu)
   VecX<Scalar> qd_plus;          // velocity just after the impact (compute_impact)  (nv)
   VecX<Scalar> contact_v_plus;   // J qd+: every contact row's velocity after it     (ncontact_row)
   VecX<Scalar> reset_q, reset_qd;  // state after impact and relabel (compute_reset) (nq, nv)

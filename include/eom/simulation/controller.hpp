@@ -50,6 +50,7 @@ struct ControllerWorkspace {
   Eigen::VectorXd actuated_rate;           // B^T qd (kPd)
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   bool qdd_valid = false;                  // qdd holds the constrained qdd at u (kHzd)
+  Eigen::VectorXd force;                   // the held contacts' forces at u, stacked rows (kHzd: lambda(0) + dlambda/du u)
 };
 
 /// The inputs `controller` gives at (t, q, qd) with `contacts` held (for the

@@ -76,12 +76,14 @@ template <typename Scalar>
 const MatX<Scalar>& compute_constrained_input_response(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, ContactSet active) {
   detail::check_contacts("compute_constrained_input_response", model, data, active);
   const int m = detail::active_rows(model, active);
+  data.contact_force_du.setZero();
   for (int i = 0; i < model.nu; ++i) {
     // the KKT system with r1 = b_i, r2 = 0: lambda_i = -(J D^-1 J^T)^-1 J D^-1 b_i, then D^-1 (b_i + J^T lambda_i)
     auto column = data.qdd_du.col(i);
     column = model.input_matrix.col(i);
     data.contact_rhs.head(m).setZero();
     detail::solve_contact_kkt(data, m, column, data.rhs);
+    for (int a = 0; a < m; ++a) data.contact_force_du(data.active_row[static_cast<std::size_t>(a)], i) = data.contact_rhs[a];
   }
   return data.qdd_du;
 }

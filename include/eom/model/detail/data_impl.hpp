@@ -67,6 +67,7 @@ DataTpl<Scalar>::DataTpl(const ModelTpl<Scalar>& model)
       contact_force(VecX<Scalar>::Zero(model.ncontact_row)),
       contact_impulse(VecX<Scalar>::Zero(model.ncontact_row)),
       qdd_du(MatX<Scalar>::Zero(model.nv, model.nu)),
+      contact_force_du(MatX<Scalar>::Zero(model.ncontact_row, model.nu)),
       qd_plus(VecX<Scalar>::Zero(model.nv)),
       contact_v_plus(VecX<Scalar>::Zero(model.ncontact_row)),
       reset_q(VecX<Scalar>::Zero(model.nq)),
