@@ -31,7 +31,7 @@ demo: build
 	@echo
 	@echo "== eom simulate: 20 steps of it, as an animation and a plot to open =="
 	@$(BUILD)/eom simulate examples/three_link_walking.yaml --steps 20 --animate $(BUILD)/walk.html --plot $(BUILD)/walk.svg > $(BUILD)/walk.txt
-	@sed -n '1,5p;21,23p' $(BUILD)/walk.txt
+	@sed -n '1,6p;24p' $(BUILD)/walk.txt
 	@echo "   open $(BUILD)/walk.html (play, pause, time slider) and $(BUILD)/walk.svg"
 	@echo
 	@echo "== Python: import eom (PYTHONPATH=$(BUILD)/python /usr/bin/python3), the biped's D at (i) =="
