@@ -32,9 +32,9 @@ inline void run_hybrid_case(const std::string& path) {
   // the gait search on the same system (with contacts held or none: a
   // contact-free section was a segmentation fault), on a small budget
   GaitOptions g;
-  g.max_iterations = 2;
-  g.max_step_time = 0.05;
-  g.max_integrator_steps = 2000;
+  g.max_iterations = 1;  // the section, the map, its Jacobian, one Newton step
+  g.max_step_time = 0.02;
+  g.max_integrator_steps = 500;
   try {
     find_periodic_gait(h.system, h.initial_domain, h.q0, h.qd0, g);
   } catch (const ArgumentError&) {

@@ -352,14 +352,13 @@ void HybridRun::check_located(int k, double t, const Eigen::VectorXd& x) {
 }
 
 void HybridRun::sample(double t, const Eigen::VectorXd& x) {
-  const ControllerWorkspace* w = inputs(t, x);
+  margins(t, x, true);  // the inputs, the held contacts' forces, world kinematics
   const bool hzd = domain().controller.kind == Controller::Kind::kHzd;
   out_.t.push_back(t);
   out_.q.push_back(x.head(n_));
   out_.qd.push_back(x.tail(n_));
   out_.domain.push_back(domain_);
-  out_.y.push_back(hzd ? w->y : Eigen::VectorXd());
-  margins(t, x, true);
+  out_.y.push_back(hzd ? workspaces_[static_cast<std::size_t>(domain_)].y : Eigen::VectorXd());
   out_.u.push_back(u_);
   out_.contact_force.push_back(force_);
   Eigen::VectorXd heights(m_.ncontact);
