@@ -104,7 +104,14 @@ void compute_controller_inputs(const Model& model, Data& data, const Controller&
   }
   for (int i = 0; i < u.size(); ++i) {
     if (!std::isfinite(u[i])) {
-      throw ArgumentError(fmt::format("controller: input {} is not finite at t = {:.9g}", model.input_name[static_cast<std::size_t>(i)], t));
+      // what overflowed, where a gain can: the gains as the law uses them
+      std::string gains;
+      if (c.kind == Controller::Kind::kHzd) {
+        gains = fmt::format(" (hzd gains kp/epsilon^2 = {:.3g}, kd/epsilon = {:.3g})", c.hzd_kp / (c.epsilon * c.epsilon), c.hzd_kd / c.epsilon);
+      } else if (c.kind == Controller::Kind::kPd) {
+        gains = fmt::format(" (pd gains kp = {:.3g}, kd = {:.3g})", c.kp[i], c.kd[i]);
+      }
+      throw ArgumentError(fmt::format("controller: input {} is not finite at t = {:.9g}{}", model.input_name[static_cast<std::size_t>(i)], t, gains));
     }
   }
 }
