@@ -1,6 +1,7 @@
 #include "eom/simulation/periodic_gait.hpp"
 
 #include <cmath>
+#include <map>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -175,13 +176,29 @@ void check_orbit(const HybridSystem& system, PeriodicGait& g, const GaitOptions&
   sim.integrator.rtol = 1e-11;
   sim.integrator.atol = 1e-12;
   sim.step_budget = options.max_integrator_steps;
+  // the whole step under `warn`, so that a failure is reported at its worst,
+  // then refused if its check's policy is `error`
+  HybridSystem watched = system;
+  PhysicalChecks& c = watched.checks;
+  for (CheckPolicy* p : {&c.lift_off, &c.slip, &c.penetration, &c.impact, &c.fall, &c.joint_limits, &c.start}) {
+    if (*p == CheckPolicy::kError) *p = CheckPolicy::kWarn;
+  }
   HybridTrajectory traj;
   try {
-    traj = simulate(system, g.section.domain, g.q, g.qd, sim);
-  } catch (const PhysicsError& e) {
-    throw GaitError(fmt::format("the periodic orbit found (period {:.6g} s, spectral radius {:.4g}) is not physical; from the start of its "
-                                "step: {}",
-                                g.period, g.spectral_radius, e.what()));
+    traj = simulate(watched, g.section.domain, g.q, g.qd, sim);
+  } catch (const PhysicsError& e) {  // not expected: every check warns
+    throw GaitError(std::string("the periodic orbit found is not physical: ") + e.what());
+  }
+  const PhysicalChecks& asked = system.checks;
+  const std::map<std::string, CheckPolicy> policy = {{"lift_off", asked.lift_off}, {"slip", asked.slip},     {"penetration", asked.penetration},
+                                                     {"impact", asked.impact},     {"fall", asked.fall},     {"joint_limits", asked.joint_limits},
+                                                     {"start", asked.start}};
+  for (const CheckViolation& v : traj.warnings) {
+    if (policy.at(v.check) == CheckPolicy::kError) {
+      throw GaitError(fmt::format("the periodic orbit found (period {:.6g} s, spectral radius {:.4g}) is not physical; from the start of its "
+                                  "step: {}",
+                                  g.period, g.spectral_radius, v.message));
+    }
   }
   const std::vector<StepMetrics> m = step_metrics(system, traj);
   if (!m.empty()) {
