@@ -9,7 +9,7 @@ void add_checks_option(CLI::App* sub, std::string& policy, const std::string& wh
 
 void apply_checks_option(HybridSystem& system, const std::string& policy) {
   if (policy.empty()) return;
-  system.checks.set_all(policy == "error" ? CheckPolicy::kError : policy == "warn" ? CheckPolicy::kWarn : CheckPolicy::kOff);
+  if (const auto parsed = parse_check_policy(policy)) system.checks.set_all(*parsed);  // --checks allows the three names only
 }
 
 nlohmann::ordered_json violations_json(const std::vector<CheckViolation>& violations) {

@@ -138,9 +138,7 @@ Eigen::VectorXd vector_argument(const py::object& x, const char* what) {
 CheckPolicy policy_argument(const py::handle& x, const std::string& what) {
   if (!py::isinstance<py::str>(x)) throw py::type_error(what + " must be 'error', 'warn' or 'off'");
   const std::string p = x.cast<std::string>();
-  if (p == "error") return CheckPolicy::kError;
-  if (p == "warn") return CheckPolicy::kWarn;
-  if (p == "off") return CheckPolicy::kOff;
+  if (const auto parsed = parse_check_policy(p)) return *parsed;
   throw ArgumentError("unknown policy '" + p + "' for " + what + "; the policies are error, warn and off");
 }
 
@@ -152,13 +150,11 @@ void set_checks(PhysicalChecks& c, const py::object& checks) {
     return;
   }
   if (!py::isinstance<py::dict>(checks)) throw py::type_error("checks must be a policy ('error', 'warn', 'off') or a dict of them");
-  const std::vector<std::string> names = {"lift_off", "slip", "penetration", "impact", "fall", "joint_limits", "start"};
-  CheckPolicy* slots[] = {&c.lift_off, &c.slip, &c.penetration, &c.impact, &c.fall, &c.joint_limits, &c.start};
   for (const auto& [key, value] : checks.cast<py::dict>()) {
     const std::string k = py::str(key).cast<std::string>();
-    const auto it = std::find(names.begin(), names.end(), k);
-    if (it == names.end()) throw ArgumentError("unknown check '" + k + "'" + did_you_mean(k, names));
-    *slots[it - names.begin()] = policy_argument(value, "check '" + k + "'");
+    CheckPolicy* p = c.policy(k);
+    if (p == nullptr) throw ArgumentError("unknown check '" + k + "'" + did_you_mean(k, PhysicalChecks::names()));
+    *p = policy_argument(value, "check '" + k + "'");
   }
 }
 

@@ -23,7 +23,6 @@ namespace {
 const std::vector<std::string> kTopKeys = {"name", "model", "parameters", "ground", "domains", "transitions", "initial", "integrator", "simulate",
                                            "checks"};
 const std::vector<std::string> kGroundKeys = {"height", "slope", "friction"};
-const std::vector<std::string> kCheckKeys = {"all", "lift_off", "slip", "penetration", "impact", "fall", "joint_limits", "start"};
 const std::vector<std::string> kDomainKeys = {"name", "contacts", "controller"};
 const std::vector<std::string> kControllerKeys = {"type", "joints", "kp", "kd", "reference", "u", "phase", "outputs", "desired",
                                                   "epsilon", "torque_limit"};
@@ -62,40 +61,39 @@ double bounded(const Reader& r, const YAML::Node& node, const std::string& what,
 
 CheckPolicy policy(const Reader& r, const YAML::Node& node, const std::string& what) {
   const std::string p = r.text(node, what);
-  if (p == "error") return CheckPolicy::kError;
-  if (p == "warn") return CheckPolicy::kWarn;
-  if (p == "off") return CheckPolicy::kOff;
+  if (const auto parsed = parse_check_policy(p)) return *parsed;
   r.fail(node, "unknown policy '" + p + "' for " + what + did_you_mean(p, {"error", "warn", "off"}) + "; the policies are error, warn and off");
 }
 
 // checks: {lift_off: warn, penetration: {policy: error, tolerance: 0.01}, fall: {link: torso, height: 0.3}, ...}
 void read_checks(const Reader& r, const YAML::Node& node, const Model& model, PhysicalChecks& c) {
-  r.expect_map(node, "the checks", kCheckKeys);
+  std::vector<std::string> keys = PhysicalChecks::names();
+  keys.push_back("all");
+  r.expect_map(node, "the checks", keys);
   if (node["all"]) c.set_all(policy(r, node["all"], "all checks"));
-  const auto one = [&](const char* key, CheckPolicy& p, const std::vector<std::string>& settings, const std::function<void(const YAML::Node&)>& read) {
+  // each check: a policy, or {policy: ..., and its settings}
+  const auto one = [&](const std::string& key, const std::vector<std::string>& settings, const std::function<void(const YAML::Node&)>& read) {
+    CheckPolicy& p = *c.policy(key);
     const YAML::Node n = node[key];
     if (!n) return;
     if (n.IsScalar()) {
-      p = policy(r, n, std::string("check '") + key + "'");
+      p = policy(r, n, "check '" + key + "'");
       return;
     }
     std::vector<std::string> keys = settings;
     keys.push_back("policy");
-    r.expect_map(n, std::string("check '") + key + "'", keys);
-    if (n["policy"]) p = policy(r, n["policy"], std::string("check '") + key + "'");
+    r.expect_map(n, "check '" + key + "'", keys);
+    if (n["policy"]) p = policy(r, n["policy"], "check '" + key + "'");
     if (read) read(n);
   };
-  one("lift_off", c.lift_off, {}, {});
-  one("slip", c.slip, {}, {});
-  one("impact", c.impact, {}, {});
-  one("joint_limits", c.joint_limits, {}, {});
-  one("penetration", c.penetration, {"tolerance"}, [&](const YAML::Node& n) {
+  for (const char* plain : {"lift_off", "slip", "impact", "joint_limits"}) one(plain, {}, {});
+  one("penetration", {"tolerance"}, [&](const YAML::Node& n) {
     if (n["tolerance"]) c.penetration_tolerance = bounded(r, n["tolerance"], "penetration tolerance", 0, false);
   });
-  one("start", c.start, {"tolerance"}, [&](const YAML::Node& n) {
+  one("start", {"tolerance"}, [&](const YAML::Node& n) {
     if (n["tolerance"]) c.start_tolerance = bounded(r, n["tolerance"], "start tolerance", 0, false);
   });
-  one("fall", c.fall, {"link", "height"}, [&](const YAML::Node& n) {
+  one("fall", {"link", "height"}, [&](const YAML::Node& n) {
     if (n["link"]) {
       const std::string link = r.text(n["link"], "fall link");
       c.fall_link = model.link_index(link);

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "eom/algorithm/check.hpp"
+#include "eom/algorithm/contact.hpp"
 #include "eom/algorithm/kinematics.hpp"
 #include "xml_escape.hpp"
 
@@ -180,10 +181,7 @@ std::string html_animation(const Model& model, const std::vector<double>& t, con
     for (int l = 0; l < nlink; ++l) {
       if (com_point[static_cast<std::size_t>(l)] >= 0) add(data.link_p_WL[l] + data.link_R_WL[l] * model.link_com[l]);
     }
-    for (int c = 0; c < model.ncontact; ++c) {
-      const int l = model.contact_link[static_cast<std::size_t>(c)];
-      add(data.link_p_WL[l] + data.link_R_WL[l] * model.contact_point[static_cast<std::size_t>(c)]);
-    }
+    for (int c = 0; c < model.ncontact; ++c) add(contact_point_W(model, data, c));
     points.push_back(f);
   }
 

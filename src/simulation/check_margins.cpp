@@ -91,10 +91,6 @@ void CheckMargins::evaluate(int domain, const Data& data, const Eigen::VectorXd&
                             const Eigen::Ref<const Eigen::VectorXd>& qd, const Eigen::VectorXd& u, Eigen::Ref<Eigen::VectorXd> g) const {
   const Model& m = system_.model;
   const ContactSet held = system_.domains[static_cast<std::size_t>(domain)].contacts;
-  const auto point = [&](int c) {
-    const int link = m.contact_link[c];
-    return Vec3<double>(data.link_p_WL[link] + data.link_R_WL[link] * m.contact_point[c]);
-  };
   for (std::size_t k = 0; k < items_.size(); ++k) {
     const Item& it = items_[k];
     double v = 1;
@@ -109,7 +105,7 @@ void CheckMargins::evaluate(int domain, const Data& data, const Eigen::VectorXd&
         }
         break;
       case Kind::kPenetration:
-        if (!held.contains(it.index)) v = system_.ground.height_of(point(it.index)) + system_.checks.penetration_tolerance;
+        if (!held.contains(it.index)) v = system_.ground.height_of(contact_point_W(m, data, it.index)) + system_.checks.penetration_tolerance;
         break;
       case Kind::kFall:
         v = system_.ground.height_of(data.link_p_WL[it.index]) - system_.checks.fall_height;

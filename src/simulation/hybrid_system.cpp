@@ -105,13 +105,28 @@ const char* run_end_name(RunEnd end) {
   return "";
 }
 
-const char* check_policy_name(CheckPolicy policy) {
-  switch (policy) {
-    case CheckPolicy::kError: return "error";
-    case CheckPolicy::kWarn: return "warn";
-    case CheckPolicy::kOff: return "off";
+std::optional<CheckPolicy> parse_check_policy(std::string_view name) {
+  if (name == "error") return CheckPolicy::kError;
+  if (name == "warn") return CheckPolicy::kWarn;
+  if (name == "off") return CheckPolicy::kOff;
+  return std::nullopt;
+}
+
+const std::vector<std::string>& PhysicalChecks::names() {
+  static const std::vector<std::string> kNames = {"lift_off", "slip", "penetration", "impact", "fall", "joint_limits", "start"};
+  return kNames;
+}
+
+const CheckPolicy* PhysicalChecks::policy(std::string_view name) const {
+  const CheckPolicy* slots[] = {&lift_off, &slip, &penetration, &impact, &fall, &joint_limits, &start};  // in names() order
+  for (std::size_t k = 0; k < names().size(); ++k) {
+    if (names()[k] == name) return slots[k];
   }
-  return "";
+  return nullptr;
+}
+
+CheckPolicy* PhysicalChecks::policy(std::string_view name) {
+  return const_cast<CheckPolicy*>(static_cast<const PhysicalChecks*>(this)->policy(name));
 }
 
 namespace {
@@ -168,11 +183,10 @@ class HybridRun {
         ode_(
             2 * n_, [this](double t, OdeIntegrator::ConstRef x, OdeIntegrator::Ref xd) { rhs(t, x, xd); }, nt_ + margins_.size(),
             [this](double t, OdeIntegrator::ConstRef x, OdeIntegrator::Ref g) { roots(t, x, g); }, directions(), bounded(options.integrator)) {
-    for (const Domain& d : s_.domains) {
-      workspaces_.emplace_back(m_, d.controller);
-      forces_needed_.push_back(false);
+    for (std::size_t k = 0; k < s_.domains.size(); ++k) {
+      workspaces_.emplace_back(m_, s_.domains[k].controller);
+      forces_needed_.push_back(margins_.needs_forces(static_cast<int>(k)));
     }
-    for (std::size_t k = 0; k < s_.domains.size(); ++k) forces_needed_[k] = margins_.needs_forces(static_cast<int>(k));
     for (const Transition& tr : s_.transitions) guard_work_.emplace_back(tr.guard.workspace_size());
     ode_.set_step_limit(o_.step_budget);
   }
@@ -195,10 +209,7 @@ class HybridRun {
     return d;
   }
   const Domain& domain() const { return s_.domains[static_cast<std::size_t>(domain_)]; }
-  Vec3<double> contact_point(int c) const {
-    const int link = m_.contact_link[c];
-    return Vec3<double>(data_.link_p_WL[link] + data_.link_R_WL[link] * m_.contact_point[c]);
-  }
+  Vec3<double> contact_point(int c) const { return contact_point_W(m_, data_, c); }
   double contact_height(int c) const { return s_.ground.height_of(contact_point(c)); }
   // a guard's value, after forward kinematics into data
   double guard_value(int k, const OdeIntegrator::ConstRef& x) {

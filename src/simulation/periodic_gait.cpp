@@ -1,7 +1,6 @@
 #include "eom/simulation/periodic_gait.hpp"
 
 #include <cmath>
-#include <map>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -179,9 +178,8 @@ void check_orbit(const HybridSystem& system, PeriodicGait& g, const GaitOptions&
   // the whole step under `warn`, so that a failure is reported at its worst,
   // then refused if its check's policy is `error`
   HybridSystem watched = system;
-  PhysicalChecks& c = watched.checks;
-  for (CheckPolicy* p : {&c.lift_off, &c.slip, &c.penetration, &c.impact, &c.fall, &c.joint_limits, &c.start}) {
-    if (*p == CheckPolicy::kError) *p = CheckPolicy::kWarn;
+  for (const std::string& name : PhysicalChecks::names()) {
+    if (*watched.checks.policy(name) == CheckPolicy::kError) *watched.checks.policy(name) = CheckPolicy::kWarn;
   }
   HybridTrajectory traj;
   try {
@@ -189,12 +187,8 @@ void check_orbit(const HybridSystem& system, PeriodicGait& g, const GaitOptions&
   } catch (const PhysicsError& e) {  // not expected: every check warns
     throw GaitError(std::string("the periodic orbit found is not physical: ") + e.what());
   }
-  const PhysicalChecks& asked = system.checks;
-  const std::map<std::string, CheckPolicy> policy = {{"lift_off", asked.lift_off}, {"slip", asked.slip},     {"penetration", asked.penetration},
-                                                     {"impact", asked.impact},     {"fall", asked.fall},     {"joint_limits", asked.joint_limits},
-                                                     {"start", asked.start}};
   for (const CheckViolation& v : traj.warnings) {
-    if (policy.at(v.check) == CheckPolicy::kError) {
+    if (*system.checks.policy(v.check) == CheckPolicy::kError) {
       throw GaitError(fmt::format("the periodic orbit found (period {:.6g} s, spectral radius {:.4g}) is not physical; from the start of its "
                                   "step: {}",
                                   g.period, g.spectral_radius, v.message));

@@ -149,9 +149,8 @@ ImpactInvariance make_impact_invariant(VirtualConstraints& vc, const HybridSyste
   out.q_minus = q;
   const int strike = striking_contact(model, tr);
   if (strike >= 0) {
-    const int link = model.contact_link[static_cast<std::size_t>(strike)];
     compute_forward_kinematics(model, data, q);
-    out.guard_height = system.ground.height_of(data.link_p_WL[link] + data.link_R_WL[link] * model.contact_point[static_cast<std::size_t>(strike)]);
+    out.guard_height = system.ground.height_of(contact_point_W(model, data, strike));
     if (std::abs(out.guard_height) > 1e-6) {
       throw ArgumentError(fmt::format("hzd: at the end of the step (phase {:.6g}) contact '{}' is {:.3g} m {} the ground: the last "
                                       "Bezier coefficients must put the striking point on it",

@@ -18,6 +18,15 @@ template <typename Scalar>
 void compute_contact_kinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const VecRef<Scalar>& q,
                                 const VecRef<Scalar>& qd);
 
+/// Contact c's point in the world from data's link poses (after
+/// compute_forward_kinematics or compute_contact_kinematics; not after
+/// compute_mass_matrix, which leaves poses relative to the root links).
+template <typename Scalar>
+Vec3<Scalar> contact_point_W(const ModelTpl<Scalar>& model, const DataTpl<Scalar>& data, int c) {
+  const int link = model.contact_link[static_cast<std::size_t>(c)];
+  return data.link_p_WL[static_cast<std::size_t>(link)] + data.link_R_WL[static_cast<std::size_t>(link)] * model.contact_point[static_cast<std::size_t>(c)];
+}
+
 /// Copies the contacts' current positions (data.contact_p_W, after
 /// compute_contact_kinematics) into data.contact_anchor_W: the points that
 /// Baumgarte stabilisation holds them at.

@@ -8,16 +8,18 @@
 // not look (off).
 #pragma once
 
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace eom {
 
 enum class CheckPolicy { kError, kWarn, kOff };
 
-/// "error", "warn", "off".
-const char* check_policy_name(CheckPolicy policy);
+/// The policy called `name` ("error", "warn", "off"), or none.
+std::optional<CheckPolicy> parse_check_policy(std::string_view name);
 
 /// The checks, each with its policy and what it allows (docs/hybrid-format.md#checks).
 struct PhysicalChecks {
@@ -40,8 +42,15 @@ struct PhysicalChecks {
   CheckPolicy start = CheckPolicy::kError;
   double start_tolerance = 1e-6;
 
+  /// The checks' names, as files, JSON and CheckViolation::check write them.
+  static const std::vector<std::string>& names();
+  /// The policy of the check called `name` (nullptr: no such check).
+  CheckPolicy* policy(std::string_view name);
+  const CheckPolicy* policy(std::string_view name) const;
   /// Every policy set to `p` (the tolerances kept).
-  void set_all(CheckPolicy p) { lift_off = slip = penetration = impact = fall = joint_limits = start = p; }
+  void set_all(CheckPolicy p) {
+    for (const std::string& n : names()) *policy(n) = p;
+  }
 };
 
 /// One check that failed, on one thing (a contact, a link, a coordinate, an input).

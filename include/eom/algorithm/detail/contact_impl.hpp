@@ -19,7 +19,7 @@ void compute_contact_kinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& 
   data.contact_J.setZero();
   for (int c = 0; c < model.ncontact; ++c) {
     const int link = model.contact_link[c];
-    const Vec3<Scalar> p = data.link_p_WL[link] + data.link_R_WL[link] * model.contact_point[c];
+    const Vec3<Scalar> p = contact_point_W(model, data, c);
     const Vec6<Scalar>& v = data.link_v_W[link];
     const Vec3<Scalar> w = v.template tail<3>();
     const Vec3<Scalar> pd = v.template head<3>() + w.cross(p);
