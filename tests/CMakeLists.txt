@@ -31,6 +31,7 @@ add_executable(eom_tests
   algorithm/jacobian_test.cpp
   algorithm/no_allocation_test.cpp
   algorithm/contact_test.cpp
+  algorithm/world_frame_test.cpp
   algorithm/derivatives_test.cpp
   algorithm/impact_derivatives_test.cpp
   algorithm/constrained_dynamics_derivatives_test.cpp

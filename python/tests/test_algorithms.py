@@ -321,3 +321,15 @@ def test_derivatives_are_the_finite_differences(name, floating, rng):
     D = eom.compute_mass_matrix(model, scratch, q)
     np.testing.assert_allclose(D @ a, -dq, atol=1e-8 * max(1, np.abs(dq).max()))  # at qdd = FD(tau): dqdd = -D^-1 dtau
     np.testing.assert_allclose(D @ Dinv, np.eye(model.nv), atol=1e-9)
+
+
+@pytest.mark.parametrize("name,floating", CASES)
+def test_link_poses_after_the_mass_matrix_are_forward_kinematics(name, floating, rng):
+    # Pinocchio's users read link poses after CRBA: they are the world's (issue 27)
+    _, model = load(name, floating)
+    q, _, _ = random_state(model, rng)
+    fk, crba = eom.Data(model), eom.Data(model)
+    eom.compute_forward_kinematics(model, fk, q)
+    eom.compute_mass_matrix(model, crba, q)
+    np.testing.assert_allclose(crba.link_R_WL, fk.link_R_WL, rtol=0, atol=1e-14)
+    np.testing.assert_allclose(crba.link_p_WL, fk.link_p_WL, rtol=0, atol=1e-14)

@@ -20,7 +20,7 @@ void compute_contact_kinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& 
 
 /// Contact c's point in the world from data's link poses (after
 /// compute_forward_kinematics or compute_contact_kinematics; not after
-/// compute_mass_matrix, which leaves poses relative to the root links).
+/// compute_mass_matrix, which computes the world-frame kinematics too).
 template <typename Scalar>
 Vec3<Scalar> contact_point_W(const ModelTpl<Scalar>& model, const DataTpl<Scalar>& data, int c) {
   const int link = model.contact_link[static_cast<std::size_t>(c)];

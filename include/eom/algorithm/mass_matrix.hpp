@@ -8,13 +8,12 @@ namespace eom {
 /// Mass matrix D(q), symmetric positive definite, with T = 1/2 qd^T D qd.
 /// Featherstone (2008) sec. 6.2, in world coordinates.
 ///
-/// D does not depend on where a root's subtree is (the joints on the world,
-/// a free joint's included: a rigid motion of a whole subtree leaves its kinetic
-/// energy's metric unchanged), so the root joints are held at zero and each
-/// root's subtree is computed in that root link's own frame: the link poses
-/// and joint axes this leaves in data are relative to their root link at rest,
-/// not the world. Call compute_forward_kinematics for the world's (frame_pose
-/// needs it).
+/// It leaves the world-frame kinematics in data exactly as
+/// compute_forward_kinematics does (link poses, joint axes, inertias), so that
+/// poses read after it are the world's. A free root's velocities are its
+/// link's twist: their rows are the momenta in its link frame. (Symbolic
+/// scalars instead hold the root joints at zero, in the root-frame scratch
+/// link_R_RL ..., so that no root coordinate enters D's expressions.)
 ///
 /// \param[in] q  generalized coordinates (dim model.nq)
 /// \return data.D (nv x nv); both triangles are filled

@@ -32,6 +32,14 @@ struct DataTpl {
   Mat6X<Scalar> joint_dS_W;                 // time derivative of joint_S_W  (6 x nv)
   Mat3X<Scalar> Pdot;                       // CoM velocity of each body, columns (3 x nbody)
 
+  // the closed forms' mass matrix (compute_mass_matrix for symbolic scalars):
+  // each root joint held at zero and each root's subtree in that root link's
+  // frame R, a rigid motion that D does not see. Scratch in R, never the world's
+  std::vector<Mat3<Scalar>> link_R_RL;  // orientation of link frame L in its root link's frame R (nlink)
+  std::vector<Vec3<Scalar>> link_p_RL;  // origin of L in R, m                  (nlink)
+  Mat6X<Scalar> joint_S_R;              // joint_S_W's axes about R's origin     (6 x nv)
+  std::vector<BodyInertia<Scalar>> link_I_R, composite_I_R;  // link_I_W, composite_I_W in R (nlink)
+
   // inertias and recursions
   std::vector<BodyInertia<Scalar>> composite_I_W; // inertia of the subtree rooted at link (nlink)
   std::vector<CoriolisFactor<Scalar>> composite_B_W; // Coriolis factor of the subtree (nlink)
@@ -95,6 +103,7 @@ struct DataTpl {
   // velocity_tree_order lists the velocities parents first
   std::vector<int> velocity_parent;      // (nv)
   std::vector<int> velocity_free_root;   // the last velocity of the free root joint above k, or -1 (nv)
+  std::vector<int> link_free_root;       // the free root link at or above each link, or -1 (nlink)
   std::vector<int> velocity_tree_order;  // (nv)
 
   // scratch

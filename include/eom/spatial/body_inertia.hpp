@@ -75,6 +75,28 @@ struct BodyInertia {
     return *this;
   }
 
+  /// The same body seen from a frame F at p with axes R (both given in this
+  /// frame): mass, first moment and rotational inertia about F's origin, in F.
+  BodyInertia in_frame(const Mat3<S>& R, const Vec3<S>& p) const {
+    BodyInertia out;
+    out.mass = mass;
+    const Vec3<S> h = first_moment;
+    out.first_moment.noalias() = R.transpose() * (h - mass * p);
+    // about p: I_O + (m |p|^2 - 2 h.p) 1 + h p^T + p h^T - m p p^T
+    Mat3<S> I_p = rotational + h * p.transpose() + p * h.transpose() - mass * p * p.transpose();
+    I_p.diagonal().array() += mass * p.squaredNorm() - S(2) * h.dot(p);
+    Mat3<S> I_pR;
+    I_pR.noalias() = I_p * R;
+    // R^T I_p R, one triangle mirrored: exactly symmetric, as D must be
+    for (int col = 0; col < 3; ++col) {
+      for (int row = 0; row <= col; ++row) {
+        out.rotational(row, col) = R.col(row).dot(I_pR.col(col));
+        out.rotational(col, row) = out.rotational(row, col);
+      }
+    }
+    return out;
+  }
+
   /// The 6x6 matrix.
   Mat6<S> matrix() const {
     Mat6<S> out;

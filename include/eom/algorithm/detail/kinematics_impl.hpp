@@ -57,59 +57,78 @@ void joint_sin_cos(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const V
   }
 }
 
-// A free joint's six unit twists about the world origin (velocities vi..vi+5):
+// Where the kinematics' loop writes: the world-frame fields, or, with the
+// roots at rest, the root-frame scratch (DataTpl's link_R_RL ...), so that a
+// field named for the world is never left holding another frame
+template <typename Scalar, bool roots_at_rest>
+struct KinematicsFields {
+  explicit KinematicsFields(DataTpl<Scalar>& data)
+      : R(roots_at_rest ? data.link_R_RL : data.link_R_WL),
+        p(roots_at_rest ? data.link_p_RL : data.link_p_WL),
+        S(roots_at_rest ? data.joint_S_R : data.joint_S_W),
+        I(roots_at_rest ? data.link_I_R : data.link_I_W) {}
+  std::vector<Mat3<Scalar>>& R;
+  std::vector<Vec3<Scalar>>& p;
+  Mat6X<Scalar>& S;
+  std::vector<BodyInertia<Scalar>>& I;
+};
+
+// A free joint's six unit twists about the frame's origin (velocities vi..vi+5):
 // along the link's axes, then about them through its origin p.
 template <typename Scalar>
-void free_joint_axes(DataTpl<Scalar>& data, int vi, const Mat3<Scalar>& R, const Vec3<Scalar>& p) {
+void free_joint_axes(Mat6X<Scalar>& S, int vi, const Mat3<Scalar>& R, const Vec3<Scalar>& p) {
   for (int k = 0; k < 3; ++k) {
     const Vec3<Scalar> a = R.col(k);
-    data.joint_S_W.col(vi + k).template head<3>() = a;
-    data.joint_S_W.col(vi + k).template tail<3>().setZero();
-    data.joint_S_W.col(vi + 3 + k).template head<3>() = p.cross(a);
-    data.joint_S_W.col(vi + 3 + k).template tail<3>() = a;
+    S.col(vi + k).template head<3>() = a;
+    S.col(vi + k).template tail<3>().setZero();
+    S.col(vi + 3 + k).template head<3>() = p.cross(a);
+    S.col(vi + 3 + k).template tail<3>() = a;
   }
 }
 
 // A root link held at rest, in its own frame: pose 1, its joint's axes those of
 // the zero pose (there the link's frame is the joint's)
 template <typename Scalar>
-void root_link_at_rest(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, int i) {
-  data.link_R_WL[i].setIdentity();
-  data.link_p_WL[i].setZero();
+void root_link_at_rest(const ModelTpl<Scalar>& model, KinematicsFields<Scalar, true>& out, int i) {
+  out.R[i].setIdentity();
+  out.p[i].setZero();
   const int vi = model.joint_v_index[i];
   const Vec3<Scalar>& axis = model.joint_axis[i];
   switch (model.joint_type[i]) {
     case JointType::kRevolute:
-      data.joint_S_W.col(vi).template head<3>().setZero();
-      data.joint_S_W.col(vi).template tail<3>() = axis;
+      out.S.col(vi).template head<3>().setZero();
+      out.S.col(vi).template tail<3>() = axis;
       break;
     case JointType::kPrismatic:
-      data.joint_S_W.col(vi).template head<3>() = axis;
-      data.joint_S_W.col(vi).template tail<3>().setZero();
+      out.S.col(vi).template head<3>() = axis;
+      out.S.col(vi).template tail<3>().setZero();
       break;
     case JointType::kFree:
-      free_joint_axes(data, vi, data.link_R_WL[i], data.link_p_WL[i]);
+      free_joint_axes(out.S, vi, out.R[i], out.p[i]);
       break;
     case JointType::kFixed:
       break;
   }
-  data.link_com_W[i] = model.link_com[i];
-  data.link_I_W[i] = BodyInertia<Scalar>::from_com(model.link_mass[i], model.link_com[i], model.link_inertia[i]);
+  out.I[i] = BodyInertia<Scalar>::from_com(model.link_mass[i], model.link_com[i], model.link_inertia[i]);
 }
 
 // The kinematics' loop. roots_at_rest: every joint on the world (a root of
 // the tree) is held at its zero, and each root's subtree is placed in that
 // root link's own frame instead of the world's: a rigid motion of the whole
-// subtree, which the mass matrix does not see (compute_mass_matrix); it skips
-// the root joints' motion and the roots' placements
+// subtree, which the mass matrix does not see. The closed forms' mass matrix
+// uses it (its expressions then carry no root coordinate to cancel); it writes
+// the root-frame scratch (KinematicsFields), never the world-frame fields
 template <typename Scalar, bool roots_at_rest>
 void forward_kinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const VecRef<Scalar>& q) {
   detail::joint_sin_cos<Scalar, roots_at_rest>(model, data, q);
+  KinematicsFields<Scalar, roots_at_rest> out(data);
   for (int i = 0; i < model.nlink; ++i) {
     const int parent = model.link_parent[i];
-    if (roots_at_rest && parent < 0) {
-      root_link_at_rest(model, data, i);
-      continue;
+    if constexpr (roots_at_rest) {
+      if (parent < 0) {
+        root_link_at_rest(model, out, i);
+        continue;
+      }
     }
     // joint frame J in the world, from the parent's pose and the placement
     // (a root at rest has pose 1: its children's J is their placement)
@@ -117,14 +136,14 @@ void forward_kinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, co
     Mat3<Scalar> R_WJ = X_PJ.R;
     Vec3<Scalar> p_WJ = X_PJ.p;
     if (parent >= 0 && !(roots_at_rest && model.link_parent[parent] < 0)) {
-      R_WJ.noalias() = data.link_R_WL[parent] * X_PJ.R;
-      p_WJ.noalias() = data.link_R_WL[parent] * X_PJ.p;
-      p_WJ += data.link_p_WL[parent];
+      R_WJ.noalias() = out.R[parent] * X_PJ.R;
+      p_WJ.noalias() = out.R[parent] * X_PJ.p;
+      p_WJ += out.p[parent];
     }
 
     // joint motion, and its unit twists about the world origin
-    Mat3<Scalar>& R_WL = data.link_R_WL[i];
-    Vec3<Scalar>& p_WL = data.link_p_WL[i];
+    Mat3<Scalar>& R_WL = out.R[i];
+    Vec3<Scalar>& p_WL = out.p[i];
     const int qi = model.joint_q_index[i];
     const int vi = model.joint_v_index[i];
     const JointType type = model.joint_type[i];
@@ -141,16 +160,16 @@ void forward_kinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, co
           R_WL.noalias() = R_WJ * axis_angle_rotation<Scalar>(model.joint_axis[i], data.joint_cos[i], data.joint_sin[i]);
         }
         p_WL = p_WJ;
-        data.joint_S_W.col(vi).template head<3>() = p_WJ.cross(axis_W);
-        data.joint_S_W.col(vi).template tail<3>() = axis_W;
+        out.S.col(vi).template head<3>() = p_WJ.cross(axis_W);
+        out.S.col(vi).template tail<3>() = axis_W;
         break;
       }
       case JointType::kPrismatic: {
         const Vec3<Scalar> axis_W = R_WJ * model.joint_axis[i];
         R_WL = R_WJ;
         p_WL = p_WJ + axis_W * q[qi];
-        data.joint_S_W.col(vi).template head<3>() = axis_W;
-        data.joint_S_W.col(vi).template tail<3>().setZero();
+        out.S.col(vi).template head<3>() = axis_W;
+        out.S.col(vi).template tail<3>().setZero();
         break;
       }
       case JointType::kFree: {
@@ -158,7 +177,7 @@ void forward_kinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, co
         R_WL.noalias() = R_WJ * quaternion_rotation<Scalar>(q[qi + 3], q[qi + 4], q[qi + 5], q[qi + 6]);
         p_WL.noalias() = R_WJ * q.template segment<3>(qi);
         p_WL += p_WJ;
-        free_joint_axes(data, vi, R_WL, p_WL);
+        free_joint_axes(out.S, vi, R_WL, p_WL);
         break;
       }
       case JointType::kFixed:
@@ -167,10 +186,10 @@ void forward_kinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, co
         break;
     }
 
-    // centre of mass and spatial inertia in the world
-    data.link_com_W[i] = p_WL + R_WL * model.link_com[i];
-    data.link_I_W[i] = BodyInertia<Scalar>::from_com(model.link_mass[i], data.link_com_W[i], R_WL,
-                                                      model.link_inertia[i]);
+    // centre of mass and spatial inertia in the world (the root's frame at rest)
+    const Vec3<Scalar> com = p_WL + R_WL * model.link_com[i];
+    if constexpr (!roots_at_rest) data.link_com_W[i] = com;
+    out.I[i] = BodyInertia<Scalar>::from_com(model.link_mass[i], com, R_WL, model.link_inertia[i]);
   }
 }
 

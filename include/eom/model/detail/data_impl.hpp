@@ -22,6 +22,11 @@ DataTpl<Scalar>::DataTpl(const ModelTpl<Scalar>& model)
       link_com_vel_W(model.nlink, Vec3<Scalar>::Zero()),
       joint_dS_W(Mat6X<Scalar>::Zero(6, model.nv)),
       Pdot(Mat3X<Scalar>::Zero(3, static_cast<Eigen::Index>(model.body_link.size()))),
+      link_R_RL(model.nlink, Mat3<Scalar>::Identity()),
+      link_p_RL(model.nlink, Vec3<Scalar>::Zero()),
+      joint_S_R(Mat6X<Scalar>::Zero(6, model.nv)),
+      link_I_R(model.nlink),
+      composite_I_R(model.nlink),
       composite_I_W(model.nlink),
       composite_B_W(model.nlink),
       link_a_W(model.nlink, Vec6<Scalar>::Zero()),
@@ -75,6 +80,7 @@ DataTpl<Scalar>::DataTpl(const ModelTpl<Scalar>& model)
       contact_anchor_W(Mat3X<Scalar>::Constant(3, model.ncontact, std::numeric_limits<Scalar>::quiet_NaN())),
       velocity_parent(model.nv, -1),
       velocity_free_root(model.nv, -1),
+      link_free_root(model.nlink, -1),
       rhs(VecX<Scalar>::Zero(model.nv)),
       D_factor(MatX<Scalar>::Zero(model.nv, model.nv)),
       active_row(static_cast<std::size_t>(model.ncontact_row), 0),
@@ -89,8 +95,14 @@ DataTpl<Scalar>::DataTpl(const ModelTpl<Scalar>& model)
     const int parent = model.link_parent[i];
     int above = parent >= 0 ? last_velocity[parent] : -1;
     const int v0 = model.joint_v_index[i];
-    if (parent < 0 && model.joint_type[i] == JointType::kFree) free_root[i] = v0 + 5;
-    if (parent >= 0) free_root[i] = free_root[parent];
+    if (parent < 0 && model.joint_type[i] == JointType::kFree) {
+      free_root[i] = v0 + 5;
+      link_free_root[i] = i;
+    }
+    if (parent >= 0) {
+      free_root[i] = free_root[parent];
+      link_free_root[i] = link_free_root[parent];
+    }
     for (int k = 0; k < joint_nv(model.joint_type[i]); ++k) {
       velocity_parent[v0 + k] = above;
       velocity_free_root[v0 + k] = parent >= 0 ? free_root[i] : -1;
