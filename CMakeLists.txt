@@ -15,10 +15,19 @@ option(EOM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer"
 
 include(GNUInstallDirs)
 include(cmake/warnings.cmake)
+# The sanitizers instrument the product (the libraries and the eom program);
+# the test harness is linked with their runtime but not instrumented: its
+# bugs are not the product's, and instrumenting gtest's and the tests'
+# templates doubled the sanitizer build (docs/development.md)
+set(EOM_SANITIZE_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
 if(EOM_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
+function(eom_instrument target)
+  if(EOM_SANITIZE)
+    target_compile_options(${target} PRIVATE ${EOM_SANITIZE_FLAGS})
+  endif()
+endfunction()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
@@ -31,18 +40,22 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(SUNDIALS 6 REQUIRED CONFIG)  # CVODE: hybrid simulation
 
+# The libraries, floor by floor (docs/architecture.md: which room each source
+# lives in, what it may include; tests/architecture checks both).
+#
 # eom::dynamics, the numeric library: model, algorithms, URDF reading. No
 # computer algebra (GiNaC, CLN) and C++17 public headers, so that it fits into
 # a controller's code base (ROS 2 among them).
 add_library(eom_dynamics
+  src/core/check.cpp
+  src/core/error.cpp
+  src/spatial/sin_cos.cpp
   src/model/joint.cpp
   src/model/model.cpp
   src/model/data.cpp
-  src/spatial/sin_cos.cpp
   src/model/inertia_check.cpp
   src/model/lump_fixed_links.cpp
   src/model/add_contact.cpp
-  src/algorithm/check.cpp
   src/algorithm/kinematics.cpp
   src/algorithm/jacobian.cpp
   src/algorithm/energy.cpp
@@ -60,7 +73,6 @@ add_library(eom_dynamics
   src/algorithm/derivatives.cpp
   src/algorithm/impact_derivatives.cpp
   src/algorithm/constrained_dynamics_derivatives.cpp
-  src/io/error.cpp
   src/io/text_file.cpp
   src/io/model_description.cpp
   src/io/urdf_document.cpp
@@ -76,15 +88,38 @@ target_include_directories(eom_dynamics PUBLIC
 target_link_libraries(eom_dynamics PUBLIC Eigen3::Eigen PRIVATE fmt::fmt PkgConfig::TINYXML PkgConfig::SLEEF ${urdfdom_LIBRARIES} console_bridge)
 target_include_directories(eom_dynamics SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 eom_set_warnings(eom_dynamics)
+eom_instrument(eom_dynamics)
 
-# eom::eom, everything: model files with expressions (YAML), closed forms,
-# code generation, trajectories, plots
+# eom::simulation, walking without computer algebra: hybrid systems,
+# controllers, compiled expressions, the integrator (CVODE), periodic gaits,
+# step metrics, trajectories, plots and animations, compiled systems (.eomc).
+# C++17; no GiNaC, CLN or yaml-cpp in its headers or on its link line.
+add_library(eom_simulation
+  src/simulation/expression_program.cpp
+  src/simulation/ode_integrator.cpp
+  src/simulation/controller.cpp
+  src/simulation/hybrid_system.cpp
+  src/simulation/check_margins.cpp
+  src/simulation/periodic_gait.cpp
+  src/simulation/step_metrics.cpp
+  src/simulation/compiled_system.cpp
+  src/trajectory/polynomial.cpp
+  src/plot/svg_plot.cpp
+  src/plot/animation.cpp
+)
+add_library(eom::simulation ALIAS eom_simulation)
+set_target_properties(eom_simulation PROPERTIES EXPORT_NAME simulation POSITION_INDEPENDENT_CODE ON)
+target_compile_features(eom_simulation PUBLIC cxx_std_17)
+target_link_libraries(eom_simulation PUBLIC eom_dynamics PRIVATE fmt::fmt nlohmann_json::nlohmann_json SUNDIALS::cvode_shared)
+eom_set_warnings(eom_simulation)
+eom_instrument(eom_simulation)
+
+# eom::eom, everything: expressions and closed forms (GiNaC), code
+# generation, model files and hybrid files (YAML)
 add_library(eom
-  src/io/expression.cpp
-  src/io/exact_numbers.cpp
-  src/io/yaml.cpp
-  src/io/build_model.cpp
-  src/io/hybrid_file.cpp
+  src/symbolic/exact_numbers.cpp
+  src/symbolic/expression.cpp
+  src/symbolic/build_model.cpp
   src/symbolic/trig_poly.cpp
   src/symbolic/trig_poly_instances.cpp
   src/symbolic/derive.cpp
@@ -93,30 +128,25 @@ add_library(eom
   src/symbolic/output.cpp
   src/symbolic/lagrange.cpp
   src/symbolic/change_of_coordinates.cpp
-  src/symbolic/expression_program.cpp
   src/symbolic/compile_program.cpp
-  src/trajectory/polynomial.cpp
-  src/plot/svg_plot.cpp
-  src/plot/animation.cpp
+  src/symbolic/virtual_constraints.cpp
   src/codegen/traced.cpp
   src/codegen/traced_instances.cpp
   src/codegen/codegen.cpp
-  src/simulation/ode_integrator.cpp
-  src/simulation/controller.cpp
-  src/simulation/hybrid_system.cpp
-  src/simulation/check_margins.cpp
-  src/simulation/virtual_constraints.cpp
-  src/simulation/periodic_gait.cpp
-  src/simulation/step_metrics.cpp
+  src/files/yaml.cpp
+  src/files/energy_file.cpp
+  src/files/load_model.cpp
+  src/files/hybrid_file.cpp
 )
 add_library(eom::eom ALIAS eom)
 target_compile_features(eom PUBLIC cxx_std_20)
 target_include_directories(eom PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(eom PUBLIC eom_dynamics Eigen3::Eigen PkgConfig::GINAC PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json SUNDIALS::cvode_shared)
+target_link_libraries(eom PUBLIC eom_simulation eom_dynamics Eigen3::Eigen PkgConfig::GINAC PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
 set_target_properties(eom PROPERTIES POSITION_INDEPENDENT_CODE ON)
 eom_set_warnings(eom)
+eom_instrument(eom)
 
 if(EOM_BUILD_CLI)
   add_subdirectory(cli)
@@ -141,7 +171,7 @@ endif()
 # installation: headers, library, and a package config for find_package(eom)
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/eom DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS eom_dynamics eom EXPORT eomTargets
+install(TARGETS eom_dynamics eom_simulation eom EXPORT eomTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT eomTargets NAMESPACE eom:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/eom)

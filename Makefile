@@ -3,13 +3,29 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 
-.PHONY: demo test test-sanitize fuzz bench build deps clean
+.PHONY: demo test test-sanitize fuzz bench build deps deps-test deps-bench clean
+
+# Ninja where it is installed (install-deps installs it); a build folder made
+# by another generator is reconfigured from scratch (its objects are rebuilt)
+GENERATOR := $(if $(shell command -v ninja 2>/dev/null),Ninja,Unix Makefiles)
+define configure
+	@if [ -f $(1)/CMakeCache.txt ] && ! grep -q "CMAKE_GENERATOR:INTERNAL=$(GENERATOR)$$" $(1)/CMakeCache.txt; then \
+	  rm -rf $(1)/CMakeCache.txt $(1)/CMakeFiles; fi
+	@cmake -S . -B $(1) -G "$(GENERATOR)" $(2) >/dev/null
+endef
 
 deps:
 	@bash scripts/install-deps.sh
 
+deps-test:
+	@bash scripts/install-deps.sh --test
+
+deps-bench:
+	@bash scripts/install-deps.sh --bench
+
+# what the demo runs: the library, the eom program and the Python module
 build: deps
-	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
+	$(call configure,$(BUILD),-DCMAKE_BUILD_TYPE=Release -DEOM_BUILD_TESTS=OFF -DEOM_BUILD_BENCH=OFF -DEOM_BUILD_PYTHON=ON)
 	@cmake --build $(BUILD) -j $(JOBS)
 
 demo: build
@@ -38,20 +54,25 @@ demo: build
 	@PYTHONPATH=$(BUILD)/python /usr/bin/python3 -c "import eom, numpy as np; m = eom.load_model('examples/three_link.yaml'); \
 	  print(np.round(eom.mass_matrix(m, eom.Data(m), [0.5, np.sqrt(3)/2, np.radians(150), np.radians(120), np.radians(30)]), 4))"
 
-test: build
+# the whole suite: everything the demo builds, and the tests (not the benchmarks)
+test: deps-test
+	$(call configure,$(BUILD),-DCMAKE_BUILD_TYPE=Release -DEOM_BUILD_TESTS=ON -DEOM_BUILD_BENCH=OFF -DEOM_BUILD_PYTHON=ON)
+	@cmake --build $(BUILD) -j $(JOBS)
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-test-sanitize: deps
+test-sanitize: deps-test
 # -O1 with line tables: ASan's advice; Eigen at -O0 made the suite twice as slow
 # for the same compile time. Asserts stay on (no NDEBUG)
-	@cmake -S . -B $(BUILD)-sanitize -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" -DEOM_SANITIZE=ON -DEOM_BUILD_BENCH=OFF -DEOM_BUILD_PYTHON=OFF >/dev/null
+	$(call configure,$(BUILD)-sanitize,-DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" -DEOM_SANITIZE=ON -DEOM_BUILD_TESTS=ON -DEOM_BUILD_BENCH=OFF -DEOM_BUILD_PYTHON=OFF)
 	@cmake --build $(BUILD)-sanitize -j $(JOBS)
 	@cd $(BUILD)-sanitize && LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp ctest --output-on-failure -j $(JOBS)
 
 fuzz:
 	@bash scripts/fuzz.sh
 
-bench: build
+bench: deps-bench
+	$(call configure,$(BUILD),-DCMAKE_BUILD_TYPE=Release -DEOM_BUILD_TESTS=ON -DEOM_BUILD_BENCH=ON -DEOM_BUILD_PYTHON=ON)
+	@cmake --build $(BUILD) -j $(JOBS)
 	@for b in $(BUILD)/bench/eom_bench_*; do $$b --benchmark_counters_tabular=true; done
 
 clean:

@@ -10,7 +10,7 @@
 #include <random>
 
 #include "eom/eom.hpp"
-#include "eom/io/build_model.hpp"
+#include "eom/files/load_model.hpp"
 
 namespace {
 

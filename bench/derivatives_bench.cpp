@@ -11,7 +11,7 @@
 #include <random>
 
 #include "eom/eom.hpp"
-#include "eom/io/build_model.hpp"
+#include "eom/files/load_model.hpp"
 #include "peers/peer.hpp"
 // `eom codegen --derivatives` headers written at build time
 #include "biped.hpp"

@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <map>
 
-#include "eom/io/build_model.hpp"
+#include "eom/files/load_model.hpp"
 #include "eom/symbolic/derive.hpp"
 #include "eom/symbolic/output.hpp"
 #include "eom/symbolic/recursive_form.hpp"

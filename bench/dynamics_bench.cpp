@@ -14,8 +14,8 @@
 #include <random>
 
 #include "eom/eom.hpp"
-#include "eom/io/build_model.hpp"
-#include "eom/io/model_spec.hpp"
+#include "eom/files/load_model.hpp"
+#include "eom/symbolic/model_spec.hpp"
 #include "peers/peer.hpp"
 
 namespace eom::bench {

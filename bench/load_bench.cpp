@@ -10,7 +10,7 @@
 #include <fstream>
 #include <string>
 
-#include "eom/io/build_model.hpp"
+#include "eom/files/load_model.hpp"
 #include "eom/io/load.hpp"
 
 #if EOM_BENCH_HAS_MUJOCO

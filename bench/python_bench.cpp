@@ -15,7 +15,7 @@
 #include <map>
 
 #include "eom/eom.hpp"
-#include "eom/io/build_model.hpp"
+#include "eom/files/load_model.hpp"
 
 namespace py = pybind11;
 

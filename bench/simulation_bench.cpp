@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "eom/io/hybrid_file.hpp"
+#include "eom/files/hybrid_file.hpp"
 #include "eom/simulation/periodic_gait.hpp"
 
 namespace {

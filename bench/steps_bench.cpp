@@ -26,8 +26,8 @@
 #include "baseline/per_joint_sincos.hpp"
 #include "eom/algorithm/detail/mass_matrix_impl.hpp"  // the CRBA pass alone
 #include "eom/eom.hpp"
-#include "eom/io/build_model.hpp"
-#include "eom/io/model_spec.hpp"
+#include "eom/files/load_model.hpp"
+#include "eom/symbolic/model_spec.hpp"
 
 namespace {
 

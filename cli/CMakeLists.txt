@@ -12,6 +12,7 @@ add_executable(eom_cli
   impact.cpp
   simulate.cpp
   gait.cpp
+  compile.cpp
   physical_checks_cli.cpp
   transform.cpp
   trajectory.cpp
@@ -25,6 +26,7 @@ add_executable(eom_cli
 set_target_properties(eom_cli PROPERTIES OUTPUT_NAME eom RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(eom_cli PRIVATE eom::eom CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 eom_set_warnings(eom_cli)
+eom_instrument(eom_cli)
 # CLI11 and nlohmann::json are header-only: compiled and optimised once per
 # file. A unity build compiles them once per batch instead (CI time).
 set_target_properties(eom_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 5)

@@ -9,7 +9,7 @@
 
 #include "commands.hpp"
 #include "eom/codegen/codegen.hpp"
-#include "eom/io/error.hpp"
+#include "eom/core/error.hpp"
 #include "output_file.hpp"
 #include "values.hpp"
 

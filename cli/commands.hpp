@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "eom/files/hybrid_file.hpp"
 #include "eom/symbolic/equations.hpp"
 
 namespace eom::cli {
@@ -35,6 +36,10 @@ Run add_impact(CLI::App& app);
 Run add_simulate(CLI::App& app);
 /// `eom gait`: a periodic gait and its stability.
 Run add_gait(CLI::App& app);
+/// `eom compile`: a hybrid file as a compiled system (.eomc).
+Run add_compile(CLI::App& app);
+/// A hybrid system file (.yaml, with --set values) or a compiled one (.eomc).
+HybridFile read_hybrid_input(const std::string& path, const std::vector<std::string>& set);
 /// `eom info`: a model's summary.
 Run add_info(CLI::App& app);
 /// `eom codegen`: a robot's dynamics as generated C++.

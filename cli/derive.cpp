@@ -2,9 +2,9 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "eom/io/build_model.hpp"
+#include "eom/files/load_model.hpp"
 #include "eom/symbolic/derive.hpp"
-#include "eom/symbolic/lagrange.hpp"
+#include "eom/files/energy_file.hpp"
 #include "eom/symbolic/output.hpp"
 #include "eom/symbolic/recursive_form.hpp"
 #include <fmt/format.h>

@@ -12,9 +12,9 @@
 
 #include "commands.hpp"
 #include "eom/eom.hpp"
-#include "eom/io/build_model.hpp"
-#include "eom/io/expression.hpp"
-#include "eom/symbolic/lagrange.hpp"
+#include "eom/files/load_model.hpp"
+#include "eom/symbolic/expression.hpp"
+#include "eom/files/energy_file.hpp"
 #include <Eigen/Cholesky>
 #include "text_table.hpp"
 #include "values.hpp"

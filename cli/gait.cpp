@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "eom/io/hybrid_file.hpp"
+#include "eom/files/hybrid_file.hpp"
 #include "eom/io/text_file.hpp"
 #include "eom/plot/svg_plot.hpp"
 #include "eom/simulation/periodic_gait.hpp"
@@ -67,7 +67,7 @@ std::string convergence_plot(const HybridFile& h, const PeriodicGait& g, int ste
 }
 
 void run_gait(const GaitCliOptions& o) {
-  HybridFile h = read_hybrid_yaml(o.file, parse_overrides(o.set));
+  HybridFile h = read_hybrid_input(o.file, o.set);
   const Model& model = h.system.model;
   set_initial_state(h, o.q0, o.qd0, "initial guess");
   if (!o.plot.empty() && !has_extension(o.plot, ".svg")) throw InputError({"--plot", 0}, "the plot goes to an .svg file");
@@ -182,7 +182,7 @@ void run_gait(const GaitCliOptions& o) {
 Run add_gait(CLI::App& app) {
   auto o = std::make_shared<GaitCliOptions>();
   CLI::App* sub = app.add_subcommand("gait", "Find a periodic gait (Poincaré fixed point, Newton) and its stability (eigenvalues)");
-  sub->add_option("FILE", o->file, "Hybrid system file (.yaml), see docs/hybrid-format.md")->required();
+  sub->add_option("FILE", o->file, "Hybrid system file (.yaml, docs/hybrid-format.md) or compiled system (.eomc, eom compile)")->required();
   sub->add_option("--q0", o->q0, "Initial guess, configuration (default: the file's 'initial:')");
   sub->add_option("--qd0", o->qd0, "Initial guess, velocity");
   sub->add_option("--tolerance", o->tolerance, "|P(z) - z| at the fixed point (default 1e-10)")->check(positive_number());

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "eom/io/error.hpp"
+#include "eom/core/error.hpp"
 #include "eom/model/inertia_check.hpp"
 #include "eom/spatial/inertia.hpp"
 #include "output_file.hpp"

@@ -8,7 +8,7 @@
 #include "commands.hpp"
 #include "eom/model/lump_fixed_links.hpp"
 #include "eom/eom.hpp"
-#include "eom/io/build_model.hpp"
+#include "eom/files/load_model.hpp"
 #include "output_file.hpp"
 #include "values.hpp"
 

@@ -6,7 +6,7 @@
 #include "commands.hpp"
 #include "eom/algorithm/jacobian.hpp"
 #include "eom/eom.hpp"
-#include "eom/io/build_model.hpp"
+#include "eom/files/load_model.hpp"
 #include "eom/symbolic/derive.hpp"
 #include "eom/symbolic/expression_printer.hpp"
 #include "output_file.hpp"

@@ -3,7 +3,7 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "eom/symbolic/lagrange.hpp"
+#include "eom/files/energy_file.hpp"
 #include "eom/symbolic/output.hpp"
 #include "output_file.hpp"
 #include "values.hpp"

@@ -8,8 +8,8 @@
 
 #include "commands.hpp"
 #include "output_file.hpp"
-#include "eom/algorithm/check.hpp"
-#include "eom/io/error.hpp"
+#include "eom/core/check.hpp"
+#include "eom/core/error.hpp"
 #include "eom/io/text_file.hpp"
 
 namespace {
@@ -78,6 +78,7 @@ int main(int argc, char** argv) {
   runs.push_back(eom::cli::add_impact(app));
   runs.push_back(eom::cli::add_simulate(app));
   runs.push_back(eom::cli::add_gait(app));
+  runs.push_back(eom::cli::add_compile(app));
   runs.push_back(eom::cli::add_info(app));
   runs.push_back(eom::cli::add_codegen(app));
 

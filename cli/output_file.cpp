@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "eom/io/error.hpp"
+#include "eom/core/error.hpp"
 
 namespace eom::cli {
 namespace {

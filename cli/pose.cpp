@@ -6,7 +6,7 @@
 
 #include "commands.hpp"
 #include "eom/algorithm/kinematics.hpp"
-#include "eom/io/build_model.hpp"
+#include "eom/files/load_model.hpp"
 #include "eom/model/data.hpp"
 #include "eom/symbolic/derive.hpp"
 #include "output_file.hpp"

@@ -13,7 +13,7 @@
 
 #include "commands.hpp"
 #include "eom/eom.hpp"
-#include "eom/io/hybrid_file.hpp"
+#include "eom/files/hybrid_file.hpp"
 #include "eom/simulation/step_metrics.hpp"
 #include "eom/io/text_file.hpp"
 #include "eom/plot/animation.hpp"
@@ -167,7 +167,7 @@ std::string csv(const Model& model, const HybridTrajectory& traj) {
 }
 
 void run_simulate(const SimulateOptions& o) {
-  HybridFile h = read_hybrid_yaml(o.file, parse_overrides(o.set));
+  HybridFile h = read_hybrid_input(o.file, o.set);
   const Model& model = h.system.model;
   // --steps asks for impacts within tf (the file's, else 10 s): never past it
   if (o.steps >= 0) h.options.max_events = o.steps;
@@ -323,7 +323,7 @@ void run_simulate(const SimulateOptions& o) {
 Run add_simulate(CLI::App& app) {
   auto o = std::make_shared<SimulateOptions>();
   CLI::App* sub = app.add_subcommand("simulate", "Run a hybrid system (a walking robot): impacts, per-step metrics, samples");
-  sub->add_option("FILE", o->file, "Hybrid system file (.yaml), see docs/hybrid-format.md")->required();
+  sub->add_option("FILE", o->file, "Hybrid system file (.yaml, docs/hybrid-format.md) or compiled system (.eomc, eom compile)")->required();
   sub->add_option("--steps", o->steps, "Stop after this many impacts")->check(non_negative_number());
   sub->add_option("--tf", o->tf, "Stop at this time, s (default: the file's, else 10); --steps never runs past it")->check(non_negative_number());
   sub->add_option("--dt", o->dt, "Time between samples, s (default 0.01; impacts are always sampled)")->check(positive_number());

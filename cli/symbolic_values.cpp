@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "eom/io/error.hpp"
+#include "eom/core/error.hpp"
 #include "eom/symbolic/expression_printer.hpp"
 #include "values.hpp"
 

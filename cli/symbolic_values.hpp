@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "eom/io/expression.hpp"
+#include "eom/symbolic/expression.hpp"
 #include "eom/spatial/types.hpp"
 #include "eom/symbolic/trig_poly.hpp"
 

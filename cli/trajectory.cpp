@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "eom/io/error.hpp"
+#include "eom/core/error.hpp"
 #include "eom/plot/svg_plot.hpp"
 #include "eom/symbolic/expression_printer.hpp"
 #include "eom/trajectory/polynomial.hpp"

@@ -4,7 +4,7 @@
 
 #include "commands.hpp"
 #include "eom/eom.hpp"
-#include "eom/io/build_model.hpp"
+#include "eom/files/load_model.hpp"
 #include "eom/symbolic/change_of_coordinates.hpp"
 #include "eom/symbolic/derive.hpp"
 #include "eom/symbolic/expression_printer.hpp"

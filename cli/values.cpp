@@ -9,14 +9,14 @@
 
 #include <unistd.h>
 
-#include "eom/algorithm/check.hpp"
-#include "eom/io/error.hpp"
-#include "eom/io/build_model.hpp"
-#include "eom/io/exact_numbers.hpp"
+#include "eom/core/check.hpp"
+#include "eom/core/error.hpp"
+#include "eom/files/load_model.hpp"
+#include "eom/symbolic/exact_numbers.hpp"
 #include "eom/symbolic/trig_poly.hpp"
-#include "eom/io/expression.hpp"
-#include "eom/io/hybrid_file.hpp"
-#include "eom/io/yaml.hpp"
+#include "eom/symbolic/expression.hpp"
+#include "eom/files/hybrid_file.hpp"
+#include "eom/files/yaml.hpp"
 #include <iostream>
 
 namespace eom::cli {

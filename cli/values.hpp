@@ -9,7 +9,8 @@
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
 
-#include "eom/io/model_spec.hpp"
+#include "eom/files/load_model.hpp"
+#include "eom/symbolic/model_spec.hpp"
 #include "eom/model/model.hpp"
 #include "eom/symbolic/derive.hpp"
 

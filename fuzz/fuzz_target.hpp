@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <string>
 
-#include "eom/algorithm/check.hpp"
-#include "eom/io/error.hpp"
-#include "eom/io/expression.hpp"
+#include "eom/core/check.hpp"
+#include "eom/core/error.hpp"
+#include "eom/symbolic/expression.hpp"
 
 #define EOM_FUZZ_ALLOWED_ERRORS                 \
   catch (const eom::InputError&) {              \

@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <string>
 
-#include "eom/io/hybrid_file.hpp"
+#include "eom/files/hybrid_file.hpp"
 #include "eom/simulation/ode_integrator.hpp"
 #include "eom/simulation/periodic_gait.hpp"
 

@@ -1,7 +1,7 @@
 // Fuzzes the URDF reader and the model builder, then the floating base,
 // lumping and the dynamics on whatever model comes out.
 #include "eom/eom.hpp"
-#include "eom/io/build_model.hpp"
+#include "eom/files/load_model.hpp"
 #include "eom/io/urdf.hpp"
 #include "fuzz_target.hpp"
 

@@ -1,7 +1,7 @@
 // Fuzzes the YAML model reader and the model builder.
 #include "eom/eom.hpp"
-#include "eom/io/build_model.hpp"
-#include "eom/io/yaml.hpp"
+#include "eom/files/load_model.hpp"
+#include "eom/files/yaml.hpp"
 #include "fuzz_target.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -3,8 +3,9 @@
 # everything is present it only runs dpkg-query and exits in well under a second.
 set -euo pipefail
 
+# what `make demo` needs: the library, the eom program, the Python module
 packages=(
-  g++ make cmake pkg-config
+  g++ make cmake ninja-build pkg-config
   libeigen3-dev          # linear algebra
   libsleef-dev           # vector sin and cos (the kinematics' joint angles)
   libginac-dev libcln-dev  # computer algebra (expressions, symbolic derivation)
@@ -13,23 +14,37 @@ packages=(
   libcli11-dev           # command line
   libfmt-dev             # formatting
   libsundials-dev        # CVODE: hybrid simulation (integration with event location)
-  chromium               # tests open the animation pages headless (draws, advances frames)
-  python3-scipy          # benchmark peer: solve_ivp with events, against eom simulate
   nlohmann-json3-dev     # JSON output
-  libgtest-dev           # tests
-  libbenchmark-dev       # benchmarks
-  python3-numpy python3-sympy  # tests run the generated Python and parse the JSON with SymPy
-  pybind11-dev python3-dev python3-pytest  # the Python module (import eom) and its tests
-  python3-matplotlib     # the Python examples' plots
-  python3-distributed    # Dask: the gait sweep scales out (examples/python/gait_sweep.py)
-  texlive-latex-base     # tests compile every LaTeX document eom writes (pdflatex)
-  # peers: agreement tests (DART) and side-by-side benchmarks (DART, KDL, MuJoCo)
-  libdart-dev libdart-utils-urdf-dev liborocos-kdl-dev libmujoco-dev
-  python3-dartpy python3-pykdl  # the Python bindings' per-call overhead, side by side
+  pybind11-dev python3-dev python3-numpy  # the Python module (import eom)
 )
 
-# extra packages for `make fuzz`: clang with libFuzzer
-if [[ "${1:-}" == "--fuzz" ]]; then packages+=(clang libclang-rt-14-dev); fi
+# what `make test` adds (--test): the test suite, its peers and the tools it
+# opens outputs with; `make bench` (--bench) adds the benchmarks' peers
+test_packages=(
+  libgtest-dev           # tests
+  python3-sympy python3-pytest  # the Python tests (the generated Python, SymPy closed forms)
+  python3-matplotlib     # the Python examples' plots
+  python3-distributed    # Dask: the gait sweep scales out (examples/python/gait_sweep.py)
+  chromium               # tests open the animation pages headless (draws, advances frames)
+  texlive-latex-base     # tests compile every LaTeX document eom writes (pdflatex)
+  libdart-dev libdart-utils-urdf-dev  # agreement tests (DART)
+)
+bench_packages=(
+  libbenchmark-dev       # benchmarks
+  python3-scipy          # the SciPy walker (solve_ivp with events) against eom simulate
+  liborocos-kdl-dev libmujoco-dev  # side-by-side peers (with DART)
+  python3-dartpy python3-pykdl     # the Python bindings' per-call overhead, side by side
+)
+
+for option in "$@"; do
+  case "$option" in
+    --test) packages+=("${test_packages[@]}") ;;
+    --bench) packages+=("${test_packages[@]}" "${bench_packages[@]}") ;;
+    # `make fuzz`: clang with libFuzzer
+    --fuzz) packages+=(clang libclang-rt-14-dev) ;;
+    *) echo "install-deps: unknown option $option (--test, --bench, --fuzz)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,4 +1,8 @@
 find_package(GTest REQUIRED)
+# the tests' own code at -O1: they time nothing, their work is in the library
+# (at the build's -O3), and -O3 on gtest's and Eigen's templates cost the
+# Release build a quarter of its time (docs/development.md)
+add_compile_options($<$<CONFIG:Release>:-O1>)
 # real robots for the URDF tests: read from shared/, never copied into the repository
 set(EOM_ROBOTS_DIR "${PROJECT_SOURCE_DIR}/../shared/robots" CACHE PATH "Folder of the shared robot URDFs")
 include(GoogleTest)
@@ -49,10 +53,11 @@ add_executable(eom_tests
   simulation/periodic_gait_test.cpp
   simulation/hzd_test.cpp
   simulation/physical_checks_test.cpp
+  simulation/compiled_system_test.cpp
   symbolic/expression_program_test.cpp
   plot/animation_test.cpp
 )
-target_link_libraries(eom_tests PRIVATE eom_test_support GTest::gtest_main)
+target_link_libraries(eom_tests PRIVATE eom_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
 # test files repeat gtest's and Eigen's templates: batch them (CI time)
 set_target_properties(eom_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 5)
 # it instantiates the model and Newton-Euler for AutoDiffScalar: alone, not in a batch
@@ -137,3 +142,8 @@ else()
     "SKIPPED: DART 6.12 (libdart-dev, libdart-utils-urdf-dev) not found, or a sanitizer build")
   set_tests_properties(DartAgreement.skipped PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED")
 endif()
+
+# the layering of docs/architecture.md: every include allowed, each room in its
+# library, and (--self-test) a forbidden include reported
+add_test(NAME architecture.layering
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/layering_test.py ${PROJECT_SOURCE_DIR} --self-test)

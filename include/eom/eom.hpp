@@ -1,9 +1,9 @@
 // Umbrella header: the numeric library, eom::dynamics (model, algorithms,
 // URDF reading). C++17, no computer algebra. Model files with expressions
-// (YAML) and closed forms are in eom::eom: eom/io/build_model.hpp, eom/symbolic/.
+// (YAML) and closed forms are in eom::eom: eom/symbolic/build_model.hpp, eom/symbolic/.
 #pragma once
 
-#include "eom/algorithm/check.hpp"
+#include "eom/core/check.hpp"
 #include "eom/algorithm/configuration.hpp"
 #include "eom/algorithm/constrained_dynamics.hpp"
 #include "eom/algorithm/contact.hpp"
@@ -19,7 +19,7 @@
 #include "eom/algorithm/mass_matrix.hpp"
 #include "eom/algorithm/regressor.hpp"
 #include "eom/algorithm/rnea.hpp"
-#include "eom/io/error.hpp"
+#include "eom/core/error.hpp"
 #include "eom/io/load.hpp"
 #include "eom/io/model_description.hpp"
 #include "eom/io/urdf.hpp"

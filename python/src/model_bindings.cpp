@@ -2,7 +2,7 @@
 #include <fmt/format.h>
 
 #include "bindings.hpp"
-#include "eom/io/build_model.hpp"
+#include "eom/files/load_model.hpp"
 
 namespace eom::python {
 

@@ -12,7 +12,7 @@
 #include <fmt/format.h>
 
 #include "bindings.hpp"
-#include "eom/io/hybrid_file.hpp"
+#include "eom/files/hybrid_file.hpp"
 #include "eom/io/text_file.hpp"
 #include "eom/simulation/periodic_gait.hpp"
 

@@ -6,7 +6,7 @@
 
 #include "bindings.hpp"
 #include "eom/codegen/codegen.hpp"
-#include "eom/io/build_model.hpp"
+#include "eom/files/load_model.hpp"
 #include "eom/symbolic/derive.hpp"
 #include "eom/symbolic/output.hpp"
 #include "eom/symbolic/recursive_form.hpp"

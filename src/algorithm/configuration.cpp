@@ -4,7 +4,7 @@
 
 #include <Eigen/Geometry>
 
-#include "eom/algorithm/check.hpp"
+#include "eom/core/check.hpp"
 #include "eom/spatial/rotation.hpp"
 
 namespace eom {

@@ -1,6 +1,6 @@
 #include "eom/algorithm/forward_dynamics.hpp"
 
-#include "eom/algorithm/check.hpp"
+#include "eom/core/check.hpp"
 #include "eom/algorithm/detail/mass_matrix_factor_impl.hpp"
 #include "eom/algorithm/detail/rnea_impl.hpp"
 #include "eom/algorithm/mass_matrix.hpp"

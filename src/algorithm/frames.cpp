@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "eom/algorithm/check.hpp"
+#include "eom/core/check.hpp"
 #include "eom/algorithm/jacobian.hpp"
 
 namespace eom {

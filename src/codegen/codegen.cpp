@@ -11,9 +11,9 @@
 #include "eom/algorithm/derivatives.hpp"
 #include "eom/algorithm/detail/contact_solve_impl.hpp"
 #include "eom/algorithm/detail/mass_matrix_factor_impl.hpp"
-#include "eom/codegen/local_frame_algorithms.hpp"
+#include "eom/algorithm/local_frame_algorithms.hpp"
 #include "eom/codegen/traced.hpp"
-#include "eom/io/error.hpp"
+#include "eom/core/error.hpp"
 #include "eom/model/lump_fixed_links.hpp"
 
 namespace eom {

@@ -6,9 +6,9 @@
 #include <map>
 #include <set>
 
-#include "eom/algorithm/check.hpp"
+#include "eom/core/check.hpp"
 #include "eom/model/inertia_check.hpp"
-#include "floating_base.hpp"
+#include "eom/io/detail/floating_base.hpp"
 
 namespace eom {
 namespace {

@@ -7,7 +7,7 @@
 #include <cstring>
 #include <fstream>
 
-#include "eom/io/error.hpp"
+#include "eom/core/error.hpp"
 
 namespace eom {
 namespace {

@@ -8,7 +8,7 @@
 #include <set>
 #include <sstream>
 
-#include "eom/io/error.hpp"
+#include "eom/core/error.hpp"
 
 namespace eom {
 namespace {

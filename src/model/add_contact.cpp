@@ -2,8 +2,8 @@
 
 #include <Eigen/LU>
 
-#include "eom/algorithm/check.hpp"
-#include "eom/io/error.hpp"
+#include "eom/core/check.hpp"
+#include "eom/core/error.hpp"
 
 namespace eom {
 

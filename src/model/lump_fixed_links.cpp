@@ -1,6 +1,6 @@
 #include "eom/model/lump_fixed_links.hpp"
 
-#include "eom/algorithm/check.hpp"
+#include "eom/core/check.hpp"
 #include "eom/spatial/body_inertia.hpp"
 
 namespace eom {

@@ -5,7 +5,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "eom/algorithm/check.hpp"
+#include "eom/core/check.hpp"
 #include "eom/algorithm/contact.hpp"
 #include "eom/algorithm/kinematics.hpp"
 #include "xml_escape.hpp"

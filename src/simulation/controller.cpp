@@ -5,7 +5,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "eom/algorithm/check.hpp"
+#include "eom/core/check.hpp"
 
 namespace eom {
 

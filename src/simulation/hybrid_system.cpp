@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-#include "eom/algorithm/check.hpp"
+#include "eom/core/check.hpp"
 #include "eom/algorithm/energy.hpp"
 #include "check_margins.hpp"
 

@@ -7,7 +7,7 @@
 #include <Eigen/QR>
 #include <fmt/format.h>
 
-#include "eom/algorithm/check.hpp"
+#include "eom/core/check.hpp"
 #include "eom/simulation/step_metrics.hpp"
 
 namespace eom {

@@ -9,7 +9,7 @@
 #include "eom/algorithm/energy.hpp"
 #include "eom/algorithm/gravity.hpp"
 #include "eom/algorithm/mass_matrix.hpp"
-#include "eom/io/error.hpp"
+#include "eom/core/error.hpp"
 #include "eom/model/data.hpp"
 #include "eom/symbolic/expression_printer.hpp"
 #include "eom/symbolic/trig_poly.hpp"

@@ -5,7 +5,7 @@
 #include <map>
 #include <sstream>
 
-#include "eom/algorithm/check.hpp"
+#include "eom/core/check.hpp"
 
 namespace eom {
 namespace {

@@ -2,7 +2,7 @@
 // symbols as TrigPolys, then the same algorithms as the numeric path.
 #include "eom/symbolic/derive.hpp"
 
-#include "eom/algorithm/check.hpp"
+#include "eom/core/check.hpp"
 #include "eom/algorithm/contact.hpp"
 #include "eom/algorithm/coriolis.hpp"
 #include "eom/algorithm/energy.hpp"
@@ -11,7 +11,7 @@
 #include "eom/algorithm/kinematics.hpp"
 #include "eom/algorithm/mass_matrix.hpp"
 #include "eom/algorithm/regressor.hpp"
-#include "eom/io/build_model.hpp"
+#include "eom/symbolic/build_model.hpp"
 #include "eom/model/data.hpp"
 
 #include <Eigen/LU>

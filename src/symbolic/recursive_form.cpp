@@ -6,7 +6,7 @@
 #include "eom/algorithm/detail/kinematics_impl.hpp"
 #include "eom/algorithm/detail/regressor_impl.hpp"
 #include "eom/algorithm/regressor.hpp"
-#include "eom/io/exact_numbers.hpp"
+#include "eom/symbolic/exact_numbers.hpp"
 #include "eom/model/detail/data_impl.hpp"
 #include "eom/model/detail/model_impl.hpp"
 #include "eom/model/model.hpp"
@@ -115,7 +115,7 @@ BodyInertia<Recorded> link_spatial_inertia(const ModelTpl<Recorded>& model, int 
 
 }  // namespace eom
 
-#include "eom/codegen/local_frame_algorithms.hpp"  // after link_spatial_inertia(Recorded)
+#include "eom/algorithm/local_frame_algorithms.hpp"  // after link_spatial_inertia(Recorded)
 
 namespace eom {
 namespace {

@@ -1,6 +1,6 @@
 #include "eom/symbolic/trig_poly.hpp"
 
-#include "eom/io/exact_numbers.hpp"
+#include "eom/symbolic/exact_numbers.hpp"
 
 #include <algorithm>
 #include <charconv>

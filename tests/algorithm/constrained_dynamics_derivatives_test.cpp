@@ -7,6 +7,7 @@
 // stabilisation.
 #include <gtest/gtest.h>
 
+#include "eom/files/load_model.hpp"
 #include "support/contact_models.hpp"
 #include "support/finite_differences.hpp"
 

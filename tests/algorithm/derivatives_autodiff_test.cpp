@@ -20,6 +20,7 @@
 #include "eom/algorithm/detail/impact_impl.hpp"
 #include "eom/algorithm/detail/kinematics_impl.hpp"
 #include "eom/algorithm/detail/rnea_impl.hpp"
+#include "eom/files/load_model.hpp"
 #include "eom/eom.hpp"
 #include "eom/model/detail/data_impl.hpp"
 #include "eom/model/detail/model_impl.hpp"

@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "eom/eom.hpp"
-#include "eom/io/build_model.hpp"
+#include "eom/files/load_model.hpp"
 #include "support/finite_differences.hpp"
 #include "support/random_model.hpp"
 

@@ -17,7 +17,7 @@
 #include <random>
 
 #include "eom/eom.hpp"
-#include "eom/io/build_model.hpp"
+#include "eom/files/load_model.hpp"
 #include "support/matrix_near.hpp"
 
 namespace eom {

@@ -12,7 +12,7 @@
 #include <fmt/format.h>
 
 #include "eom/eom.hpp"
-#include "eom/io/build_model.hpp"
+#include "eom/files/load_model.hpp"
 #include "support/run_command.hpp"
 
 namespace eom {

@@ -5,7 +5,7 @@
 #include <random>
 
 #include "eom/eom.hpp"
-#include "eom/io/build_model.hpp"
+#include "eom/files/load_model.hpp"
 #include "generated/three_link.hpp"
 #include "generated/three_link_regressor.hpp"
 #include "generated/two_link_arm.hpp"

@@ -6,7 +6,7 @@
 #include <random>
 
 #include "eom/eom.hpp"
-#include "eom/io/build_model.hpp"
+#include "eom/files/load_model.hpp"
 #include "generated/three_link_recursive.hpp"
 #include "generated/two_link_arm_recursive.hpp"
 #if EOM_HAVE_ROBOT_HEADERS

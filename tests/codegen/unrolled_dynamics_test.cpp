@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <random>
 
-#include "eom/codegen/local_frame_algorithms.hpp"
+#include "eom/algorithm/local_frame_algorithms.hpp"
 #include "eom/eom.hpp"
-#include "eom/io/build_model.hpp"
+#include "eom/files/load_model.hpp"
 #include "generated/biped_unrolled.hpp"
 #include "support/matrix_near.hpp"
 #include "support/random_model.hpp"

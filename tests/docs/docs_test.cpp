@@ -7,8 +7,8 @@
 #include <sstream>
 
 #include "eom/eom.hpp"
-#include "eom/io/build_model.hpp"
-#include "eom/io/yaml.hpp"
+#include "eom/files/load_model.hpp"
+#include "eom/files/yaml.hpp"
 #include "support/run_command.hpp"
 
 namespace eom {

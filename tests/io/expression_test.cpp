@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "eom/io/expression.hpp"
+#include "eom/symbolic/expression.hpp"
 
 namespace eom {
 namespace {

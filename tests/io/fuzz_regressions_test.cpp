@@ -7,12 +7,12 @@
 #include <sstream>
 
 #include "eom/eom.hpp"
-#include "eom/io/build_model.hpp"
-#include "eom/io/expression.hpp"
-#include "eom/io/hybrid_file.hpp"
+#include "eom/files/load_model.hpp"
+#include "eom/symbolic/expression.hpp"
+#include "eom/files/hybrid_file.hpp"
 #include "../../fuzz/hybrid_case.hpp"
 #include "eom/io/urdf.hpp"
-#include "eom/io/yaml.hpp"
+#include "eom/files/yaml.hpp"
 
 namespace eom {
 namespace {

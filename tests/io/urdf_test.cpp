@@ -12,7 +12,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "eom/eom.hpp"
-#include "eom/io/build_model.hpp"
+#include "eom/files/load_model.hpp"
 #include "eom/io/urdf.hpp"
 #include "support/matrix_near.hpp"
 #include "support/random_model.hpp"

@@ -5,8 +5,8 @@
 #include <numbers>
 
 #include "eom/eom.hpp"
-#include "eom/io/build_model.hpp"
-#include "eom/io/yaml.hpp"
+#include "eom/files/load_model.hpp"
+#include "eom/files/yaml.hpp"
 #include "support/matrix_near.hpp"
 
 namespace eom {

@@ -7,7 +7,7 @@
 #include <filesystem>
 
 #include "eom/eom.hpp"
-#include "eom/io/build_model.hpp"
+#include "eom/files/load_model.hpp"
 #include "support/matrix_near.hpp"
 #include "support/random_model.hpp"
 #include "support/robots.hpp"

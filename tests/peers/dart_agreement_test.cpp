@@ -19,7 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "eom/eom.hpp"
-#include "eom/io/build_model.hpp"
+#include "eom/files/load_model.hpp"
 #include "support/random_model.hpp"
 #include "support/robots.hpp"
 #include "support/run_command.hpp"

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <regex>
 
-#include "eom/io/hybrid_file.hpp"
+#include "eom/files/hybrid_file.hpp"
 #include "eom/plot/animation.hpp"
 #include "support/run_command.hpp"
 

@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "eom/eom.hpp"
-#include "eom/io/build_model.hpp"
+#include "eom/files/load_model.hpp"
 #include "eom/simulation/hybrid_system.hpp"
 #include "support/matrix_near.hpp"
 

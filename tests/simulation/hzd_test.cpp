@@ -12,10 +12,10 @@
 #include <Eigen/Eigenvalues>
 #include <fmt/format.h>
 
-#include "eom/algorithm/check.hpp"
-#include "eom/io/hybrid_file.hpp"
+#include "eom/core/check.hpp"
+#include "eom/files/hybrid_file.hpp"
 #include "eom/simulation/periodic_gait.hpp"
-#include "eom/simulation/virtual_constraints.hpp"
+#include "eom/symbolic/virtual_constraints.hpp"
 #include "support/malloc_counter.hpp"
 #include "support/matrix_near.hpp"
 #include "support/run_command.hpp"

@@ -8,7 +8,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "eom/io/hybrid_file.hpp"
+#include "eom/files/hybrid_file.hpp"
 #include "eom/simulation/periodic_gait.hpp"
 #include "support/matrix_near.hpp"
 

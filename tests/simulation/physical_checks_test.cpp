@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "eom/eom.hpp"
-#include "eom/io/hybrid_file.hpp"
+#include "eom/files/hybrid_file.hpp"
 #include "eom/simulation/periodic_gait.hpp"
 #include "eom/simulation/step_metrics.hpp"
 #include "support/run_command.hpp"

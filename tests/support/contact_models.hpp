@@ -8,7 +8,7 @@
 #include <string>
 
 #include "eom/eom.hpp"
-#include "eom/io/build_model.hpp"
+#include "eom/files/load_model.hpp"
 #include "support/random_model.hpp"
 #include "support/robots.hpp"
 

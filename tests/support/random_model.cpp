@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "eom/algorithm/configuration.hpp"
-#include "eom/io/build_model.hpp"
+#include "eom/files/load_model.hpp"
 #include "eom/spatial/rotation.hpp"
 
 namespace eom::test {

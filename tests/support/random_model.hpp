@@ -3,7 +3,7 @@
 
 #include <random>
 
-#include "eom/io/model_spec.hpp"
+#include "eom/symbolic/model_spec.hpp"
 #include "eom/model/model.hpp"
 
 namespace eom::test {

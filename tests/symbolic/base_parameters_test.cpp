@@ -11,8 +11,8 @@
 #include <Eigen/QR>
 
 #include "eom/eom.hpp"
-#include "eom/io/build_model.hpp"
-#include "eom/io/exact_numbers.hpp"
+#include "eom/files/load_model.hpp"
+#include "eom/symbolic/exact_numbers.hpp"
 #include "eom/symbolic/derive.hpp"
 #include "support/matrix_near.hpp"
 #include "support/random_model.hpp"

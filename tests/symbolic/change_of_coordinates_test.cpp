@@ -10,7 +10,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "eom/eom.hpp"
-#include "eom/io/build_model.hpp"
+#include "eom/files/load_model.hpp"
 #include "eom/symbolic/change_of_coordinates.hpp"
 #include "eom/symbolic/derive.hpp"
 #include "support/matrix_near.hpp"

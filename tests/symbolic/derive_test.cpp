@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "eom/eom.hpp"
-#include "eom/io/build_model.hpp"
+#include "eom/files/load_model.hpp"
 #include "eom/symbolic/derive.hpp"
 #include "support/matrix_near.hpp"
 #include "support/random_model.hpp"

@@ -6,8 +6,8 @@
 
 #include <random>
 
-#include "eom/algorithm/check.hpp"
-#include "eom/io/expression.hpp"
+#include "eom/core/check.hpp"
+#include "eom/symbolic/expression.hpp"
 #include "eom/symbolic/compile_program.hpp"
 #include "support/malloc_counter.hpp"
 

@@ -6,9 +6,9 @@
 #include <numbers>
 
 #include "eom/eom.hpp"
-#include "eom/io/build_model.hpp"
+#include "eom/files/load_model.hpp"
 #include "eom/symbolic/derive.hpp"
-#include "eom/symbolic/lagrange.hpp"
+#include "eom/files/energy_file.hpp"
 #include "support/matrix_near.hpp"
 #include "support/random_model.hpp"
 #include "support/symbolic_eval.hpp"

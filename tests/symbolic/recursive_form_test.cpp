@@ -9,8 +9,8 @@
 #include <random>
 
 #include "eom/eom.hpp"
-#include "eom/io/build_model.hpp"
-#include "eom/io/exact_numbers.hpp"
+#include "eom/files/load_model.hpp"
+#include "eom/symbolic/exact_numbers.hpp"
 #include "eom/symbolic/derive.hpp"
 #include "eom/symbolic/recursive_form.hpp"
 #include "support/matrix_near.hpp"

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "eom/algorithm/check.hpp"
+#include "eom/core/check.hpp"
 #include "eom/algorithm/kinematics.hpp"
 
 namespace eom {

@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "eom/io/error.hpp"
+#include "eom/core/error.hpp"
 #include "eom/model/add_contact.hpp"
 #include "eom/model/joint.hpp"
 #include "eom/model/model.hpp"

@@ -11,7 +11,7 @@
 #include <Eigen/LU>
 
 #include "eom/algorithm/constrained_dynamics.hpp"
-#include "eom/symbolic/expression_program.hpp"
+#include "eom/simulation/expression_program.hpp"
 
 namespace eom {
 

@@ -10,7 +10,7 @@
 #include <Eigen/Core>
 #include <ginac/ginac.h>
 
-#include "eom/io/expression.hpp"
+#include "eom/symbolic/expression.hpp"
 #include "eom/model/model.hpp"
 #include "eom/symbolic/equations.hpp"
 

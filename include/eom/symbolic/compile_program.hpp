@@ -5,7 +5,7 @@
 
 #include <ginac/ginac.h>
 
-#include "eom/symbolic/expression_program.hpp"
+#include "eom/simulation/expression_program.hpp"
 
 namespace eom {
 

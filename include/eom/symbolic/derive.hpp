@@ -5,7 +5,7 @@
 #include <set>
 #include <string>
 
-#include "eom/io/model_spec.hpp"
+#include "eom/symbolic/model_spec.hpp"
 #include "eom/model/model.hpp"
 #include "eom/symbolic/equations.hpp"
 #include "eom/symbolic/trig_poly.hpp"

@@ -9,7 +9,7 @@
 
 #include <ginac/ginac.h>
 
-#include "eom/io/model_spec.hpp"
+#include "eom/symbolic/model_spec.hpp"
 #include "eom/symbolic/derive.hpp"
 #include "eom/symbolic/equations.hpp"
 
@@ -27,16 +27,6 @@ struct EnergySpec {
   SourceLocation T_where, U_where;
   std::vector<InputSpec> inputs;  // actuated quantities, expressions of q
 };
-
-/// Reads an energy file. Throws InputError at the line of: malformed YAML,
-/// unknown keys, an unparsable expression (with its column), an unknown
-/// symbol, a coordinate named twice, a velocity in U or in an actuated
-/// quantity, a T that is not a quadratic form in the velocities.
-EnergySpec read_energy_yaml(const std::string& path);
-EnergySpec read_energy_yaml_string(const std::string& text, const std::string& file);
-
-/// True if the YAML file at `path` is an energy file (has `kinetic_energy`).
-bool is_energy_file(const std::string& path);
 
 /// The closed forms T, U, D, C, Cqd, G, B from the energies.
 Equations lagrange_equations(const EnergySpec& spec, const KeepSymbolic& keep = {},

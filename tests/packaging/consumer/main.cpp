@@ -1,6 +1,6 @@
 // Loads a model through the installed library and prints D(0,0) of the biped.
 #include <eom/eom.hpp>
-#include <eom/io/build_model.hpp>  // model files (YAML): eom::eom
+#include <eom/files/load_model.hpp>  // model files (YAML): eom::eom
 
 #include <cstdio>
 

@@ -2,7 +2,7 @@
 // the symbolic layer's instantiations.
 #pragma once
 
-#include "eom/algorithm/check.hpp"
+#include "eom/core/check.hpp"
 #include "eom/algorithm/contact.hpp"
 
 namespace eom {

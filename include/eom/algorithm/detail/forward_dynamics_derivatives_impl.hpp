@@ -4,7 +4,7 @@
 // tests of other scalars); `eom codegen` traces both.
 #pragma once
 
-#include "eom/algorithm/check.hpp"
+#include "eom/core/check.hpp"
 #include "eom/algorithm/derivatives.hpp"
 #include "eom/algorithm/detail/derivatives_impl.hpp"
 #include "eom/algorithm/detail/mass_matrix_factor_impl.hpp"

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <type_traits>
 
-#include "eom/algorithm/check.hpp"
+#include "eom/core/check.hpp"
 #include "eom/algorithm/kinematics.hpp"
 #include "eom/spatial/sin_cos.hpp"
 #include "eom/spatial/spatial.hpp"

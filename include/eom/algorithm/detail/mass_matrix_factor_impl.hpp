@@ -5,7 +5,7 @@
 #include <type_traits>
 #include <utility>
 
-#include "eom/algorithm/check.hpp"
+#include "eom/core/check.hpp"
 #include "eom/model/data.hpp"
 #include "eom/model/model.hpp"
 

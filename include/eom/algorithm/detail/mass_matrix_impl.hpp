@@ -1,7 +1,7 @@
 // Template bodies of mass_matrix.hpp; included only by src/algorithm/*.cpp.
 #pragma once
 
-#include "eom/algorithm/check.hpp"
+#include "eom/core/check.hpp"
 #include "eom/algorithm/detail/kinematics_impl.hpp"
 #include "eom/algorithm/mass_matrix.hpp"
 #include "eom/spatial/spatial.hpp"

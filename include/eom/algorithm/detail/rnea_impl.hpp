@@ -1,7 +1,7 @@
 // Template bodies of rnea.hpp; included only by src/algorithm/*.cpp.
 #pragma once
 
-#include "eom/algorithm/check.hpp"
+#include "eom/core/check.hpp"
 #include "eom/algorithm/rnea.hpp"
 #include "eom/spatial/spatial.hpp"
 

@@ -2,8 +2,8 @@
 // (double in src/model, the symbolic scalar in src/symbolic).
 #pragma once
 
-#include "eom/algorithm/check.hpp"
-#include "eom/io/error.hpp"
+#include "eom/core/check.hpp"
+#include "eom/core/error.hpp"
 #include "eom/model/model.hpp"
 
 namespace eom {

@@ -1,4 +1,4 @@
-#include "eom/algorithm/check.hpp"
+#include "eom/core/check.hpp"
 
 namespace eom::detail {
 

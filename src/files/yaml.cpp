@@ -1,6 +1,6 @@
 // YAML model reader: yaml-cpp parses, this file maps nodes to a ModelSpec and
 // turns every problem into one "file:line: ..." message.
-#include "eom/io/yaml.hpp"
+#include "eom/files/yaml.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -10,7 +10,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
-#include "eom/io/expression.hpp"
+#include "eom/symbolic/expression.hpp"
 #include "eom/io/text_file.hpp"
 #include "yaml_reader.hpp"
 

@@ -1,8 +1,6 @@
 // ModelSpec -> ModelDescription: the file's expressions evaluated with its
 // parameter values; then model_description.cpp builds the tree.
-#include "eom/io/build_model.hpp"
-
-#include <sys/stat.h>
+#include "eom/symbolic/build_model.hpp"
 
 #include <cstdlib>
 #include <map>
@@ -10,12 +8,11 @@
 
 #include <fmt/format.h>
 
-#include "eom/io/exact_numbers.hpp"
-#include "eom/io/expression.hpp"
+#include "eom/symbolic/exact_numbers.hpp"
+#include "eom/symbolic/expression.hpp"
 #include "eom/io/text_file.hpp"
 #include "eom/io/urdf.hpp"
-#include "eom/io/yaml.hpp"
-#include "floating_base.hpp"
+#include "eom/io/detail/floating_base.hpp"
 
 namespace eom {
 namespace {
@@ -343,28 +340,6 @@ ModelSpec read_model_urdf(const std::string& path, std::vector<std::string>* war
 ModelSpec read_model_urdf_string(const std::string& text, const std::string& file, std::vector<std::string>* warnings,
                                  const ExactOptions& exact) {
   return spec_of(read_urdf_string(text, file, warnings), exact);
-}
-
-ModelSpec read_model_spec(const std::string& path, std::vector<std::string>* warnings, const ExactOptions& exact) {
-  struct stat info {};
-  if (::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode)) {
-    throw InputError({path, 0}, "is a directory, not a model file");
-  }
-  if (has_extension(path, ".yaml") || has_extension(path, ".yml")) return read_model_yaml(path);
-  if (has_extension(path, ".urdf")) return read_model_urdf(path, warnings, exact);
-  throw InputError({path, 0}, "unknown model file type (expected .yaml, .yml or .urdf)");
-}
-
-Model load_model(const std::string& path, const LoadOptions& options, std::vector<std::string>* warnings) {
-  std::vector<std::string> local;
-  std::vector<std::string>* w = warnings != nullptr ? warnings : &local;
-  if (has_extension(path, ".urdf")) return load_urdf(path, options, w);
-  const ModelSpec spec = read_model_spec(path, w);
-  return load_description(describe_model(spec, options.parameters), options, w);
-}
-
-Model load_model(const std::string& path, const ParameterValues& overrides) {
-  return build_model(read_model_spec(path), overrides);
 }
 
 }  // namespace eom

@@ -1,5 +1,5 @@
 // Hybrid system files: YAML nodes to a HybridSystem, every problem at its line.
-#include "eom/io/hybrid_file.hpp"
+#include "eom/files/hybrid_file.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -9,11 +9,11 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "eom/algorithm/check.hpp"
-#include "eom/io/build_model.hpp"
-#include "eom/io/expression.hpp"
+#include "eom/core/check.hpp"
+#include "eom/files/load_model.hpp"
+#include "eom/symbolic/expression.hpp"
 #include "eom/io/text_file.hpp"
-#include "eom/simulation/virtual_constraints.hpp"
+#include "eom/symbolic/virtual_constraints.hpp"
 #include "eom/symbolic/compile_program.hpp"
 #include "yaml_reader.hpp"
 

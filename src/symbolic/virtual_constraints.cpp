@@ -1,14 +1,14 @@
-#include "eom/simulation/virtual_constraints.hpp"
+#include "eom/symbolic/virtual_constraints.hpp"
 
 #include <cmath>
 
 #include <Eigen/LU>
 #include <fmt/format.h>
 
-#include "eom/algorithm/check.hpp"
+#include "eom/core/check.hpp"
 #include "eom/algorithm/contact.hpp"
 #include "eom/algorithm/impact.hpp"
-#include "eom/io/exact_numbers.hpp"
+#include "eom/symbolic/exact_numbers.hpp"
 #include "eom/symbolic/compile_program.hpp"
 
 namespace eom {

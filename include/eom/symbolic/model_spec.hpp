@@ -12,7 +12,7 @@
 
 #include <ginac/ginac.h>
 
-#include "eom/io/error.hpp"
+#include "eom/core/error.hpp"
 #include "eom/io/model_description.hpp"  // ParameterValues
 #include "eom/model/joint.hpp"
 

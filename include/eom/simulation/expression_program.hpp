@@ -33,6 +33,18 @@ class ExpressionProgram {
   /// out[k] = the k-th expression at the inputs; `work` holds workspace_size() doubles.
   void evaluate(const double* inputs, double* out, double* work) const;
 
+  /// The instructions and output slots (for writing compiled systems).
+  const std::vector<Instruction>& code() const { return code_; }
+  const std::vector<int>& outputs() const { return outputs_; }
+  /// An instruction's name ("add", "sin", ...) and back (nullptr / false when unknown).
+  static const char* op_name(Op op);
+  static bool op_from_name(const std::string& name, Op& op);
+  /// A program from its parts (a compiled-system file), checked so that
+  /// evaluate() stays inside its workspace: every operand a slot computed
+  /// before its instruction, every output a slot, integer powers small
+  /// integers. Throws std::invalid_argument naming the instruction.
+  static ExpressionProgram from_parts(int num_inputs, std::vector<Instruction> code, std::vector<int> outputs);
+
   // for compile_program
   ExpressionProgram(int num_inputs = 0) : num_inputs_(num_inputs) {}
   int add(const Instruction& instruction) {

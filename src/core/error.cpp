@@ -1,4 +1,4 @@
-#include "eom/io/error.hpp"
+#include "eom/core/error.hpp"
 
 #include <algorithm>
 #include <cctype>

@@ -1,7 +1,7 @@
 // A lexer and grammar check in front of GiNaC's parser. GiNaC builds the
 // expression; this layer adds what its parser lacks for users: the column of an
 // error, exact decimals, units, `pi`, and a suggestion for a misspelt name.
-#include "eom/io/expression.hpp"
+#include "eom/symbolic/expression.hpp"
 
 #include <cctype>
 #include <cmath>
@@ -11,7 +11,7 @@
 
 #include <cln/malloc.h>
 
-#include "eom/io/error.hpp"
+#include "eom/core/error.hpp"
 
 namespace eom {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "eom/io/load.hpp"
 #include "eom/io/model_description.hpp"
-#include "eom/io/model_spec.hpp"
+#include "eom/symbolic/model_spec.hpp"
 #include "eom/model/model.hpp"
 
 namespace eom {
@@ -59,19 +59,5 @@ ModelSpec read_model_urdf(const std::string& path, std::vector<std::string>* war
                           const ExactOptions& exact = {});
 ModelSpec read_model_urdf_string(const std::string& text, const std::string& file,
                                  std::vector<std::string>* warnings = nullptr, const ExactOptions& exact = {});
-
-/// Reads and builds a model file (.yaml, .yml or .urdf) for numeric use:
-/// floating base, lumping of fixed links (on by default; every link stays a
-/// frame), strictness and parameter values as `options` say; warnings are
-/// appended to `warnings`.
-Model load_model(const std::string& path, const LoadOptions& options = {}, std::vector<std::string>* warnings = nullptr);
-
-/// The model exactly as the file has it (no lumping), with parameter values.
-Model load_model(const std::string& path, const ParameterValues& overrides);
-
-/// Reads a model file into its spec (by extension: .yaml, .yml or .urdf);
-/// reader warnings (URDF) go to `warnings`.
-ModelSpec read_model_spec(const std::string& path, std::vector<std::string>* warnings = nullptr,
-                          const ExactOptions& exact = {});
 
 }  // namespace eom

@@ -11,9 +11,9 @@
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
-#include "eom/io/error.hpp"
-#include "eom/io/expression.hpp"
-#include "eom/io/model_spec.hpp"
+#include "eom/core/error.hpp"
+#include "eom/symbolic/expression.hpp"
+#include "eom/symbolic/model_spec.hpp"
 #include "eom/io/text_file.hpp"
 
 namespace eom {

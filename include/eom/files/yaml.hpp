@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "eom/io/model_spec.hpp"
+#include "eom/symbolic/model_spec.hpp"
 
 namespace eom {
 

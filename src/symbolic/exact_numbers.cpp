@@ -1,4 +1,4 @@
-#include "eom/io/exact_numbers.hpp"
+#include "eom/symbolic/exact_numbers.hpp"
 
 #include <algorithm>
 #include <charconv>

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "eom/io/error.hpp"
+#include "eom/core/error.hpp"
 #include "eom/model/joint.hpp"
 
 namespace eom::detail {
