@@ -15,10 +15,11 @@ option(EOM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer"
 
 include(GNUInstallDirs)
 include(cmake/warnings.cmake)
-# The sanitizers instrument the product (the libraries and the eom program);
-# the test harness is linked with their runtime but not instrumented: its
-# bugs are not the product's, and instrumenting gtest's and the tests'
-# templates doubled the sanitizer build (docs/development.md)
+# The sanitizers instrument the product (the libraries and the eom program)
+# with AddressSanitizer and UndefinedBehaviorSanitizer; the test harness with
+# AddressSanitizer alone (tests/CMakeLists.txt): its own undefined behaviour is
+# not the product's, and UBSan on gtest's and the tests' templates cost the
+# sanitizer build a third of its time (docs/development.md)
 set(EOM_SANITIZE_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
 if(EOM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
@@ -122,7 +123,12 @@ add_library(eom
   src/symbolic/build_model.cpp
   src/symbolic/trig_poly.cpp
   src/symbolic/trig_poly_instances.cpp
+  src/symbolic/terms.cpp
+  src/symbolic/symbolic_model.cpp
   src/symbolic/derive.cpp
+  src/symbolic/regressor_form.cpp
+  src/symbolic/pose_form.cpp
+  src/symbolic/contact_form.cpp
   src/symbolic/recursive_form.cpp
   src/symbolic/expression_printer.cpp
   src/symbolic/output.cpp

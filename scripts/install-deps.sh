@@ -27,6 +27,7 @@ test_packages=(
   python3-distributed    # Dask: the gait sweep scales out (examples/python/gait_sweep.py)
   chromium               # tests open the animation pages headless (draws, advances frames)
   texlive-latex-base     # tests compile every LaTeX document eom writes (pdflatex)
+  octave                 # tests run every MATLAB function eom writes (octave-cli)
   libdart-dev libdart-utils-urdf-dev  # agreement tests (DART)
 )
 bench_packages=(

@@ -3,6 +3,9 @@ find_package(GTest REQUIRED)
 # (at the build's -O3), and -O3 on gtest's and Eigen's templates cost the
 # Release build a quarter of its time (docs/development.md)
 add_compile_options($<$<CONFIG:Release>:-O1>)
+if(EOM_SANITIZE)
+  add_compile_options(-fsanitize=address -fno-omit-frame-pointer)
+endif()
 # real robots for the URDF tests: read from shared/, never copied into the repository
 set(EOM_ROBOTS_DIR "${PROJECT_SOURCE_DIR}/../shared/robots" CACHE PATH "Folder of the shared robot URDFs")
 include(GoogleTest)
@@ -64,7 +67,7 @@ set_target_properties(eom_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE
 set_source_files_properties(algorithm/derivatives_autodiff_test.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 gtest_discover_tests(eom_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(eom_cli_tests cli/eval_cli_test.cpp cli/bad_input_cli_test.cpp cli/hostile_input_test.cpp cli/seed_questions_test.cpp cli/derive_cli_test.cpp cli/mechanics_cli_test.cpp io/urdf_test.cpp docs/docs_test.cpp cli/contact_cli_test.cpp cli/simulate_cli_test.cpp)
+add_executable(eom_cli_tests cli/eval_cli_test.cpp cli/bad_input_cli_test.cpp cli/hostile_input_test.cpp cli/seed_questions_test.cpp cli/derive_cli_test.cpp cli/mechanics_cli_test.cpp io/urdf_test.cpp docs/docs_test.cpp cli/contact_cli_test.cpp cli/simulate_cli_test.cpp cli/octave_test.cpp)
 target_link_libraries(eom_cli_tests PRIVATE eom_test_support GTest::gtest_main)
 set_target_properties(eom_cli_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 3)
 add_dependencies(eom_cli_tests eom_cli)

@@ -21,6 +21,166 @@ ImpactOptions impact_options(double restitution) {
   return o;
 }
 
+
+// A function of (model, data, q[, qd[, x]]): its Python name (the C++ one),
+// argument names, the call, the Data fields it returns (none: None; one: the
+// array; more: a tuple) and its docstring. Each row becomes one m.def with
+// its own signature, so help() shows the names.
+struct StateAlgorithm {
+  const char* name;
+  std::vector<const char*> args;  // 1 to 3 vectors
+  void (*run)(const Model&, Data&, const VecIn& a, const VecIn& b, const VecIn& c);
+  std::vector<Field> result;
+  const char* doc;
+};
+
+py::object fields(PyData& data, const std::vector<Field>& result) {
+  if (result.empty()) return py::none();
+  if (result.size() == 1) return as_array(data.view(result[0]));
+  py::tuple out(result.size());
+  for (std::size_t k = 0; k < result.size(); ++k) out[k] = data.view(result[k]);
+  return out;
+}
+
+const StateAlgorithm kStateAlgorithms[] = {
+    {"compute_mass_matrix", {"q"}, [](auto& m, auto& d, auto& q, auto&, auto&) { compute_mass_matrix(m, d, q); }, {Field::kD},
+     "Mass matrix D(q) by the composite-rigid-body algorithm: data.D (nv x nv). It leaves the world-frame kinematics in "
+     "data as compute_forward_kinematics does (link poses, joint axes, inertias)."},
+    {"compute_coriolis_matrix", {"q", "qd"}, [](auto& m, auto& d, auto& q, auto& qd, auto&) { compute_coriolis_matrix(m, d, q, qd); },
+     {Field::kC}, "Coriolis matrix C(q, qd) of Christoffel symbols (Ddot - 2C skew): data.C."},
+    {"compute_coriolis_vector", {"q", "qd"}, [](auto& m, auto& d, auto& q, auto& qd, auto&) { compute_coriolis_vector(m, d, q, qd); },
+     {Field::kCqd}, "C(q, qd) qd by Newton-Euler: data.Cqd (nv)."},
+    {"compute_gravity", {"q"}, [](auto& m, auto& d, auto& q, auto&, auto&) { compute_gravity(m, d, q); }, {Field::kG},
+     "Gravity vector G(q) = dU/dq: data.G (nv)."},
+    {"compute_inverse_dynamics", {"q", "qd", "qdd"},
+     [](auto& m, auto& d, auto& q, auto& qd, auto& qdd) { compute_inverse_dynamics(m, d, q, qd, qdd); }, {Field::kTau},
+     "Inverse dynamics tau = D qdd + C qd + G by recursive Newton-Euler (RNEA): data.tau."},
+    {"compute_forward_dynamics", {"q", "qd", "u"},
+     [](auto& m, auto& d, auto& q, auto& qd, auto& u) { compute_forward_dynamics(m, d, q, qd, u); }, {Field::kQdd},
+     "Forward dynamics qdd = D^-1 (B u - C qd - G) by the articulated-body algorithm (ABA), inputs u (nu): data.qdd."},
+    {"compute_forward_dynamics_tau", {"q", "qd", "tau"},
+     [](auto& m, auto& d, auto& q, auto& qd, auto& tau) { compute_forward_dynamics_tau(m, d, q, qd, tau); }, {Field::kQdd},
+     "Forward dynamics (ABA) with generalized forces tau (nv): data.qdd."},
+    {"compute_inverse_dynamics_derivatives", {"q", "qd", "qdd"},
+     [](auto& m, auto& d, auto& q, auto& qd, auto& qdd) { compute_inverse_dynamics_derivatives(m, d, q, qd, qdd); },
+     {Field::kDtauDq, Field::kDtauDv}, "Analytic partials of the inverse dynamics: (data.dtau_dq, data.dtau_dv); d tau / d qdd is D."},
+    {"compute_forward_dynamics_derivatives", {"q", "qd", "tau"},
+     [](auto& m, auto& d, auto& q, auto& qd, auto& tau) { compute_forward_dynamics_derivatives(m, d, q, qd, tau); },
+     {Field::kDqddDq, Field::kDqddDv, Field::kDqddDtau},
+     "Analytic partials of the forward dynamics with generalized forces tau: (data.dqdd_dq, data.dqdd_dv, data.dqdd_dtau = D^-1)."},
+    {"compute_gravity_derivatives", {"q"}, [](auto& m, auto& d, auto& q, auto&, auto&) { compute_gravity_derivatives(m, d, q); },
+     {Field::kDtauDq}, "d G / d q into data.dtau_dq."},
+    {"compute_coriolis_vector_derivatives", {"q", "qd"},
+     [](auto& m, auto& d, auto& q, auto& qd, auto&) { compute_coriolis_vector_derivatives(m, d, q, qd); },
+     {Field::kDtauDq, Field::kDtauDv}, "The partials of C(q, qd) qd: (data.dtau_dq, data.dtau_dv)."},
+    {"compute_contact_kinematics", {"q", "qd"},
+     [](auto& m, auto& d, auto& q, auto& qd, auto&) { compute_contact_kinematics(m, d, q, qd); }, {},
+     "Every contact: data.contact_p_W, contact_v_W, contact_J, contact_Jdqd."},
+};
+
+void def_state_algorithm(py::module_& m, const StateAlgorithm& a) {
+  using py::arg;
+  const auto checked = [a](const Model& model, PyData& data, const VecIn& x, const VecIn& y, const VecIn& z) {
+    const VecIn* v[3] = {&x, &y, &z};
+    for (std::size_t k = 0; k < a.args.size(); ++k) check_finite(a.name, a.args[k], *v[k]);
+    check_fits(a.name, model, data);
+    a.run(model, *data.data, x, y, z);
+    return fields(data, a.result);
+  };
+  switch (a.args.size()) {
+    case 1:
+      m.def(a.name, [checked](const Model& model, PyData& data, const VecIn& q) { return checked(model, data, q, q, q); },
+            arg("model"), arg("data"), arg(a.args[0]), a.doc);
+      break;
+    case 2:
+      m.def(a.name,
+            [checked](const Model& model, PyData& data, const VecIn& q, const VecIn& x) { return checked(model, data, q, x, x); },
+            arg("model"), arg("data"), arg(a.args[0]), arg(a.args[1]), a.doc);
+      break;
+    default:
+      m.def(a.name,
+            [checked](const Model& model, PyData& data, const VecIn& q, const VecIn& x, const VecIn& y) {
+              return checked(model, data, q, x, y);
+            },
+            arg("model"), arg("data"), arg(a.args[0]), arg(a.args[1]), arg(a.args[2]), a.doc);
+  }
+}
+
+// Constrained dynamics: (model, data, q, qd, u or tau, active, baumgarte_kp, baumgarte_kd)
+struct ContactAlgorithm {
+  const char* name;
+  const char* input;  // "u" or "tau"
+  void (*run)(const Model&, Data&, const VecIn& q, const VecIn& qd, const VecIn& x, ContactSet, const ConstraintOptions&);
+  std::vector<Field> result;
+  const char* doc;
+};
+
+const ContactAlgorithm kContactAlgorithms[] = {
+    {"compute_constrained_dynamics", "u",
+     [](auto& m, auto& d, auto& q, auto& qd, auto& u, ContactSet c, auto& o) { compute_constrained_dynamics(m, d, q, qd, u, c, o); },
+     {Field::kQdd}, "Forward dynamics with the contacts `active` (names or indices) held: data.qdd, and data.contact_force (lambda, N)."},
+    {"compute_constrained_dynamics_tau", "tau",
+     [](auto& m, auto& d, auto& q, auto& qd, auto& tau, ContactSet c, auto& o) {
+       compute_constrained_dynamics_tau(m, d, q, qd, tau, c, o);
+     },
+     {Field::kQdd}, "The same with generalized forces tau: data.qdd and data.contact_force."},
+    {"compute_constrained_dynamics_derivatives", "tau",
+     [](auto& m, auto& d, auto& q, auto& qd, auto& tau, ContactSet c, auto& o) {
+       compute_constrained_dynamics_derivatives(m, d, q, qd, tau, c, o);
+     },
+     {Field::kDqddDq, Field::kDqddDv, Field::kDqddDtau, Field::kDlambdaDq, Field::kDlambdaDv, Field::kDlambdaDtau},
+     "Analytic partials of compute_constrained_dynamics_tau: (data.dqdd_dq, dqdd_dv, dqdd_dtau, dlambda_dq, dlambda_dv, "
+     "dlambda_dtau); q along integrate's tangents, lambda rows as data.contact_force (0 on rows not held)."},
+};
+
+void def_contact_algorithm(py::module_& m, const ContactAlgorithm& a) {
+  using py::arg;
+  m.def(a.name,
+        [a](const Model& model, PyData& data, const VecIn& q, const VecIn& qd, const VecIn& x, const py::object& active, double kp,
+            double kd) {
+          check_finite(a.name, "q", q);
+          check_finite(a.name, "qd", qd);
+          check_finite(a.name, a.input, x);
+          check_fits(a.name, model, data);
+          a.run(model, *data.data, q, qd, x, contact_set_argument(model, active), constraint_options(kp, kd));
+          return fields(data, a.result);
+        },
+        arg("model"), arg("data"), arg("q"), arg("qd"), arg(a.input), arg("active"), arg("baumgarte_kp") = 0.0,
+        arg("baumgarte_kd") = 0.0, a.doc);
+}
+
+// Impacts: (model, data, q, qd_minus, closed, restitution)
+struct ImpactAlgorithm {
+  const char* name;
+  void (*run)(const Model&, Data&, const VecIn& q, const VecIn& qd_minus, ContactSet, const ImpactOptions&);
+  std::vector<Field> result;
+  const char* doc;
+};
+
+const ImpactAlgorithm kImpactAlgorithms[] = {
+    {"compute_impact", [](auto& m, auto& d, auto& q, auto& qd, ContactSet c, auto& o) { compute_impact(m, d, q, qd, c, o); },
+     {Field::kQdPlus}, "The impact map with the contacts `closed` held after it: data.qd_plus, data.contact_impulse (Lambda, N s)."},
+    {"compute_impact_derivatives",
+     [](auto& m, auto& d, auto& q, auto& qd, ContactSet c, auto& o) { compute_impact_derivatives(m, d, q, qd, c, o); },
+     {Field::kDqdPlusDq, Field::kDqdPlusDqdMinus},
+     "Analytic partials of the impact map: (data.dqd_plus_dq, data.dqd_plus_dqd_minus); q along integrate's tangents."},
+    {"compute_reset", [](auto& m, auto& d, auto& q, auto& qd, ContactSet c, auto& o) { compute_reset(m, d, q, qd, c, o); },
+     {Field::kResetQ, Field::kResetQd}, "The hybrid reset, impact then relabel: (data.reset_q, data.reset_qd)."},
+};
+
+void def_impact_algorithm(py::module_& m, const ImpactAlgorithm& a) {
+  using py::arg;
+  m.def(a.name,
+        [a](const Model& model, PyData& data, const VecIn& q, const VecIn& qd_minus, const py::object& closed, double restitution) {
+          check_finite(a.name, "q", q);
+          check_finite(a.name, "qd_minus", qd_minus);
+          check_fits(a.name, model, data);
+          a.run(model, *data.data, q, qd_minus, contact_set_argument(model, closed), impact_options(restitution));
+          return fields(data, a.result);
+        },
+        arg("model"), arg("data"), arg("q"), arg("qd_minus"), arg("closed"), arg("restitution") = 0.0, a.doc);
+}
+
 }  // namespace
 
 void bind_algorithms(py::module_& m) {
@@ -108,7 +268,8 @@ void bind_algorithms(py::module_& m) {
         },
         arg("model"), arg("data"), arg("q"), arg("link"), "Jacobian of a link frame's origin: data.J.");
 
-  // energies and the terms of D qdd + C qd + G = B u
+  // energies, the terms of D qdd + C qd + G = B u, partials (q along
+  // integrate's tangent directions: nv columns), contacts: one table row each
   m.def("compute_kinetic_energy",
         [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd) {
           check_finite("compute_kinetic_energy", "q", q);
@@ -124,75 +285,8 @@ void bind_algorithms(py::module_& m) {
           return compute_potential_energy(model, *data.data, q);
         },
         arg("model"), arg("data"), arg("q"), "Potential energy U, J, zero at the world origin (also data.U).");
-  m.def("compute_mass_matrix",
-        [](const Model& model, PyData& data, const VecIn& q) {
-          check_finite("compute_mass_matrix", "q", q);
-          check_fits("compute_mass_matrix", model, data);
-          compute_mass_matrix(model, *data.data, q);
-          return as_array(data.view(Field::kD));
-        },
-        arg("model"), arg("data"), arg("q"),
-        "Mass matrix D(q) by the composite-rigid-body algorithm: data.D (nv x nv). D does not depend on where a root's "
-        "subtree is, so the root joints are held at zero and each subtree is computed in its root link's frame: the link "
-        "poses left in data are relative to their root link, not the world (call compute_forward_kinematics for the "
-        "world's).");
-  m.def("compute_coriolis_matrix",
-        [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd) {
-          check_finite("compute_coriolis_matrix", "q", q);
-          check_finite("compute_coriolis_matrix", "qd", qd);
-          check_fits("compute_coriolis_matrix", model, data);
-          compute_coriolis_matrix(model, *data.data, q, qd);
-          return as_array(data.view(Field::kC));
-        },
-        arg("model"), arg("data"), arg("q"), arg("qd"), "Coriolis matrix C(q, qd) of Christoffel symbols (Ddot - 2C skew): data.C.");
-  m.def("compute_coriolis_vector",
-        [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd) {
-          check_finite("compute_coriolis_vector", "q", q);
-          check_finite("compute_coriolis_vector", "qd", qd);
-          check_fits("compute_coriolis_vector", model, data);
-          compute_coriolis_vector(model, *data.data, q, qd);
-          return as_array(data.view(Field::kCqd));
-        },
-        arg("model"), arg("data"), arg("q"), arg("qd"), "C(q, qd) qd by Newton-Euler: data.Cqd (nv).");
-  m.def("compute_gravity",
-        [](const Model& model, PyData& data, const VecIn& q) {
-          check_finite("compute_gravity", "q", q);
-          check_fits("compute_gravity", model, data);
-          compute_gravity(model, *data.data, q);
-          return as_array(data.view(Field::kG));
-        },
-        arg("model"), arg("data"), arg("q"), "Gravity vector G(q) = dU/dq: data.G (nv).");
-  m.def("compute_inverse_dynamics",
-        [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd, const VecIn& qdd) {
-          check_finite("compute_inverse_dynamics", "q", q);
-          check_finite("compute_inverse_dynamics", "qd", qd);
-          check_finite("compute_inverse_dynamics", "qdd", qdd);
-          check_fits("compute_inverse_dynamics", model, data);
-          compute_inverse_dynamics(model, *data.data, q, qd, qdd);
-          return as_array(data.view(Field::kTau));
-        },
-        arg("model"), arg("data"), arg("q"), arg("qd"), arg("qdd"), "Inverse dynamics tau = D qdd + C qd + G by recursive Newton-Euler (RNEA): data.tau.");
-  m.def("compute_forward_dynamics",
-        [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd, const VecIn& u) {
-          check_finite("compute_forward_dynamics", "q", q);
-          check_finite("compute_forward_dynamics", "qd", qd);
-          check_finite("compute_forward_dynamics", "u", u);
-          check_fits("compute_forward_dynamics", model, data);
-          compute_forward_dynamics(model, *data.data, q, qd, u);
-          return as_array(data.view(Field::kQdd));
-        },
-        arg("model"), arg("data"), arg("q"), arg("qd"), arg("u"),
-        "Forward dynamics qdd = D^-1 (B u - C qd - G) by the articulated-body algorithm (ABA), inputs u (nu): data.qdd.");
-  m.def("compute_forward_dynamics_tau",
-        [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd, const VecIn& tau) {
-          check_finite("compute_forward_dynamics_tau", "q", q);
-          check_finite("compute_forward_dynamics_tau", "qd", qd);
-          check_finite("compute_forward_dynamics_tau", "tau", tau);
-          check_fits("compute_forward_dynamics_tau", model, data);
-          compute_forward_dynamics_tau(model, *data.data, q, qd, tau);
-          return as_array(data.view(Field::kQdd));
-        },
-        arg("model"), arg("data"), arg("q"), arg("qd"), arg("tau"), "Forward dynamics (ABA) with generalized forces tau (nv): data.qdd.");
+  for (const StateAlgorithm& a : kStateAlgorithms) def_state_algorithm(m, a);
+
   m.def("inertial_parameters",
         [](const Model& model) {
           Eigen::VectorXd pi;
@@ -212,86 +306,14 @@ void bind_algorithms(py::module_& m) {
         },
         arg("model"), arg("data"), arg("q"), arg("qd"), arg("qdd"), "The regressor Y (nv x 10 nbody) with tau = Y inertial_parameters(model). A new array.");
 
-  // partial derivatives (q along integrate's tangent directions: nv columns)
-  m.def("compute_inverse_dynamics_derivatives",
-        [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd, const VecIn& qdd) {
-          check_finite("compute_inverse_dynamics_derivatives", "q", q);
-          check_finite("compute_inverse_dynamics_derivatives", "qd", qd);
-          check_finite("compute_inverse_dynamics_derivatives", "qdd", qdd);
-          check_fits("compute_inverse_dynamics_derivatives", model, data);
-          compute_inverse_dynamics_derivatives(model, *data.data, q, qd, qdd);
-          return py::make_tuple(data.view(Field::kDtauDq), data.view(Field::kDtauDv));
-        },
-        arg("model"), arg("data"), arg("q"), arg("qd"), arg("qdd"),
-        "Analytic partials of the inverse dynamics: (data.dtau_dq, data.dtau_dv); d tau / d qdd is D.");
-  m.def("compute_forward_dynamics_derivatives",
-        [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd, const VecIn& tau) {
-          check_finite("compute_forward_dynamics_derivatives", "q", q);
-          check_finite("compute_forward_dynamics_derivatives", "qd", qd);
-          check_finite("compute_forward_dynamics_derivatives", "tau", tau);
-          check_fits("compute_forward_dynamics_derivatives", model, data);
-          compute_forward_dynamics_derivatives(model, *data.data, q, qd, tau);
-          return py::make_tuple(data.view(Field::kDqddDq), data.view(Field::kDqddDv), data.view(Field::kDqddDtau));
-        },
-        arg("model"), arg("data"), arg("q"), arg("qd"), arg("tau"),
-        "Analytic partials of the forward dynamics with generalized forces tau: (data.dqdd_dq, data.dqdd_dv, data.dqdd_dtau = D^-1).");
-  m.def("compute_gravity_derivatives",
-        [](const Model& model, PyData& data, const VecIn& q) {
-          check_finite("compute_gravity_derivatives", "q", q);
-          check_fits("compute_gravity_derivatives", model, data);
-          compute_gravity_derivatives(model, *data.data, q);
-          return as_array(data.view(Field::kDtauDq));
-        },
-        arg("model"), arg("data"), arg("q"), "d G / d q into data.dtau_dq.");
-  m.def("compute_coriolis_vector_derivatives",
-        [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd) {
-          check_finite("compute_coriolis_vector_derivatives", "q", q);
-          check_finite("compute_coriolis_vector_derivatives", "qd", qd);
-          check_fits("compute_coriolis_vector_derivatives", model, data);
-          compute_coriolis_vector_derivatives(model, *data.data, q, qd);
-          return py::make_tuple(data.view(Field::kDtauDq), data.view(Field::kDtauDv));
-        },
-        arg("model"), arg("data"), arg("q"), arg("qd"), "The partials of C(q, qd) qd: (data.dtau_dq, data.dtau_dv).");
-
   // contacts, constrained dynamics, impacts
-  m.def("compute_contact_kinematics",
-        [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd) {
-          check_finite("compute_contact_kinematics", "q", q);
-          check_finite("compute_contact_kinematics", "qd", qd);
-          check_fits("compute_contact_kinematics", model, data);
-          compute_contact_kinematics(model, *data.data, q, qd);
-        },
-        arg("model"), arg("data"), arg("q"), arg("qd"), "Every contact: data.contact_p_W, contact_v_W, contact_J, contact_Jdqd.");
   m.def("anchor_contacts",
         [](const Model& model, PyData& data) {
           check_fits("anchor_contacts", model, data);
           anchor_contacts(model, *data.data);
         },
         arg("model"), arg("data"), "Holds each contact (Baumgarte) where compute_contact_kinematics last put it.");
-  m.def("compute_constrained_dynamics",
-        [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd, const VecIn& u, const py::object& active, double kp,
-           double kd) {
-          check_finite("compute_constrained_dynamics", "q", q);
-          check_finite("compute_constrained_dynamics", "qd", qd);
-          check_finite("compute_constrained_dynamics", "u", u);
-          check_fits("compute_constrained_dynamics", model, data);
-          compute_constrained_dynamics(model, *data.data, q, qd, u, contact_set_argument(model, active), constraint_options(kp, kd));
-          return as_array(data.view(Field::kQdd));
-        },
-        arg("model"), arg("data"), arg("q"), arg("qd"), arg("u"), arg("active"), arg("baumgarte_kp") = 0.0, arg("baumgarte_kd") = 0.0,
-        "Forward dynamics with the contacts `active` (names or indices) held: data.qdd, and data.contact_force (lambda, N).");
-  m.def("compute_constrained_dynamics_tau",
-        [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd, const VecIn& tau, const py::object& active, double kp,
-           double kd) {
-          check_finite("compute_constrained_dynamics_tau", "q", q);
-          check_finite("compute_constrained_dynamics_tau", "qd", qd);
-          check_finite("compute_constrained_dynamics_tau", "tau", tau);
-          check_fits("compute_constrained_dynamics_tau", model, data);
-          compute_constrained_dynamics_tau(model, *data.data, q, qd, tau, contact_set_argument(model, active), constraint_options(kp, kd));
-          return as_array(data.view(Field::kQdd));
-        },
-        arg("model"), arg("data"), arg("q"), arg("qd"), arg("tau"), arg("active"), arg("baumgarte_kp") = 0.0, arg("baumgarte_kd") = 0.0,
-        "The same with generalized forces tau: data.qdd and data.contact_force.");
+  for (const ContactAlgorithm& a : kContactAlgorithms) def_contact_algorithm(m, a);
   m.def("compute_constrained_input_response",
         [](const Model& model, PyData& data, const py::object& active) {
           check_fits("compute_constrained_input_response", model, data);
@@ -299,52 +321,7 @@ void bind_algorithms(py::module_& m) {
           return as_array(data.view(Field::kQddDu));
         },
         arg("model"), arg("data"), arg("active"), "After compute_constrained_dynamics at the same state: dqdd/du (nv x nu), data.qdd_du.");
-  m.def("compute_constrained_dynamics_derivatives",
-        [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd, const VecIn& tau, const py::object& active, double kp,
-           double kd) {
-          check_finite("compute_constrained_dynamics_derivatives", "q", q);
-          check_finite("compute_constrained_dynamics_derivatives", "qd", qd);
-          check_finite("compute_constrained_dynamics_derivatives", "tau", tau);
-          check_fits("compute_constrained_dynamics_derivatives", model, data);
-          compute_constrained_dynamics_derivatives(model, *data.data, q, qd, tau, contact_set_argument(model, active),
-                                                   constraint_options(kp, kd));
-          return py::make_tuple(data.view(Field::kDqddDq), data.view(Field::kDqddDv), data.view(Field::kDqddDtau),
-                                data.view(Field::kDlambdaDq), data.view(Field::kDlambdaDv), data.view(Field::kDlambdaDtau));
-        },
-        arg("model"), arg("data"), arg("q"), arg("qd"), arg("tau"), arg("active"), arg("baumgarte_kp") = 0.0, arg("baumgarte_kd") = 0.0,
-        "Analytic partials of compute_constrained_dynamics_tau: (data.dqdd_dq, dqdd_dv, dqdd_dtau, dlambda_dq, dlambda_dv, "
-        "dlambda_dtau); q along integrate's tangents, lambda rows as data.contact_force (0 on rows not held).");
-  m.def("compute_impact",
-        [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd_minus, const py::object& closed, double restitution) {
-          check_finite("compute_impact", "q", q);
-          check_finite("compute_impact", "qd_minus", qd_minus);
-          check_fits("compute_impact", model, data);
-          compute_impact(model, *data.data, q, qd_minus, contact_set_argument(model, closed), impact_options(restitution));
-          return as_array(data.view(Field::kQdPlus));
-        },
-        arg("model"), arg("data"), arg("q"), arg("qd_minus"), arg("closed"), arg("restitution") = 0.0,
-        "The impact map with the contacts `closed` held after it: data.qd_plus, data.contact_impulse (Lambda, N s).");
-  m.def("compute_impact_derivatives",
-        [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd_minus, const py::object& closed, double restitution) {
-          check_finite("compute_impact_derivatives", "q", q);
-          check_finite("compute_impact_derivatives", "qd_minus", qd_minus);
-          check_fits("compute_impact_derivatives", model, data);
-          compute_impact_derivatives(model, *data.data, q, qd_minus, contact_set_argument(model, closed),
-                                     impact_options(restitution));
-          return py::make_tuple(data.view(Field::kDqdPlusDq), data.view(Field::kDqdPlusDqdMinus));
-        },
-        arg("model"), arg("data"), arg("q"), arg("qd_minus"), arg("closed"), arg("restitution") = 0.0,
-        "Analytic partials of the impact map: (data.dqd_plus_dq, data.dqd_plus_dqd_minus); q along integrate's tangents.");
-  m.def("compute_reset",
-        [](const Model& model, PyData& data, const VecIn& q, const VecIn& qd_minus, const py::object& closed, double restitution) {
-          check_finite("compute_reset", "q", q);
-          check_finite("compute_reset", "qd_minus", qd_minus);
-          check_fits("compute_reset", model, data);
-          compute_reset(model, *data.data, q, qd_minus, contact_set_argument(model, closed), impact_options(restitution));
-          return py::make_tuple(data.view(Field::kResetQ), data.view(Field::kResetQd));
-        },
-        arg("model"), arg("data"), arg("q"), arg("qd_minus"), arg("closed"), arg("restitution") = 0.0,
-        "The hybrid reset, impact then relabel: (data.reset_q, data.reset_qd).");
+  for (const ImpactAlgorithm& a : kImpactAlgorithms) def_impact_algorithm(m, a);
   m.def("apply_relabel",
         [](const Model& model, const VecIn& q, const VecIn& qd) {
           check_finite("apply_relabel", "q", q);

@@ -29,39 +29,11 @@ double snap(double x) {
   return x;
 }
 
-template <int R, int C>
-Eigen::Matrix<Traced, R, C> traced(const Eigen::Matrix<double, R, C>& m) {
-  Eigen::Matrix<Traced, R, C> out(m.rows(), m.cols());
-  for (Eigen::Index r = 0; r < m.rows(); ++r) {
-    for (Eigen::Index c = 0; c < m.cols(); ++c) out(r, c) = Traced(snap(m(r, c)));
-  }
-  return out;
-}
-
-// the model with every number a constant of the current graph
+// the model with every number a constant of the current graph (round-off of
+// exact values snapped; the masses as they are)
 ModelTpl<Traced> traced_model(const Model& m) {
-  ModelTpl<Traced> t;
-  t.nq = m.nq, t.nv = m.nv, t.nu = m.nu, t.nlink = m.nlink;
-  t.link_name = m.link_name;
-  t.link_parent = m.link_parent;
-  t.joint_type = m.joint_type;
-  t.joint_q_index = m.joint_q_index;
-  t.joint_v_index = m.joint_v_index;
-  for (int i = 0; i < m.nlink; ++i) {
-    t.joint_placement.push_back({traced(m.joint_placement[i].R), traced(m.joint_placement[i].p)});
-    t.joint_axis.push_back(traced(m.joint_axis[i]));
-    t.link_mass.push_back(Traced(m.link_mass[i]));
-    t.link_com.push_back(traced(m.link_com[i]));
-    t.link_inertia.push_back(traced(m.link_inertia[i]));
-  }
-  t.gravity = traced(m.gravity);
-  t.ncontact = m.ncontact;
-  t.ncontact_row = m.ncontact_row;
-  t.contact_name = m.contact_name;
-  t.contact_link = m.contact_link;
-  t.contact_type = m.contact_type;
-  t.contact_row = m.contact_row;
-  for (const Vec3<double>& p : m.contact_point) t.contact_point.push_back(traced(p));
+  ModelTpl<Traced> t = m.cast<Traced>([](double x) { return Traced(snap(x)); });
+  for (int i = 0; i < m.nlink; ++i) t.link_mass[static_cast<std::size_t>(i)] = Traced(m.link_mass[static_cast<std::size_t>(i)]);
   return t;
 }
 

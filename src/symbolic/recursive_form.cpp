@@ -122,39 +122,9 @@ namespace {
 
 GiNaC::ex constant_of(const TrigPoly& p) { return p.constant_part(); }
 
-template <int R, int C>
-Eigen::Matrix<Recorded, R, C> recorded(const Eigen::Matrix<TrigPoly, R, C>& m) {
-  Eigen::Matrix<Recorded, R, C> out(m.rows(), m.cols());
-  for (Eigen::Index k = 0; k < m.size(); ++k) out(k) = Recorded(constant_of(m(k)));
-  return out;
-}
-
 // the symbolic model's constants as recorded values (no angle appears in them)
 ModelTpl<Recorded> recorded_model(const SymModel& m) {
-  ModelTpl<Recorded> t;
-  t.name = m.name;
-  t.nq = m.nq, t.nv = m.nv, t.nu = m.nu, t.nlink = m.nlink;
-  t.link_name = m.link_name;
-  t.link_parent = m.link_parent;
-  t.joint_type = m.joint_type;
-  t.joint_name = m.joint_name;
-  t.joint_q_index = m.joint_q_index;
-  t.joint_v_index = m.joint_v_index;
-  t.velocity_name = m.velocity_name;
-  t.coordinate_name = m.coordinate_name;
-  t.body_link = m.body_link;
-  t.input_name = m.input_name;
-  for (int i = 0; i < m.nlink; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    t.joint_placement.push_back({recorded(m.joint_placement[k].R), recorded(m.joint_placement[k].p)});
-    t.joint_axis.push_back(recorded(m.joint_axis[k]));
-    t.link_mass.push_back(Recorded(constant_of(m.link_mass[k])));
-    t.link_com.push_back(recorded(m.link_com[k]));
-    t.link_inertia.push_back(recorded(m.link_inertia[k]));
-  }
-  t.gravity = recorded(m.gravity);
-  t.input_matrix = recorded(m.input_matrix);
-  return t;
+  return m.cast<Recorded>([](const TrigPoly& p) { return Recorded(constant_of(p)); });
 }
 
 template <typename Matrix>

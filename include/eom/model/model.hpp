@@ -95,6 +95,53 @@ struct ModelTpl {
 
   /// The joint called `name`. Throws ArgumentError, naming the nearest joint,
   /// when there is none.
+  /// The same model in another scalar (Pinocchio's habit): every number
+  /// through `convert` (Scalar -> NewScalar), everything else as it is. The
+  /// one way from a numeric model to the traced (codegen) or recorded
+  /// (recursive closed forms) one.
+  template <typename NewScalar, typename Convert>
+  ModelTpl<NewScalar> cast(Convert convert) const {
+    ModelTpl<NewScalar> t;
+    t.name = name;
+    t.nq = nq, t.nv = nv, t.nu = nu, t.nlink = nlink;
+    t.link_name = link_name;
+    t.link_parent = link_parent;
+    t.joint_type = joint_type;
+    t.joint_name = joint_name;
+    t.joint_q_index = joint_q_index;
+    t.joint_v_index = joint_v_index;
+    t.body_link = body_link;
+    const auto matrix = [&](const auto& m) { return m.unaryExpr([&](const Scalar& x) { return NewScalar(convert(x)); }).eval(); };
+    for (const Transform<Scalar>& x : joint_placement) t.joint_placement.push_back({matrix(x.R), matrix(x.p)});
+    for (const Vec3<Scalar>& a : joint_axis) t.joint_axis.push_back(matrix(a));
+    for (const Scalar& m : link_mass) t.link_mass.push_back(NewScalar(convert(m)));
+    for (const Vec3<Scalar>& c : link_com) t.link_com.push_back(matrix(c));
+    for (const Mat3<Scalar>& I : link_inertia) t.link_inertia.push_back(matrix(I));
+    t.gravity = matrix(gravity);
+    t.frame_name = frame_name;
+    t.frame_link = frame_link;
+    for (const Transform<Scalar>& x : frame_placement) t.frame_placement.push_back({matrix(x.R), matrix(x.p)});
+    t.ncontact = ncontact, t.ncontact_row = ncontact_row;
+    t.contact_name = contact_name;
+    t.contact_link = contact_link;
+    for (const Vec3<Scalar>& c : contact_point) t.contact_point.push_back(matrix(c));
+    t.contact_type = contact_type;
+    t.contact_row = contact_row;
+    t.relabel = relabel;
+    t.world_welded_mass = world_welded_mass;
+    t.position_lower = position_lower, t.position_upper = position_upper;
+    t.velocity_limit = velocity_limit, t.effort_limit = effort_limit;
+    t.coordinate_name = coordinate_name;
+    t.velocity_name = velocity_name;
+    t.input_name = input_name;
+    t.input_matrix = matrix(input_matrix);
+    return t;
+  }
+  template <typename NewScalar>
+  ModelTpl<NewScalar> cast() const {
+    return cast<NewScalar>([](const Scalar& x) { return NewScalar(x); });
+  }
+
   JointRef joint(const std::string& name) const;
 
   /// Index of the link called `name`, or -1.
