@@ -15,8 +15,8 @@ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=
   -DEOM_BUILD_FUZZ=ON -DEOM_BUILD_TESTS=OFF -DEOM_BUILD_BENCH=OFF -DEOM_BUILD_CLI=OFF -DEOM_BUILD_PYTHON=OFF \
   -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined" >/dev/null
 cmake --build build-fuzz -j "$(nproc)"
-declare -A max_len=([yaml]=65536 [urdf]=65536 [expression]=8192 [hybrid]=16384)
-for target in yaml urdf expression hybrid; do
+declare -A max_len=([yaml]=65536 [urdf]=65536 [expression]=8192 [hybrid]=16384 [compiled]=65536)
+for target in yaml urdf expression hybrid compiled; do
   if [[ -n "${FUZZ_RUNS:-}" ]]; then limit=(-runs="${FUZZ_RUNS}"); else limit=(-max_total_time="${seconds}"); fi
   echo "== fuzz_${target}: ${limit[*]} =="
   mkdir -p "build-fuzz/corpus/${target}"

@@ -12,6 +12,7 @@
 
 #include "eom/core/error.hpp"
 #include "eom/io/text_file.hpp"
+#include "eom/model/inertia_check.hpp"
 
 namespace eom {
 namespace {
@@ -403,7 +404,21 @@ Model read_model(const Reader& r, const json& j) {
   m.link_com = r.list<Vec3<double>>(r.field(j, p, "link_com"), p + ".link_com", nl,
                                     [&](const json& x, const std::string& at) { return r.vec3(x, at); });
   m.link_inertia = r.list<Mat3<double>>(r.field(j, p, "link_inertia"), p + ".link_inertia", nl,
-                                        [&](const json& x, const std::string& at) { return r.mat3(x, at); });
+                                        [&](const json& x, const std::string& at) {
+                                          const Mat3<double> I = r.mat3(x, at);
+                                          // what build_model accepted: physical, or degenerate as published files are
+                                          if (!inertia_problem(I).empty() && !inertia_is_degenerate_only(I)) {
+                                            r.fail(at, inertia_problem(I));
+                                          }
+                                          return I;
+                                        });
+  for (int i = 0; i < m.nlink; ++i) {
+    const JointType t = m.joint_type[static_cast<std::size_t>(i)];
+    if ((t == JointType::kRevolute || t == JointType::kPrismatic) &&
+        std::abs(m.joint_axis[static_cast<std::size_t>(i)].norm() - 1) > 1e-9) {
+      r.fail(p + ".joint_axis[" + std::to_string(i) + "]", "a joint's axis must be a unit vector");
+    }
+  }
   m.gravity = r.vec3(r.field(j, p, "gravity"), p + ".gravity");
   m.frame_name = r.names(r.field(j, p, "frame_name"), p + ".frame_name", -1);
   const long nf = static_cast<long>(m.frame_name.size());
