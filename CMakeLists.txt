@@ -145,6 +145,12 @@ add_library(eom
   src/files/hybrid_file.cpp
 )
 add_library(eom::eom ALIAS eom)
+# the closed forms' derivation is six files to read and one unit to compile:
+# each parses GiNaC and Eigen, which cost the split files 27 s of CPU apart
+set_source_files_properties(src/symbolic/terms.cpp src/symbolic/symbolic_model.cpp src/symbolic/derive.cpp
+  src/symbolic/regressor_form.cpp src/symbolic/pose_form.cpp src/symbolic/contact_form.cpp
+  PROPERTIES UNITY_GROUP derive)
+set_target_properties(eom PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 target_compile_features(eom PUBLIC cxx_std_20)
 target_include_directories(eom PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
