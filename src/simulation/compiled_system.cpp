@@ -619,6 +619,10 @@ CompiledSystem parse_compiled_system(const std::string& text, const std::string&
     j = json::parse(text);
   } catch (const json::parse_error& e) {
     throw InputError({file, line_of(text, e.byte > 0 ? e.byte - 1 : 0)}, "not a compiled system (not JSON)");
+  } catch (const json::exception& e) {  // a number beyond a double (out_of_range.406), found by fuzz_compiled
+    std::string what = e.what();
+    if (const auto at = what.find("] "); at != std::string::npos) what.erase(0, at + 2);
+    throw InputError({file, 0}, "not a compiled system: " + what);
   }
   const Reader r(file);
   if (!j.is_object() || !j.contains("format") || j["format"] != kFormat) {

@@ -10,6 +10,7 @@
 #include "eom/files/load_model.hpp"
 #include "eom/symbolic/expression.hpp"
 #include "eom/files/hybrid_file.hpp"
+#include "../../fuzz/compiled_case.hpp"
 #include "../../fuzz/hybrid_case.hpp"
 #include "eom/io/urdf.hpp"
 #include "eom/files/yaml.hpp"
@@ -35,6 +36,8 @@ void run_target(const std::string& target, const std::string& text) {
       const std::string path = (dir / "fuzz_hybrid.yaml").string();
       std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
       fuzz::run_hybrid_case(path);
+    } else if (target == "compiled") {
+      fuzz::run_compiled_case(text);
     } else if (target == "urdf") {
       std::vector<std::string> warnings;
       build_model(read_model_urdf_string(text, "fuzz.urdf", &warnings), {}, &warnings);
@@ -47,7 +50,7 @@ void run_target(const std::string& target, const std::string& text) {
 TEST(FuzzRegressions, EveryKeptInputIsHandled) {
   const std::filesystem::path root = std::filesystem::path(EOM_SOURCE_DIR) / "fuzz" / "regressions";
   int count = 0;
-  for (const char* target : {"expression", "yaml", "urdf", "hybrid"}) {
+  for (const char* target : {"expression", "yaml", "urdf", "hybrid", "compiled"}) {
     if (!std::filesystem::exists(root / target)) continue;
     for (const auto& entry : std::filesystem::directory_iterator(root / target)) {
       std::ifstream in(entry.path(), std::ios::binary);
