@@ -5,9 +5,10 @@ JOBS ?= $(shell nproc)
 
 .PHONY: demo test test-sanitize fuzz bench build deps deps-test deps-bench clean
 
-# Ninja where it is installed (install-deps installs it); a build folder made
+# Ninja where it is installed (install-deps installs it; "=" so that it is
+# looked for after the deps ran, on a fresh machine too); a build folder made
 # by another generator is reconfigured from scratch (its objects are rebuilt)
-GENERATOR := $(if $(shell command -v ninja 2>/dev/null),Ninja,Unix Makefiles)
+GENERATOR = $(if $(shell command -v ninja 2>/dev/null),Ninja,Unix Makefiles)
 define configure
 	@if [ -f $(1)/CMakeCache.txt ] && ! grep -q "CMAKE_GENERATOR:INTERNAL=$(GENERATOR)$$" $(1)/CMakeCache.txt; then \
 	  rm -rf $(1)/CMakeCache.txt $(1)/CMakeFiles; fi
