@@ -19,16 +19,7 @@ namespace eom::cli {
 HybridFile read_hybrid_input(const std::string& path, const std::vector<std::string>& set) {
   if (!has_extension(path, ".eomc")) return read_hybrid_yaml(path, parse_overrides(set));
   if (!set.empty()) throw InputError({"--set", 0}, "a compiled system has its parameters fixed: compile it again with --set");
-  CompiledSystem c = read_compiled_system(path);
-  HybridFile h;
-  h.file = path;
-  h.model_file = c.source;
-  h.system = std::move(c.system);
-  h.initial_domain = c.initial_domain;
-  h.q0 = std::move(c.q0);
-  h.qd0 = std::move(c.qd0);
-  h.options = c.options;
-  return h;
+  return hybrid_file_of(read_compiled_system(path), path);
 }
 
 Run add_compile(CLI::App& app) {
@@ -46,14 +37,8 @@ Run add_compile(CLI::App& app) {
   return [o, sub] {
     if (!sub->parsed()) return;
     if (!has_extension(o->output, ".eomc")) throw InputError({"--output", 0}, "a compiled system goes to an .eomc file");
-    const HybridFile h = read_hybrid_yaml(o->file, parse_overrides(o->set));
-    CompiledSystem c;
-    c.source = o->file;
-    c.system = h.system;
-    c.initial_domain = h.initial_domain;
-    c.q0 = h.q0;
-    c.qd0 = h.qd0;
-    c.options = h.options;
+    CompiledSystem c = compiled_system_of(read_hybrid_yaml(o->file, parse_overrides(o->set)));
+    c.source = o->file;  // as given
     const std::string text = compiled_system_text(c);
     write_output(o->output, text);
     int instructions = 0;

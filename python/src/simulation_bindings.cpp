@@ -102,8 +102,7 @@ py::dict gains_of(const Controller& c) {
 
 py::dict controller_dict(const Controller& c) {
   py::dict d;
-  const char* kinds[] = {"passive", "pd", "torque", "hzd"};
-  d["kind"] = kinds[static_cast<int>(c.kind)];
+  d["kind"] = controller_kind_name(c.kind);
   for (const auto& [key, value] : gains_of(c)) d[key] = value;
   d["bezier_alpha"] = c.bezier_alpha;
   d["theta_plus"] = c.theta_plus;

@@ -553,4 +553,28 @@ HybridFile read_hybrid_yaml(const std::string& path, const ParameterValues& over
   return out;
 }
 
+CompiledSystem compiled_system_of(const HybridFile& file) {
+  CompiledSystem c;
+  c.source = file.file;
+  c.system = file.system;
+  c.initial_domain = file.initial_domain;
+  c.q0 = file.q0;
+  c.qd0 = file.qd0;
+  c.options = file.options;
+  c.options.progress = nullptr;
+  return c;
+}
+
+HybridFile hybrid_file_of(CompiledSystem compiled, const std::string& path) {
+  HybridFile h;
+  h.file = path;
+  h.model_file = compiled.source;
+  h.system = std::move(compiled.system);
+  h.initial_domain = compiled.initial_domain;
+  h.q0 = std::move(compiled.q0);
+  h.qd0 = std::move(compiled.qd0);
+  h.options = compiled.options;
+  return h;
+}
+
 }  // namespace eom

@@ -105,18 +105,8 @@ json model_json(const Model& m) {
   return j;
 }
 
-const char* controller_kind(Controller::Kind k) {
-  switch (k) {
-    case Controller::Kind::kPassive: return "passive";
-    case Controller::Kind::kPd: return "pd";
-    case Controller::Kind::kTorque: return "torque";
-    case Controller::Kind::kHzd: return "hzd";
-  }
-  return "passive";
-}
-
 json controller_json(const Controller& c) {
-  return {{"kind", controller_kind(c.kind)},
+  return {{"kind", controller_kind_name(c.kind)},
           {"kp", vec(c.kp)},
           {"kd", vec(c.kd)},
           {"reference", vec(c.reference)},
@@ -467,17 +457,7 @@ Model read_model(const Reader& r, const json& j) {
 Controller read_controller(const Reader& r, const json& j, const std::string& p, const Model& m) {
   Controller c;
   const std::string kind = r.text(r.field(j, p, "kind"), p + ".kind");
-  if (kind == "passive") {
-    c.kind = Controller::Kind::kPassive;
-  } else if (kind == "pd") {
-    c.kind = Controller::Kind::kPd;
-  } else if (kind == "torque") {
-    c.kind = Controller::Kind::kTorque;
-  } else if (kind == "hzd") {
-    c.kind = Controller::Kind::kHzd;
-  } else {
-    r.fail(p + ".kind", "unknown controller '" + kind + "'");
-  }
+  if (!controller_kind_from_name(kind, c.kind)) r.fail(p + ".kind", "unknown controller '" + kind + "'");
   const bool pd = c.kind == Controller::Kind::kPd;
   c.kp = r.vector(r.field(j, p, "kp"), p + ".kp", pd ? m.nu : -1);
   c.kd = r.vector(r.field(j, p, "kd"), p + ".kd", pd ? m.nu : -1);

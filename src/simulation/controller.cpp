@@ -1,6 +1,7 @@
 #include "eom/simulation/controller.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -8,6 +9,29 @@
 #include "eom/core/check.hpp"
 
 namespace eom {
+
+namespace {
+constexpr std::pair<Controller::Kind, const char*> kKindNames[] = {
+    {Controller::Kind::kPassive, "passive"}, {Controller::Kind::kPd, "pd"},
+    {Controller::Kind::kTorque, "torque"},   {Controller::Kind::kHzd, "hzd"}};
+}  // namespace
+
+const char* controller_kind_name(Controller::Kind kind) {
+  for (const auto& [k, name] : kKindNames) {
+    if (k == kind) return name;
+  }
+  return "passive";
+}
+
+bool controller_kind_from_name(const std::string& name, Controller::Kind& kind) {
+  for (const auto& [k, n] : kKindNames) {
+    if (name == n) {
+      kind = k;
+      return true;
+    }
+  }
+  return false;
+}
 
 ControllerWorkspace::ControllerWorkspace(const Model& model, const Controller& c) {
   const int n = model.nv, nu = model.nu;

@@ -15,14 +15,8 @@ namespace eom {
 namespace {
 
 CompiledSystem compiled(const std::string& example) {
-  const HybridFile h = read_hybrid_yaml(std::string(EOM_SOURCE_DIR) + "/examples/" + example);
-  CompiledSystem c;
+  CompiledSystem c = compiled_system_of(read_hybrid_yaml(std::string(EOM_SOURCE_DIR) + "/examples/" + example));
   c.source = example;
-  c.system = h.system;
-  c.initial_domain = h.initial_domain;
-  c.q0 = h.q0;
-  c.qd0 = h.qd0;
-  c.options = h.options;
   return c;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "eom/io/model_description.hpp"
+#include "eom/simulation/compiled_system.hpp"
 #include "eom/simulation/hybrid_system.hpp"
 
 namespace eom {
@@ -28,5 +29,10 @@ struct HybridFile {
 /// must resolve to it, checked before any model file is read (a pickled
 /// system carries its model; a tampered one must not read another file).
 HybridFile read_hybrid_yaml(const std::string& path, const ParameterValues& overrides = {}, const std::string& required_model = "");
+
+/// The file's system, start and settings as a compiled system (eom compile),
+/// and back (a compiled system read where a hybrid file is expected).
+CompiledSystem compiled_system_of(const HybridFile& file);
+HybridFile hybrid_file_of(CompiledSystem compiled, const std::string& path);
 
 }  // namespace eom

@@ -8,6 +8,8 @@
 // user's expressions) and the constrained dynamics of the held contacts.
 #pragma once
 
+#include <string>
+
 #include <Eigen/LU>
 
 #include "eom/algorithm/constrained_dynamics.hpp"
@@ -38,6 +40,11 @@ struct Controller {
   /// linearisation; the zero dynamics hold only while no limit is reached.
   Eigen::VectorXd torque_limit;
 };
+
+/// A controller kind's name in files ("passive", "pd", "torque", "hzd") and
+/// back (false when `name` is none of them).
+const char* controller_kind_name(Controller::Kind kind);
+bool controller_kind_from_name(const std::string& name, Controller::Kind& kind);
 
 /// What evaluating a controller needs, allocated once (ControllerWorkspace(model)).
 struct ControllerWorkspace {
