@@ -129,6 +129,7 @@ set_target_properties(eom_simulation PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH
 add_library(eom_optimization
   src/optimization/collocation.cpp
   src/optimization/solve_gait.cpp
+  src/optimization/gait_summary.cpp
 )
 add_library(eom::optimization ALIAS eom_optimization)
 set_target_properties(eom_optimization PROPERTIES EXPORT_NAME optimization POSITION_INDEPENDENT_CODE ON)

@@ -19,6 +19,7 @@
 #include "eom/io/text_file.hpp"
 #include "eom/optimization/solve_gait.hpp"
 #include "eom/plot/svg_plot.hpp"
+#include "eom/optimization/gait_summary.hpp"
 #include "eom/simulation/periodic_gait.hpp"
 #include "output_file.hpp"
 #include "values.hpp"
@@ -34,46 +35,6 @@ struct OptimizeCliOptions {
   int ipopt_print = 0;
   bool check_derivatives = false;
 };
-
-// What the solution does, for the report: per phase its duration and step, the peaks.
-struct Summary {
-  double duration = 0, step = 0, speed = 0, peak_torque = 0, peak_normal = 0, friction_ratio = 0;
-  double min_normal = INFINITY;
-  double friction_limit = INFINITY;  // the least friction coefficient of the held contacts
-};
-
-Summary summarize(const GaitProgram& program, const GaitSolution& s) {
-  const HybridSystem& sys = program.problem().system;
-  const Model& m = sys.model;
-  Data data(m);
-  Summary out;
-  for (int p = 0; p < program.num_phases(); ++p) {
-    const GaitPhase& ph = program.problem().phases[static_cast<std::size_t>(p)];
-    const PhaseTrajectory& t = s.phases[static_cast<std::size_t>(p)];
-    out.duration += t.duration;
-    out.peak_torque = std::max(out.peak_torque, t.u.size() ? t.u.cwiseAbs().maxCoeff() : 0.0);
-    const ContactSet held = sys.domains[static_cast<std::size_t>(ph.domain)].contacts;
-    for (Eigen::Index k = 0; k < t.q.cols(); ++k) {
-      for (int c = 0; c < m.ncontact; ++c) {
-        if (!held.contains(c)) continue;
-        const NormalSplit f = split_normal(m, c, t.contact_force.col(k), sys.ground.normal);
-        out.peak_normal = std::max(out.peak_normal, f.normal);
-        out.min_normal = std::min(out.min_normal, f.normal);
-        out.friction_ratio = f.normal > 0 ? std::max(out.friction_ratio, f.tangential / f.normal) : INFINITY;
-        out.friction_limit = std::min(out.friction_limit, sys.friction(c));
-      }
-    }
-    const Transition& tr = sys.transitions[static_cast<std::size_t>(ph.transition)];
-    const int ahead = striking_contact(m, tr), behind = first_contact(m, tr.releasing);
-    if (ahead >= 0 && behind >= 0) {
-      const Eigen::Index last = t.q.cols() - 1;
-      compute_contact_kinematics(m, data, t.q.col(last), t.qd.col(last));
-      out.step += sys.ground.forward().dot(data.contact_p_W.col(ahead) - data.contact_p_W.col(behind));
-    }
-  }
-  out.speed = out.duration > 0 ? out.step / out.duration : 0;
-  return out;
-}
 
 nlohmann::ordered_json nodes_json(const GaitProgram& program, const GaitSolution& s) {
   nlohmann::ordered_json phases = nlohmann::json::array();
@@ -278,7 +239,7 @@ void run_optimize(const OptimizeCliOptions& o) {
     throw InputError({o.file, 0}, fmt::format("IPOPT: {} after {} iterations{}{}", s.status, s.iterations, worst,
                                               s.advice.empty() ? "" : " (" + s.advice + ")"));
   }
-  const Summary sum = summarize(program, s);
+  const GaitSummary sum = summarize_gait(program, s);
   nlohmann::ordered_json j;
   j["model"] = h.system.model.name;
   j["file"] = o.file;
@@ -287,6 +248,7 @@ void run_optimize(const OptimizeCliOptions& o) {
   j["duration"] = sum.duration;
   j["step_length"] = sum.step;
   j["speed"] = sum.speed;
+  j["cost_of_transport"] = std::isfinite(sum.cost_of_transport) ? nlohmann::json(sum.cost_of_transport) : nlohmann::json(nullptr);
   j["peak_torque"] = sum.peak_torque;
   j["peak_normal_force"] = sum.peak_normal;
   j["min_normal_force"] = std::isfinite(sum.min_normal) ? nlohmann::json(sum.min_normal) : nlohmann::json(nullptr);
@@ -348,7 +310,8 @@ void run_optimize(const OptimizeCliOptions& o) {
   t << fmt::format("  {} variables, {} constraints, {} Jacobian nonzeros\n\n", program.num_variables(), program.num_constraints(),
                    program.num_nonzeros());
   t << fmt::format("cost {:.10g}\n", s.cost);
-  t << fmt::format("duration {:.6f} s, step length {:.6f} m, speed {:.6f} m/s\n", sum.duration, sum.step, sum.speed);
+  t << fmt::format("duration {:.6f} s, step length {:.6f} m, speed {:.6f} m/s, cost of transport {:.4g}\n", sum.duration, sum.step, sum.speed,
+                   sum.cost_of_transport);
   t << fmt::format("peak torque {:.4g} N m, normal force {} to {:.4g} N, max friction ratio |t|/n {:.4g}\n", sum.peak_torque,
                    std::isfinite(sum.min_normal) ? fmt::format("{:.4g}", sum.min_normal) : std::string("-"), sum.peak_normal,
                    sum.friction_ratio);

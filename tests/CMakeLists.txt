@@ -65,6 +65,7 @@ add_executable(eom_tests
   symbolic/expression_program_test.cpp
   plot/animation_test.cpp
   optimization/five_link_gait_test.cpp
+  optimization/rabbit_gait_test.cpp
 )
 target_link_libraries(eom_tests PRIVATE eom_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
 # test files repeat gtest's and Eigen's templates: batch them (CI time)

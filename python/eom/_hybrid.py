@@ -144,9 +144,13 @@ class GaitOptimum:
     """An optimised gait (eom optimize): IPOPT's status and whether it
     converged, the cost, the largest constraint violation and the constraint
     it belongs to (`worst`), iterations, seconds (and those in eom's
-    evaluations), and per phase a dict: domain, duration, t (nodes), q, qd,
-    u, contact_force (one row per node), and with virtual constraints their
-    Bezier coefficients alpha and theta_plus, theta_minus."""
+    evaluations); what the gait amounts to (duration, step_length, speed,
+    peak_torque, min_normal_force and peak_normal_force, max_friction_ratio,
+    cost_of_transport: the actuators' |work| over m g distance), as eom
+    optimize prints them; per phase a dict: domain, duration, t (nodes), q,
+    qd, u, contact_force (one row per node), and with virtual constraints
+    their Bezier coefficients alpha and theta_plus, theta_minus; and the
+    hybrid file written with its HZD controller (write_hybrid), or ""."""
     converged: bool
     status: str
     advice: str
@@ -157,21 +161,33 @@ class GaitOptimum:
     seconds: float
     evaluation_seconds: float
     phases: list
+    duration: float = 0.0
+    step_length: float = 0.0
+    speed: float = 0.0
+    peak_torque: float = 0.0
+    min_normal_force: float = float("nan")
+    peak_normal_force: float = 0.0
+    max_friction_ratio: float = 0.0
+    cost_of_transport: float = float("nan")
+    hybrid_file: str = ""
 
     def __repr__(self):
         return (f"<eom.GaitOptimum: {self.status}, cost {self.cost:.8g}, {self.iterations} iterations, "
                 f"{self.seconds:.3f} s>")
 
 
-def optimize(system, warm_start=None, intervals=None, max_iterations=None):
+def optimize(system, warm_start=None, intervals=None, max_iterations=None, write_hybrid=None):
     """Designs the periodic gait of a hybrid system file's `optimize:` section
     (eom optimize; docs/optimization.md): a HybridSystem or a path. From the
     file's guess, or from warm_start (a previous GaitOptimum, or its phases);
     `intervals` replaces every phase's number of collocation intervals,
-    `max_iterations` IPOPT's limit. Returns a GaitOptimum (converged False
-    when IPOPT did not: its status, advice and worst constraint say why)."""
+    `max_iterations` IPOPT's limit. With write_hybrid (a .yaml path), a
+    converged optimum's HZD controller is written there as a hybrid file
+    (eom optimize --write-hybrid; eom.gait(path) walks it). Returns a
+    GaitOptimum (converged False when IPOPT did not: its status, advice and
+    worst constraint say why)."""
     system = _system(system)
     if isinstance(warm_start, GaitOptimum):
         warm_start = warm_start.phases
-    d = _eom._optimize(system, warm_start, intervals, max_iterations)
+    d = _eom._optimize(system, warm_start, intervals, max_iterations, write_hybrid)
     return GaitOptimum(**d)

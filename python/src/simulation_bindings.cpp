@@ -12,8 +12,10 @@
 #include <fmt/format.h>
 
 #include "bindings.hpp"
+#include "eom/files/gait_controller_file.hpp"
 #include "eom/files/hybrid_file.hpp"
 #include "eom/io/text_file.hpp"
+#include "eom/optimization/gait_summary.hpp"
 #include "eom/optimization/solve_gait.hpp"
 #include "eom/simulation/periodic_gait.hpp"
 
@@ -21,7 +23,7 @@ namespace eom::python {
 
 namespace {
 
-constexpr int kHybridStateVersion = 1;
+constexpr int kHybridStateVersion = 2;  // 2: with the Bezier polynomials set by with_bezier
 
 /// A hybrid system file as loaded, with the sources it was read from.
 struct PyHybrid {
@@ -30,13 +32,16 @@ struct PyHybrid {
   std::string model_relpath;  // the model file, relative to the hybrid file's folder
   std::string hybrid_text, model_text;
   ParameterValues set;
+  BezierOverrides bezier;  // set by with_bezier, by domain
 };
 
-PyHybrid load_hybrid(const std::string& path, const ParameterValues& set, const std::string& required_model = "") {
+PyHybrid load_hybrid(const std::string& path, const ParameterValues& set, const std::string& required_model = "",
+                     const BezierOverrides& bezier = {}) {
   PyHybrid h;
-  h.file = read_hybrid_yaml(path, set, required_model);
+  h.file = read_hybrid_yaml(path, set, required_model, bezier);
   h.hybrid_name = path;
   h.set = set;
+  h.bezier = bezier;
   h.hybrid_text = read_text_file(path, "hybrid system file");
   h.model_text = read_text_file(h.file.model_file, "model file");
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
@@ -47,7 +52,7 @@ PyHybrid load_hybrid(const std::string& path, const ParameterValues& set, const 
 // Writes the two sources into a private folder (named by their hash, so a
 // worker writes them once) with the same relative layout, and reads them.
 PyHybrid restore_hybrid(const std::string& name, const std::string& relpath, const std::string& hybrid_text,
-                        const std::string& model_text, const ParameterValues& set) {
+                        const std::string& model_text, const ParameterValues& set, const BezierOverrides& bezier = {}) {
   namespace fs = std::filesystem;
   const std::size_t hash = std::hash<std::string>{}(hybrid_text + '\0' + model_text + '\0' + relpath);
   fs::path root = fs::temp_directory_path() / fmt::format("eom-hybrid-{:016x}", hash);
@@ -75,7 +80,7 @@ PyHybrid restore_hybrid(const std::string& name, const std::string& relpath, con
   // errors name the user's files, not the private folder's copies
   const std::string model_name = (fs::path(name).parent_path() / relpath).lexically_normal().string();
   try {
-    PyHybrid h = load_hybrid(hybrid_path.string(), set, model_path.string());
+    PyHybrid h = load_hybrid(hybrid_path.string(), set, model_path.string(), bezier);
     h.hybrid_name = name;
     return h;
   } catch (const InputError& e) {
@@ -325,6 +330,15 @@ py::dict optimum_dict(const HybridSystem& s, const GaitProgram& program, const G
   d["iterations"] = g.iterations;
   d["seconds"] = g.seconds;
   d["evaluation_seconds"] = g.evaluation_seconds;
+  const GaitSummary sum = summarize_gait(program, g);
+  d["duration"] = sum.duration;
+  d["step_length"] = sum.step;
+  d["speed"] = sum.speed;
+  d["peak_torque"] = sum.peak_torque;
+  d["min_normal_force"] = std::isfinite(sum.min_normal) ? sum.min_normal : NAN;
+  d["peak_normal_force"] = sum.peak_normal;
+  d["max_friction_ratio"] = sum.friction_ratio;
+  d["cost_of_transport"] = sum.cost_of_transport;
   py::list phases;
   for (std::size_t p = 0; p < g.phases.size(); ++p) {
     const PhaseTrajectory& t = g.phases[p];
@@ -379,25 +393,49 @@ two files, its parameter values and the controller gains set since (a few kB).)"
       .def("with_parameters", [](const PyHybrid& h, const ParameterValues& set) {
         ParameterValues merged = h.set;
         for (const auto& [k, v] : set) merged[k] = v;
-        PyHybrid out = restore_hybrid(h.hybrid_name, h.model_relpath, h.hybrid_text, h.model_text, merged);
+        PyHybrid out = restore_hybrid(h.hybrid_name, h.model_relpath, h.hybrid_text, h.model_text, merged, h.bezier);
         restore_gains(out.file.system, gain_state(h.file.system));
         return out;
       }, py::arg("set"),
-         "The same system read again from its sources with model parameters changed ({\"m_torso\": 12}); the HZD design "
-         "(impact invariance) follows the new model, the controller gains set since are kept.")
+         "The same system read again from its sources with parameters changed ({\"m_torso\": 12}): the model file's, or the "
+         "hybrid file's own (names its Bezier coefficients, phases, gains or states may use). The HZD design (impact "
+         "invariance) follows, the controller gains and Bezier polynomials set since are kept.")
+      .def("with_bezier", [](const PyHybrid& h, const py::object& domain, const py::object& alpha, const py::object& theta_minus,
+                             const py::object& theta_plus) {
+        const std::string name = h.file.system.domains[static_cast<std::size_t>(domain_argument(h.file.system, domain))].name;
+        BezierOverrides bezier = h.bezier;
+        BezierOverride& b = bezier[name];
+        if (!alpha.is_none()) b.alpha = alpha.cast<Eigen::MatrixXd>();
+        if (!theta_minus.is_none()) b.theta_minus = number_argument(theta_minus, "theta_minus");
+        if (!theta_plus.is_none()) b.theta_plus = number_argument(theta_plus, "theta_plus");
+        PyHybrid out = restore_hybrid(h.hybrid_name, h.model_relpath, h.hybrid_text, h.model_text, h.set, bezier);
+        restore_gains(out.file.system, gain_state(h.file.system));
+        return out;
+      }, py::arg("domain") = 0, py::arg("alpha") = py::none(), py::arg("theta_minus") = py::none(), py::arg("theta_plus") = py::none(),
+         "The same system with a domain's HZD Bezier polynomials replaced: alpha (outputs x (M + 1), any degree M >= 1), "
+         "theta_minus and theta_plus (the phase at the end and the start of a step); what is not given stays the file's. "
+         "With impact_invariant in the file, alpha_0, alpha_1 and theta+ are recomputed from the rest, as the file's are. "
+         "controller(domain) reads them back (bezier_alpha, theta_plus, theta_minus).")
       .def("__repr__", [](const PyHybrid& h) {
         return fmt::format("<eom.HybridSystem '{}' of {}: {} domains, {} transitions>", h.hybrid_name, h.file.system.model.name,
                            h.file.system.domains.size(), h.file.system.transitions.size());
       })
       .def(py::pickle(
           [](const PyHybrid& h) {
+            py::list bezier;
+            for (const auto& [name, b] : h.bezier) bezier.append(py::make_tuple(name, b.alpha, b.theta_plus, b.theta_minus));
             return py::make_tuple(kHybridStateVersion, h.hybrid_name, h.model_relpath, py::bytes(h.hybrid_text), py::bytes(h.model_text), h.set,
-                                  gain_state(h.file.system));
+                                  gain_state(h.file.system), bezier);
           },
           [](const py::tuple& t) {
-            if (t.size() != 7 || t[0].cast<int>() != kHybridStateVersion) throw ArgumentError("not a pickled eom.HybridSystem of this version");
+            if (t.size() != 8 || t[0].cast<int>() != kHybridStateVersion) throw ArgumentError("not a pickled eom.HybridSystem of this version");
+            BezierOverrides bezier;
+            for (const py::handle item : t[7].cast<py::list>()) {
+              const auto e = item.cast<py::tuple>();
+              bezier[e[0].cast<std::string>()] = {e[1].cast<Eigen::MatrixXd>(), e[2].cast<double>(), e[3].cast<double>()};
+            }
             PyHybrid h = restore_hybrid(t[1].cast<std::string>(), t[2].cast<std::string>(), t[3].cast<std::string>(), t[4].cast<std::string>(),
-                                        t[5].cast<ParameterValues>());
+                                        t[5].cast<ParameterValues>(), bezier);
             restore_gains(h.file.system, t[6].cast<py::list>());
             return h;
           }));
@@ -451,7 +489,8 @@ two files, its parameter values and the controller gains set since (a few kB).)"
 
   m.def(
       "_optimize",
-      [](const PyHybrid& h, const py::object& warm_start, const py::object& intervals, const py::object& max_iterations) {
+      [](const PyHybrid& h, const py::object& warm_start, const py::object& intervals, const py::object& max_iterations,
+         const py::object& write_hybrid) {
         if (!h.file.has_design) throw InputError({h.hybrid_name, 0}, "no 'optimize:' section: what to design (docs/optimization.md)");
         GaitDesign design = h.file.design;
         if (!intervals.is_none()) {
@@ -484,9 +523,24 @@ two files, its parameter values and the controller gains set since (a few kB).)"
           const py::gil_scoped_release release;
           g = solve_gait(program, z0, design.solver);
         }
-        return optimum_dict(h.file.system, program, g);
+        py::dict d = optimum_dict(h.file.system, program, g);
+        d["hybrid_file"] = "";
+        if (!write_hybrid.is_none() && g.converged) {
+          const std::string path = write_hybrid.cast<std::string>();
+          if (!has_extension(path, ".yaml")) throw ArgumentError("write_hybrid names a hybrid system file: a .yaml path, not '" + path + "'");
+          const std::string text = hzd_hybrid_yaml(h.file, program, g, path);
+          const std::string tmp = path + fmt::format(".{}", ::getpid());
+          {
+            std::ofstream out(tmp);
+            out << text;
+            if (!out) throw ArgumentError("cannot write " + path);
+          }
+          std::filesystem::rename(tmp, path);  // whole or not at all
+          d["hybrid_file"] = path;
+        }
+        return d;
       },
-      py::arg("system"), py::arg("warm_start"), py::arg("intervals"), py::arg("max_iterations"));
+      py::arg("system"), py::arg("warm_start"), py::arg("intervals"), py::arg("max_iterations"), py::arg("write_hybrid"));
 }
 
 }  // namespace eom::python

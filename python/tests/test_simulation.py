@@ -61,6 +61,28 @@ def test_with_parameters_redesigns_for_the_new_model():
     assert g.stable and g.spectral_radius == pytest.approx(0.865, abs=2e-3)
 
 
+def test_with_bezier_replaces_a_domains_coefficients_and_survives_pickling():
+    system = eom.load_hybrid(WALKING)
+    alpha = np.array(system.controller()["bezier_alpha"])
+    changed = alpha.copy()
+    changed[0, 2] += 0.02  # the torso's third coefficient: impact invariance keeps it
+    changed[1, -1] = np.pi - 0.21  # the swing leg lands at 2 pi - theta-: on the ground
+    wide = system.with_bezier(0, alpha=changed, theta_minus=np.pi + 0.21)
+    c = wide.controller()
+    assert c["bezier_alpha"][0][2] == pytest.approx(changed[0, 2], abs=1e-15)
+    assert c["theta_minus"] == pytest.approx(np.pi + 0.21, abs=1e-15)
+    assert system.controller()["bezier_alpha"][0][2] == pytest.approx(alpha[0, 2])  # the source is unchanged
+    again = pickle.loads(pickle.dumps(wide.with_parameters({"m_torso": 10})))  # both kinds of change kept
+    assert again.controller()["theta_minus"] == pytest.approx(np.pi + 0.21, abs=1e-15)
+    assert again.parameters == {"m_torso": 10}
+    g = eom.gait(wide)
+    assert g.period != pytest.approx(eom.gait(system).period, rel=1e-6)  # a different gait
+    with pytest.raises(eom.ArgumentError, match="2 rows"):
+        system.with_bezier(0, alpha=np.zeros((1, 4)))
+    with pytest.raises(eom.ArgumentError, match="no domain"):
+        system.with_bezier("double_support", theta_minus=3.3)
+
+
 def test_bad_input_raises():
     with pytest.raises(eom.InputError, match="missing.yaml"):
         eom.load_hybrid("missing.yaml")

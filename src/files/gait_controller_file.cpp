@@ -85,6 +85,16 @@ std::string hzd_hybrid_yaml(const HybridFile& source, const GaitProgram& program
   y << "#   eom gait " << output_path << "\n";
   y << "name: " << (m.name.empty() ? "optimised" : m.name) << "_gait\n";
   y << "model: " << model << "\n";
+  y << source.robot_yaml;  // the base, contacts and relabel map the source gave its model
+  if (!source.model_parameters.empty()) {
+    y << "parameters:";
+    const char* sep = " {";
+    for (const auto& [name, value] : source.model_parameters) {
+      y << sep << name << ": " << num(value);
+      sep = ", ";
+    }
+    y << "}\n";
+  }
   // the ground as Ground::sloped wrote it: up turned towards +x by the slope, through height * up
   const Vec3<double> up = ground_normal(m);
   const double slope = std::atan2(s.ground.normal.dot(Eigen::Vector3d::UnitX()), s.ground.normal.dot(up));

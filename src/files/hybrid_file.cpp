@@ -4,8 +4,10 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <set>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <yaml-cpp/yaml.h>
 
@@ -24,8 +26,9 @@ namespace {
 
 using namespace hybrid_reader;
 
-const std::vector<std::string> kTopKeys = {"name", "model", "parameters", "ground", "domains", "transitions", "initial", "integrator", "simulate",
-                                           "checks", "optimize"};
+const std::vector<std::string> kTopKeys = {"name",    "model",      "base",    "contacts", "relabel",  "parameters", "ground", "domains",
+                                           "transitions", "initial", "integrator", "simulate", "checks", "optimize"};
+const std::vector<std::string> kBaseKeys = {"type", "plane", "coordinates"};
 const std::vector<std::string> kGroundKeys = {"height", "slope", "friction"};
 const std::vector<std::string> kDomainKeys = {"name", "contacts", "controller"};
 const std::vector<std::string> kControllerKeys = {"type", "joints", "kp", "kd", "reference", "u", "phase", "outputs", "desired",
@@ -107,7 +110,7 @@ struct HzdSpec {
   bool impact_invariant = false;
 };
 
-HzdSpec hzd_spec(const Reader& r, const YAML::Node& node, const Model& model, const Names& n) {
+HzdSpec hzd_spec(const Reader& r, const YAML::Node& node, const Model& model, const Names& n, const BezierOverride* bezier) {
   HzdSpec spec;
   VirtualConstraints& vc = spec.vc;
   vc.q = n.q;
@@ -159,7 +162,23 @@ HzdSpec hzd_spec(const Reader& r, const YAML::Node& node, const Model& model, co
       if (static_cast<Eigen::Index>(row.size()) != vc.alpha.cols()) r.fail(row, "every row of alpha needs the same number of coefficients");
       for (std::size_t k = 0; k < row.size(); ++k) vc.alpha(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = number(r, row[k], "alpha");
     }
+    if (bezier != nullptr) {  // given from outside the file (Python's with_bezier)
+      if (bezier->alpha.size() > 0) {
+        if (bezier->alpha.rows() != nu || bezier->alpha.cols() < 2) {
+          throw ArgumentError(fmt::format("with_bezier: alpha needs {} rows (one per output) of at least 2 coefficients, not {} x {}", nu,
+                                          bezier->alpha.rows(), bezier->alpha.cols()));
+        }
+        if (!bezier->alpha.allFinite()) throw ArgumentError("with_bezier: alpha is not finite");
+        vc.alpha = bezier->alpha;
+      }
+      if (!std::isnan(bezier->theta_plus)) vc.theta_plus = bezier->theta_plus;
+      if (!std::isnan(bezier->theta_minus)) vc.theta_minus = bezier->theta_minus;
+      if (!std::isfinite(vc.theta_plus) || !std::isfinite(vc.theta_minus) || !(std::abs(vc.theta_minus - vc.theta_plus) > 1e-12)) {
+        throw ArgumentError("with_bezier: the phase range [theta+, theta-] must be finite and not empty");
+      }
+    }
   } else {
+    if (bezier != nullptr) throw ArgumentError("with_bezier: this domain's HZD outputs are expressions of theta, not Bezier polynomials");
     SymbolTable with_theta = q_only;
     with_theta["theta"] = vc.theta;
     vc.desired = expressions(r, desired, "hzd desired", with_theta, nu);
@@ -171,7 +190,8 @@ HzdSpec hzd_spec(const Reader& r, const YAML::Node& node, const Model& model, co
 // (given the controller's virtual constraints, where they are asked to be).
 using Invariance = std::function<void(const YAML::Node&, VirtualConstraints&)>;
 
-Controller controller(const Reader& r, const YAML::Node& node, const Model& model, const Names& n, const Invariance& invariance) {
+Controller controller(const Reader& r, const YAML::Node& node, const Model& model, const Names& n, const Invariance& invariance,
+                      const BezierOverride* bezier) {
   Controller c;
   const std::string type = node.IsScalar() ? node.Scalar() : (node.IsMap() && node["type"] ? r.text(node["type"], "controller type") : "");
   if (node.IsMap()) r.expect_map(node, "the controller", kControllerKeys);
@@ -222,7 +242,7 @@ Controller controller(const Reader& r, const YAML::Node& node, const Model& mode
     symbols["t"] = t;
     c.torque = compile(r, node["u"], expressions(r, node["u"], "torque u", symbols, nu), concat(concat({t}, n.q), n.qd));
   } else {
-    HzdSpec spec = hzd_spec(r, node, model, n);
+    HzdSpec spec = hzd_spec(r, node, model, n, bezier);
     if (spec.impact_invariant) invariance(node["desired"]["bezier"], spec.vc);
     c.kind = Controller::Kind::kHzd;
     c.bezier_alpha = spec.vc.alpha;
@@ -246,9 +266,121 @@ Controller controller(const Reader& r, const YAML::Node& node, const Model& mode
   return c;
 }
 
+// What a hybrid file adds to its model for walking (a URDF robot has none
+// of it): a floating base, contacts and the relabel map. Their text is kept
+// for the files written from this one (eom optimize --write-hybrid).
+void add_robot(const Reader& r, const YAML::Node& root, ModelSpec& spec, HybridFile& out) {
+  SymbolTable params;
+  for (const ParameterSpec& p : spec.parameters) params[p.name] = p.symbol;
+  if (const YAML::Node b = root["base"]) {
+    std::string type;
+    if (b.IsScalar()) {
+      type = r.text(b, "base");
+    } else {
+      r.expect_map(b, "the base", kBaseKeys);
+      if (!b["type"]) r.fail(b, "the base needs a 'type': planar or free");
+      type = r.text(b["type"], "base type");
+    }
+    if (type == "planar") {
+      PlanarBase base;
+      if (b.IsMap() && b["plane"]) base.plane = r.text(b["plane"], "base plane");
+      if (base.plane == "xy") base.up = "base_y";
+      if (b.IsMap() && b["coordinates"]) {
+        const YAML::Node c = b["coordinates"];
+        if (!c.IsSequence() || c.size() != 3) r.fail(c, "a planar base's coordinates are three names: forward, up and pitch, like [x, z, pitch]");
+        base.forward = r.text(c[0], "base coordinate");
+        base.up = r.text(c[1], "base coordinate");
+        base.pitch = r.text(c[2], "base coordinate");
+      }
+      add_planar_base(spec, base, r.at(b));
+    } else if (type == "free") {
+      if (b.IsMap() && (b["plane"] || b["coordinates"])) r.fail(b, "a free base has no plane or coordinates (they are base_x ... base_qw)");
+      try {
+        add_floating_base(spec, "base");
+      } catch (const InputError& e) {
+        r.fail(b, e.message());
+      }
+    } else {
+      r.fail(b.IsMap() ? b["type"] : b, "unknown base type '" + type + "'" + did_you_mean(type, {"planar", "free"}) +
+                                             "; a base is planar (x, z and pitch) or free (a 6-dof free joint)");
+    }
+  }
+  if (root["contacts"]) read_contacts(r, root["contacts"], params, spec);
+  if (root["relabel"]) read_relabel(r, root["relabel"], params, spec);
+  for (const char* key : {"base", "contacts", "relabel"}) {
+    if (!root[key]) continue;
+    YAML::Emitter e;
+    e << YAML::BeginMap << YAML::Key << key << YAML::Value << YAML::Flow << root[key] << YAML::EndMap;
+    out.robot_yaml += std::string(e.c_str()) + "\n";
+  }
+}
+
+struct Parameters {
+  ParameterValues model;      // what the model file's parameters become
+  ParameterValues all;        // with the hybrid file's own
+  SymbolTable constants;      // all as numbers, for the file's expressions
+};
+
+// `parameters:` names the model's parameters (new values) or the hybrid
+// file's own (Bezier coefficients, gains, states may use them); `overrides`
+// (--set, Python's with_parameters) replace either.
+Parameters read_parameters(Reader& r, const YAML::Node& root, const ModelSpec& spec, const ParameterValues& overrides) {
+  Parameters out;
+  std::set<std::string> model_names;
+  for (const ParameterSpec& p : spec.parameters) model_names.insert(p.name);
+  std::set<std::string> coordinates;
+  for (const LinkSpec& l : spec.links) {
+    if (!l.coordinate.empty()) coordinates.insert(l.coordinate);
+  }
+  std::set<std::string> file_names;
+  SymbolTable known;  // numbers so far: a file parameter may use the earlier ones
+  if (const YAML::Node p = root["parameters"]) {
+    if (!p.IsMap()) r.fail(p, "'parameters' must map model parameters to values");
+    for (const auto& item : p) {
+      const std::string name = r.text(item.first, "parameter name");
+      if (model_names.count(name) == 0) {
+        if (name == "pi" || name == "t" || name == "theta") r.fail(item.first, "'" + name + "' is a reserved name");
+        for (const std::string& c : coordinates) {
+          if (name == c || name == c + "dot") r.fail(item.first, "parameter '" + name + "' has the name of a coordinate or its rate");
+        }
+        if (!file_names.insert(name).second) r.fail(item.first, "parameter '" + name + "' is defined twice");
+      }
+      double v = 0;
+      if (const auto o = overrides.find(name); o != overrides.end()) {
+        v = o->second;
+      } else {
+        v = number(r, item.second, "parameter '" + name + "'");
+      }
+      if (model_names.count(name) != 0) out.model[name] = v;
+      out.all[name] = v;
+      known[name] = GiNaC::numeric(v);
+      r.set_constants(known);
+    }
+  }
+  for (const auto& [name, value] : overrides) {
+    if (model_names.count(name) == 0 && file_names.count(name) == 0) {
+      std::vector<std::string> names(model_names.begin(), model_names.end());
+      names.insert(names.end(), file_names.begin(), file_names.end());
+      r.fail(root["parameters"] ? root["parameters"] : root["model"], "unknown parameter '" + name + "'" + did_you_mean(name, names) +
+                                                                          " (the model's and this file's parameters: " +
+                                                                          (names.empty() ? std::string("none") : fmt::format("{}", fmt::join(names, ", "))) + ")");
+    }
+    if (!std::isfinite(value)) r.fail(root["parameters"] ? root["parameters"] : root["model"], "parameter '" + name + "' must be finite");
+    if (model_names.count(name) != 0) out.model[name] = value;
+    out.all[name] = value;
+  }
+  // the model's parameters the file leaves alone keep the model file's values
+  const std::vector<double> model_values = parameter_values(spec, out.model);
+  for (std::size_t i = 0; i < spec.parameters.size(); ++i) out.all.emplace(spec.parameters[i].name, model_values[i]);
+  for (const auto& [name, value] : out.all) out.constants[name] = GiNaC::numeric(value);
+  r.set_constants({});
+  return out;
+}
+
 }  // namespace
 
-HybridFile read_hybrid_yaml(const std::string& path, const ParameterValues& overrides, const std::string& required_model) {
+HybridFile read_hybrid_yaml(const std::string& path, const ParameterValues& overrides, const std::string& required_model,
+                            const BezierOverrides& bezier) {
   const std::string text = read_text_file(path, "hybrid system file");
   if (const auto first = text.find_first_not_of(" \t\r\n"); first != std::string::npos && text[first] == '<') {
     throw InputError({path, 1}, "this is an XML file (a URDF model?); simulate and gait take a hybrid system file (YAML) that names a "
@@ -258,7 +390,7 @@ HybridFile read_hybrid_yaml(const std::string& path, const ParameterValues& over
   HybridFile out;
   out.file = path;
   try {
-    const Reader r(path, root);
+    Reader r(path, root);
     if (!root.IsDefined() || root.IsNull()) throw InputError({path, 1}, "the hybrid system file is empty");
     const auto model_like = [&] {
       if (!root.IsMap() || root["domains"]) return false;
@@ -278,15 +410,6 @@ HybridFile read_hybrid_yaml(const std::string& path, const ParameterValues& over
     if (!required_model.empty() && out.model_file != required_model) {
       r.fail(root["model"], "the model file must be the one this system carries, not '" + r.text(root["model"], "model file") + "'");
     }
-    ParameterValues values = overrides;
-    if (root["parameters"]) {
-      const YAML::Node p = root["parameters"];
-      if (!p.IsMap()) r.fail(p, "'parameters' must map model parameters to values");
-      for (const auto& item : p) {
-        const std::string name = r.text(item.first, "parameter name");
-        if (overrides.count(name) == 0) values[name] = number(r, item.second, "parameter '" + name + "'");
-      }
-    }
     HybridSystem& s = out.system;
     {
       std::error_code ec;
@@ -294,14 +417,19 @@ HybridFile read_hybrid_yaml(const std::string& path, const ParameterValues& over
       if (!std::filesystem::exists(status)) r.fail(root["model"], "the model file '" + r.text(root["model"], "model file") + "' is not there (looked for " + out.model_file + ")");
       if (std::filesystem::is_directory(status)) r.fail(root["model"], "the model file '" + out.model_file + "' is a directory");
     }
+    ModelSpec spec = read_model_spec(out.model_file);
+    add_robot(r, root, spec, out);
+    const Parameters values = read_parameters(r, root, spec, overrides);
     try {
-      s.model = load_model(out.model_file, values);
+      s.model = build_model(spec, values.model);
     } catch (const InputError& e) {
       if (e.where().file == "--set") r.fail(root["parameters"] ? root["parameters"] : root["model"], e.message());
       throw;
     }
+    r.set_constants(values.constants);
+    out.model_parameters = values.model;
     const Model& model = s.model;
-    const Names symbols = names(model, values);
+    const Names symbols = names(model, values.all);
 
     s.ground = Ground::level(model);
     if (root["ground"]) {
@@ -439,7 +567,20 @@ HybridFile read_hybrid_yaml(const std::string& path, const ParameterValues& over
           r.fail(where, e.what());
         }
       };
-      s.domains[k].controller = controller(r, node, model, symbols, invariance);
+      const auto given = bezier.find(s.domains[k].name);
+      const BezierOverride* b = given != bezier.end() ? &given->second : nullptr;
+      if (b != nullptr && !node) throw ArgumentError("with_bezier: domain '" + s.domains[k].name + "' has no HZD controller");
+      s.domains[k].controller = controller(r, node, model, symbols, invariance, b);
+      if (b != nullptr && s.domains[k].controller.kind != Controller::Kind::kHzd) {
+        throw ArgumentError("with_bezier: domain '" + s.domains[k].name + "' has no HZD controller");
+      }
+    }
+    for (const auto& [name, b] : bezier) {
+      if (std::none_of(s.domains.begin(), s.domains.end(), [&](const Domain& d) { return d.name == name; })) {
+        std::vector<std::string> names;
+        for (const Domain& d : s.domains) names.push_back(d.name);
+        throw ArgumentError("with_bezier: no domain '" + name + "'" + did_you_mean(name, names));
+      }
     }
     if (root["simulate"]) {
       const YAML::Node sim = root["simulate"];

@@ -215,8 +215,6 @@ void read_dh(const Reader& r, const YAML::Node& dh, const SymbolTable& params, M
   }
 }
 
-void read_contacts(const Reader& r, const YAML::Node& node, const SymbolTable& params, ModelSpec& spec);
-void read_relabel(const Reader& r, const YAML::Node& node, const SymbolTable& params, ModelSpec& spec);
 
 ModelSpec read(const YAML::Node& root, const std::string& file) {
   const Reader r(file, root);
@@ -307,6 +305,8 @@ ModelSpec read(const YAML::Node& root, const std::string& file) {
   return spec;
 }
 
+}  // namespace
+
 // `contacts:` — a list of {name, link, point, type}
 void read_contacts(const Reader& r, const YAML::Node& node, const SymbolTable& params, ModelSpec& spec) {
   if (!node.IsSequence()) {
@@ -357,8 +357,6 @@ void read_relabel(const Reader& r, const YAML::Node& node, const SymbolTable& pa
     spec.relabel.push_back(e);
   }
 }
-
-}  // namespace
 
 void read_contacts_yaml(const std::string& path, ModelSpec& spec) {
   const std::string text = read_text_file(path, "contact file");

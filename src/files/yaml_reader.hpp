@@ -55,11 +55,20 @@ class Reader {
     return node.Scalar();
   }
 
+  /// Named numbers every expression of the file may use besides the symbols
+  /// each call passes (a hybrid file's parameters); those win on a clash.
+  void set_constants(SymbolTable constants) { constants_ = std::move(constants); }
+
   GiNaC::ex expression(const YAML::Node& node, const std::string& what,
                        const SymbolTable& symbols,
                        const std::set<std::string>& extra_functions = {}) const {
     const std::string s = text(node, what);
     try {
+      if (!constants_.empty()) {
+        SymbolTable all = constants_;
+        for (const auto& [name, value] : symbols) all[name] = value;
+        return parse_expression(s, all, extra_functions);
+      }
       return parse_expression(s, symbols, extra_functions);
     } catch (const ExpressionError& e) {
       fail(node, what + " '" + (s.size() > 60 ? s.substr(0, 60) + "..." : s) + "': " + e.what() +
@@ -96,6 +105,7 @@ class Reader {
   }
 
   std::string file_;
+  SymbolTable constants_;
   std::map<int, int> key_line_;  // position of a collection value -> line of its key
   std::set<int> visited_;        // positions of the collections indexed
 };
@@ -130,5 +140,11 @@ inline void read_parameters(const Reader& r, const YAML::Node& node, SymbolTable
     out.push_back(p);
   }
 }
+
+// `contacts:` (a list of {name, link, point, type}) and `relabel:` (each
+// coordinate's new value, affine in the old ones) of a model, contact or
+// hybrid file, added to `spec`; `params` are the symbols expressions may use.
+void read_contacts(const Reader& r, const YAML::Node& node, const SymbolTable& params, ModelSpec& spec);
+void read_relabel(const Reader& r, const YAML::Node& node, const SymbolTable& params, ModelSpec& spec);
 
 }  // namespace eom

@@ -12,14 +12,25 @@ const char* contact_type_name(ContactType type) {
 }
 
 std::string planar_problem(const Model& model) {
+  // Every link turns about the world's z only when every revolute axis, seen
+  // in the world at q = 0, is along +-z and every prismatic one lies in the
+  // x-y plane: then R_i(q) = R_z(phi_i) R_i(0) by induction down the tree, and
+  // every point's z stays what it is at q = 0. The link frames themselves may
+  // be turned (a URDF robot moving in its x-z plane, turned onto x-y).
+  constexpr double kTolerance = 1e-12;  // of a unit axis: rpy round-off is 1e-16
+  std::vector<Mat3<double>> R(static_cast<std::size_t>(model.nlink));
   for (int i = 0; i < model.nlink; ++i) {
-    const Transform<double>& X = model.joint_placement[i];
-    const Vec3<double>& a = model.joint_axis[i];
-    const std::string what = "the joint of link '" + model.link_name[i] + "'";
-    if (model.joint_type[i] == JointType::kFree) return what + " is free";
-    if (!(X.R(2, 2) == 1 && X.R(0, 2) == 0 && X.R(1, 2) == 0 && X.p.z() == 0)) return what + " is placed out of the x-y plane";
-    if (model.joint_type[i] == JointType::kRevolute && (a.x() != 0 || a.y() != 0)) return what + " turns about an axis other than z";
-    if (model.joint_type[i] == JointType::kPrismatic && a.z() != 0) return what + " slides out of the x-y plane";
+    const int parent = model.link_parent[static_cast<std::size_t>(i)];
+    const Mat3<double>& X = model.joint_placement[static_cast<std::size_t>(i)].R;
+    R[static_cast<std::size_t>(i)] = parent < 0 ? X : Mat3<double>(R[static_cast<std::size_t>(parent)] * X);
+    const Vec3<double> a = R[static_cast<std::size_t>(i)] * model.joint_axis[static_cast<std::size_t>(i)];
+    const std::string what = "the joint of link '" + model.link_name[static_cast<std::size_t>(i)] + "'";
+    const JointType type = model.joint_type[static_cast<std::size_t>(i)];
+    if (type == JointType::kFree) return what + " is free";
+    if (type == JointType::kRevolute && (std::abs(a.x()) > kTolerance || std::abs(a.y()) > kTolerance)) {
+      return what + " turns about an axis other than the world's z";
+    }
+    if (type == JointType::kPrismatic && std::abs(a.z()) > kTolerance) return what + " slides out of the x-y plane";
   }
   return "";
 }

@@ -326,6 +326,76 @@ ModelSpec spec_of(const ModelDescription& d, const ExactOptions& options) {
 
 void add_floating_base(ModelSpec& spec, const std::string& prefix) { detail::add_floating_base(spec, prefix); }
 
+void add_planar_base(ModelSpec& spec, const PlanarBase& base, const SourceLocation& where) {
+  if (base.plane != "xz" && base.plane != "xy") {
+    throw InputError(where, "a planar base moves in the robot's plane 'xz' (up along z) or 'xy' (up along y), not '" + base.plane + "'");
+  }
+  std::vector<LinkSpec*> roots;
+  for (LinkSpec& link : spec.links) {
+    if (link.parent == "world") roots.push_back(&link);
+  }
+  if (roots.size() != 1) {
+    std::string names;
+    for (const LinkSpec* r : roots) names += (names.empty() ? "" : ", ") + r->name;
+    throw InputError(where, "a planar base needs exactly one link attached to the world; this model has " + std::to_string(roots.size()) +
+                                (names.empty() ? "" : " (" + names + ")"));
+  }
+  LinkSpec& root = *roots.front();
+  if (root.joint_type != JointType::kFixed) {
+    throw InputError(root.joint_where.line > 0 ? root.joint_where : where, "link '" + root.name + "' hangs from the world by a " +
+                                                                               std::string(joint_type_name(root.joint_type)) +
+                                                                               " joint; a planar base replaces a fixed one");
+  }
+  const auto zero = [](const Expr3& v) { return v[0].is_zero() && v[1].is_zero() && v[2].is_zero(); };
+  if (!zero(root.origin_xyz) || !zero(root.origin_rpy) || root.origin_rotation) {
+    throw InputError(root.joint_where.line > 0 ? root.joint_where : where,
+                     "link '" + root.name + "' is welded to the world away from its origin; a planar base starts at the world's origin");
+  }
+  const std::vector<std::string> names = {base.forward, base.up, base.pitch};
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i].empty()) throw InputError(where, "a planar base's coordinates need names");
+    for (std::size_t j = 0; j < i; ++j) {
+      if (names[i] == names[j]) throw InputError(where, "the planar base names coordinate '" + names[i] + "' twice");
+    }
+    for (const LinkSpec& link : spec.links) {
+      if (link.coordinate == names[i] || link.name == names[i]) {
+        throw InputError(where, "the planar base's '" + names[i] + "' clashes with the model's " +
+                                    (link.name == names[i] ? "link" : "coordinate") + " of that name");
+      }
+    }
+  }
+  const bool xz = base.plane == "xz";
+  const auto slider = [&](const std::string& name, const std::string& parent, Expr3 axis) {
+    LinkSpec l;
+    l.name = name;
+    l.where = l.parent_where = l.joint_where = where;
+    l.parent = parent;
+    l.joint_type = JointType::kPrismatic;
+    l.coordinate = name;
+    l.axis = axis;
+    return l;
+  };
+  // world x, then world y (the up direction of eom's planar models)
+  LinkSpec forward = slider(base.forward, "world", {1, 0, 0});
+  LinkSpec up = slider(base.up, base.forward, {0, 1, 0});
+  root.parent = base.up;
+  root.parent_where = root.joint_where = where;
+  root.joint_type = JointType::kRevolute;
+  root.coordinate = base.pitch;
+  if (xz) {
+    // the robot's (x, y, z) is the world's (x, -z, y): R = R_x(-90 deg), row by row
+    root.origin_rotation = std::array<GiNaC::ex, 9>{1, 0, 0, 0, 0, 1, 0, -1, 0};
+    root.axis = {0, 1, 0};  // the robot's y: the world's -z, pitch in the robot's sense
+    const Expr3 g = spec.gravity;
+    spec.gravity = {g[0], g[2], -g[1]};
+  } else {
+    root.axis = {0, 0, 1};
+  }
+  spec.links.insert(spec.links.begin(), {forward, up});
+  for (const std::string& name : names) spec.coordinate_symbols.emplace(name, GiNaC::symbol(name));
+  if (!spec.coordinates.empty()) spec.coordinates.insert(spec.coordinates.begin(), names.begin(), names.end());
+}
+
 std::vector<double> parameter_values(const ModelSpec& spec, const ParameterValues& overrides) {
   const Evaluator eval(spec, overrides);
   std::vector<double> out;

@@ -4,6 +4,8 @@
 // settings. What `eom simulate` runs.
 #pragma once
 
+#include <cmath>
+#include <map>
 #include <string>
 
 #include "eom/io/model_description.hpp"
@@ -25,6 +27,10 @@ struct GaitDesign {
 struct HybridFile {
   std::string file;
   std::string model_file;  // as resolved (relative to the hybrid file)
+  // what the file adds to its model (`base:`, `contacts:`, `relabel:`) as
+  // YAML text, one key a line; "" when it adds nothing
+  std::string robot_yaml;
+  ParameterValues model_parameters;  // the model file's parameters this file (or --set) changed
   HybridSystem system;
   int initial_domain = 0;
   Eigen::VectorXd q0, qd0;  // empty when the file gives none
@@ -33,6 +39,16 @@ struct HybridFile {
   GaitDesign design;
 };
 
+/// A domain's Bezier polynomials given from outside its file (Python's
+/// HybridSystem.with_bezier): they replace the file's coefficients and phase
+/// range (impact invariance, where the file asks for it, still recomputes
+/// alpha_0, alpha_1 and theta+).
+struct BezierOverride {
+  Eigen::MatrixXd alpha;  // one row per output, M + 1 columns; empty: the file's
+  double theta_plus = NAN, theta_minus = NAN;  // NaN: the file's
+};
+using BezierOverrides = std::map<std::string, BezierOverride>;  // by domain name
+
 /// Reads a hybrid system file and the model file it names (YAML or URDF).
 /// Throws InputError at the offending line: unknown keys, domains or
 /// contacts, a controller whose gains do not fit the inputs, a relabelling
@@ -40,7 +56,10 @@ struct HybridFile {
 /// With `required_model` (a lexically normal path): the file's `model:`
 /// must resolve to it, checked before any model file is read (a pickled
 /// system carries its model; a tampered one must not read another file).
-HybridFile read_hybrid_yaml(const std::string& path, const ParameterValues& overrides = {}, const std::string& required_model = "");
+/// `bezier` replaces domains' Bezier polynomials (ArgumentError for a domain
+/// that is not there or has none).
+HybridFile read_hybrid_yaml(const std::string& path, const ParameterValues& overrides = {}, const std::string& required_model = "",
+                            const BezierOverrides& bezier = {});
 
 /// The file's system, start and settings as a compiled system (eom compile),
 /// and back (a compiled system read where a hybrid file is expected).

@@ -33,9 +33,10 @@ struct RelabelEntry {
 /// coordinates depend on the others).
 void set_relabel(Model& model, const std::vector<RelabelEntry>& entries);
 
-/// Why the model is not planar in the x-y plane, or "" when it is: every
-/// revolute axis along z, every prismatic one in the plane, frames turning
-/// about z only.
+/// Why the model does not move in the x-y plane, or "" when it does: every
+/// revolute axis along the world's z (either sense) and every prismatic one
+/// in the world's x-y plane, both seen at q = 0 (so link frames may be
+/// turned, as a URDF robot moving in its own x-z plane is by a planar base).
 std::string planar_problem(const Model& model);
 
 }  // namespace eom

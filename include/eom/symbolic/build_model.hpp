@@ -29,6 +29,29 @@ Model build_model(const ModelSpec& spec, const ParameterValues& overrides = {},
 /// roots or its root moves already (a prismatic or revolute joint to world).
 void add_floating_base(ModelSpec& spec, const std::string& prefix = "base");
 
+/// A planar floating base: what a robot that moves in one plane of its root
+/// link's frame needs to walk (RABBIT's torso: x, z and the pitch about y).
+struct PlanarBase {
+  /// The robot's plane of motion in its root link's frame: "xz" (up along z,
+  /// pitching about y: a URDF robot's usual pose) or "xy" (up along y, turning
+  /// about z: eom's planar model files).
+  std::string plane = "xz";
+  /// The three coordinates: along the robot's forward axis, along its up axis,
+  /// and the rotation about the plane's normal, in the robot's sense.
+  std::string forward = "base_x", up = "base_z", pitch = "base_pitch";
+};
+
+/// Replaces the weld of the root link to the world by two prismatic joints
+/// (forward, up) and a revolute one (pitch), through two massless links named
+/// after the sliders' coordinates. eom's planar models move in the world's
+/// x-y plane with y up (docs/conventions.md), so an "xz" robot is turned
+/// there by a fixed rotation (its x stays x, its z becomes the world's y, its
+/// y the world's -z): its joints' angles keep their sense, and gravity turns
+/// with it ((0, 0, -g) becomes (0, -g, 0)). Throws InputError when the model
+/// has several roots, its root moves or is placed away from the world's
+/// origin, or a name clashes.
+void add_planar_base(ModelSpec& spec, const PlanarBase& base, const SourceLocation& where);
+
 /// The value of each of the file's parameters (spec.parameters order), with
 /// `overrides` applied.
 std::vector<double> parameter_values(const ModelSpec& spec, const ParameterValues& overrides = {});
