@@ -57,6 +57,13 @@ demo: build
 	@echo "== eom gait: the controller it wrote walks near that gait =="
 	@$(BUILD)/eom gait $(BUILD)/five_link_gait.yaml | sed -n '1p;/^period /p;/stable/p'
 	@echo
+	@echo "== eom optimize: RABBIT on FROST's URDF, FROST's gait problem (0.75 m/s, |u| <= 100 N m, mu = 0.6) =="
+	@if [ -f ../shared/robots/rabbit.urdf ]; then \
+	  $(BUILD)/eom optimize examples/rabbit_walking.yaml --write-hybrid $(BUILD)/rabbit_gait.yaml --plot $(BUILD)/rabbit_gait.svg && \
+	  echo && echo "== eom gait: RABBIT walking under the HZD controller it wrote ==" && \
+	  $(BUILD)/eom gait $(BUILD)/rabbit_gait.yaml | sed -n '1p;/^period /p;/stable/p;/on the orbit/p'; \
+	else echo "   skipped: ../shared/robots/rabbit.urdf is absent (the robots sit next to this folder)"; fi
+	@echo
 	@echo "== Python: import eom (PYTHONPATH=$(BUILD)/python /usr/bin/python3), the biped's D at (i) =="
 	@PYTHONPATH=$(BUILD)/python /usr/bin/python3 -c "import eom, numpy as np; m = eom.load_model('examples/three_link.yaml'); \
 	  print(np.round(eom.mass_matrix(m, eom.Data(m), [0.5, np.sqrt(3)/2, np.radians(150), np.radians(120), np.radians(30)]), 4))"

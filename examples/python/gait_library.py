@@ -50,11 +50,13 @@ def design(system, speed, previous=None, folder=None):
            "peak_torque": opt.peak_torque, "iterations": opt.iterations, "solve_seconds": opt.seconds,
            "warm_started": warm is not None, "optimum": opt.phases if opt.converged else None,
            "alpha": np.asarray(opt.phases[0]["alpha"]).tolist() if opt.converged else None}
-    out["spectral_radius"], out["stable"], out["gait_period"] = math.nan, False, math.nan
+    out.update(spectral_radius=math.nan, stable=False, gait_period=math.nan, physical=False, violations=[])
     if opt.converged:
         try:
-            g = eom.gait(opt.hybrid_file)
-            out.update(spectral_radius=g.spectral_radius, stable=bool(g.stable), gait_period=g.period)
+            # checks 'warn': an orbit that physics forbids (a toe that would slip) is reported, not raised
+            g = eom.gait(opt.hybrid_file, checks="warn")
+            out.update(spectral_radius=g.spectral_radius, stable=bool(g.stable), gait_period=g.period,
+                       physical=not g.violations, violations=[v["message"] for v in g.violations])
         except (eom.ArgumentError, eom.IntegrationError, eom.GaitError) as e:
             out["gait_error"] = str(e)
     out["seconds"] = time.perf_counter() - start
@@ -103,7 +105,13 @@ def plot(results, path):
                    xytext=(0, 6), ha="center", fontsize=7)
     a.set_title(f"RABBIT: {len(ok)} of {len(results)} optimal gaits (FROST's problem; labels: step length)")
     rho = np.array([r["spectral_radius"] for r in ok])
-    b.plot(v, rho, "s-", color="tab:red")
+    physical = np.array([r["physical"] for r in ok], dtype=bool)
+    b.plot(v, rho, "-", color="tab:red", lw=1)
+    b.plot(v[physical], rho[physical], "s", color="tab:red", label="the controller's orbit")
+    if (~physical).any():
+        b.plot(v[~physical], rho[~physical], "s", mfc="white", color="tab:red",
+               label="its orbit breaks a physical check (a toe slips)")
+    b.legend(loc="lower right", fontsize=8)
     b.axhline(1.0, color="k", lw=1, ls="--")
     b.set_ylabel("spectral radius of the Poincaré map\n(< 1: the HZD controller is stable)")
     b.set_xlabel("average speed (m/s)")
@@ -155,12 +163,15 @@ def main():
                    "gaits": [{k: v for k, v in r.items() if k != "optimum"} for r in results]}, f, indent=1)
     ok = [r for r in results if r["converged"]]
     stable = sum(r["stable"] for r in ok)
-    print(f"{len(ok)} of {len(results)} gaits converged, {stable} with a stable HZD controller; "
+    print(f"{len(ok)} of {len(results)} gaits converged, {stable} with a stable HZD controller whose orbit is physical; "
           f"{wall:.1f} s on {workers} workers for {sum(r['seconds'] for r in results):.1f} s of tasks")
     print(f"{'speed':>8} {'step':>7} {'period':>7} {'cost':>10} {'CoT':>7} {'radius':>7}")
     for r in results:
+        note = "" if r["converged"] else f"  {r['status']}"
+        if r["converged"] and not r["physical"]:
+            note = "  the controller's orbit: " + "; ".join(r["violations"] or [r.get("gait_error", "")])[:100]
         print(f"{r['speed']:8.3f} {r['step_length']:7.3f} {r['duration']:7.3f} {r['cost']:10.2f} "
-              f"{r['cost_of_transport']:7.4f} {r['spectral_radius']:7.3f}" + ("" if r["converged"] else f"  {r['status']}"))
+              f"{r['cost_of_transport']:7.4f} {r['spectral_radius']:7.3f}{note}")
     print(f"library written to {args.output}.json, its plot to {args.output}.png")
 
 

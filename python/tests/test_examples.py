@@ -68,3 +68,22 @@ def test_gait_sweep_runs_on_a_local_cluster(tmp_path):
     out = run(tmp_path, "gait_sweep.py", "--masses", "2", "--gains", "3", "--workers", "2", "--output", "sweep")
     assert "stability map written to sweep.png" in out
     assert (tmp_path / "sweep.png").stat().st_size > 10000 and (tmp_path / "sweep.json").exists()
+
+
+def test_gait_library_on_dask(tmp_path):
+    if not os.path.exists(os.path.join(ROBOTS, "rabbit.urdf")):
+        pytest.skip("../shared/robots/rabbit.urdf is absent")
+    pytest.importorskip("dask.distributed")
+    out = run(tmp_path, "gait_library.py", "--speeds", "0.6", "0.9", "3", "--output", "lib")
+    assert "3 of 3 gaits converged" in out, out
+    import json
+    lib = json.load(open(tmp_path / "lib.json"))
+    speeds = [g["speed"] for g in lib["gaits"]]
+    assert speeds == pytest.approx([0.6, 0.75, 0.9])
+    assert all(g["converged"] for g in lib["gaits"])
+    # continuation: the file's speed from its guess, its neighbours warm-started from it
+    assert [g["warm_started"] for g in lib["gaits"]] == [True, False, True]
+    for g in lib["gaits"]:
+        assert g["step_length"] / g["duration"] == pytest.approx(g["speed"], rel=1e-6)
+        assert 0 < g["spectral_radius"] < 1 and g["physical"]
+    assert (tmp_path / "lib.png").stat().st_size > 10000

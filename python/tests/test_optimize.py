@@ -34,3 +34,22 @@ def test_bad_input_raises():
         eom.optimize(example("compass_gait.yaml"))
     with pytest.raises(eom.ArgumentError, match="intervals"):
         eom.optimize(KELLY, intervals=0)
+
+
+def test_rabbit_from_a_urdf_writes_a_controller_that_walks(tmp_path):
+    import os
+    from conftest import EXAMPLES, ROBOTS
+    if not os.path.exists(os.path.join(ROBOTS, "rabbit.urdf")):
+        pytest.skip("../shared/robots/rabbit.urdf is absent")
+    system = eom.load_hybrid(os.path.join(EXAMPLES, "rabbit_walking.yaml"))
+    path = str(tmp_path / "rabbit_gait.yaml")
+    opt = eom.optimize(system, write_hybrid=path)
+    assert opt.converged and opt.hybrid_file == path
+    assert opt.speed == pytest.approx(0.75, abs=1e-8)
+    assert 0.25 <= opt.duration <= 0.75 and opt.peak_torque <= 100 + 1e-6
+    assert 0 < opt.cost_of_transport < 1
+    g = eom.gait(path)
+    assert g.period == pytest.approx(opt.duration, rel=5e-3) and g.stable
+    # the file's own parameter: a slower gait, warm-started from this one
+    slow = eom.optimize(system.with_parameters({"walking_speed": 0.6}), warm_start=opt)
+    assert slow.converged and slow.speed == pytest.approx(0.6, abs=1e-8)

@@ -284,6 +284,8 @@ void GaitProgram::layout() {
   ResetCache r;
   r.q_plus = Eigen::VectorXd::Zero(nq_), r.qd_plus = Eigen::VectorXd::Zero(nv_);
   r.qd_plus_dq = r.qd_plus_dqd = Eigen::MatrixXd::Zero(nv_, nv_);
+  r.impulse = Eigen::VectorXd::Zero(problem_.system.model.ncontact_row);
+  r.impulse_dq = r.impulse_dqd = Eigen::MatrixXd::Zero(problem_.system.model.ncontact_row, nv_);
   resets_.assign(static_cast<std::size_t>(num_phases()), r);
   for (int p = 0; p < num_phases(); ++p) {
     const int released = problem_.system.transitions[static_cast<std::size_t>(problem_.phases[static_cast<std::size_t>(p)].transition)]
@@ -377,6 +379,9 @@ void GaitProgram::evaluate(const double* z) {
     ImpactOptions impact;
     impact.restitution = tr.restitution;
     compute_impact_derivatives(m, data_, q, qd, closed, impact);
+    r.impulse = data_.contact_impulse;
+    r.impulse_dq = data_.dimpulse_dq;
+    r.impulse_dqd = data_.dimpulse_dqd_minus;
     const bool relabel = tr.relabel;
     r.q_plus = relabel ? Eigen::VectorXd(relabel_A_ * q + relabel_b_) : Eigen::VectorXd(q);
     r.qd_plus = relabel ? Eigen::VectorXd(relabel_Av_ * data_.qd_plus) : data_.qd_plus;
@@ -611,6 +616,29 @@ void GaitProgram::assemble(const double* z, double* c, Sink& sink) {
       const Eigen::RowVectorXd dq = rs.released_v_dq.row(a), dqd = rs.released_v_dqd.row(a);
       add_node(il, &dq, &dqd, nullptr);
     }
+    // the impact's impulse on the contacts it closes: the ground pushes, and the feet do not slip
+    // (the held contacts' rows for the impact; the physical checks of eom gait ask the same)
+    const ContactSet closed = ContactSet::from_bits(domain.contacts.bits() & ~tr.releasing.bits()) | tr.arriving;
+    for (int ct = 0; ct < m.ncontact; ++ct) {
+      if (!closed.contains(ct)) continue;
+      const Eigen::Vector3d L = rows3(m, ct, rs.impulse);
+      const double N_ = normal.dot(L);
+      const Eigen::RowVectorXd Nq = along(m, ct, rs.impulse_dq, normal), Nv = along(m, ct, rs.impulse_dqd, normal);
+      if (std::isfinite(problem_.min_normal_force)) {
+        begin(ConstraintRow::Kind::kImpulse, p, last, ct, 0, kInf, N_);
+        add_node(il, &Nq, &Nv, nullptr);
+      }
+      const double mu = s.friction(ct);
+      if (!problem_.friction_cone || !std::isfinite(mu)) continue;
+      for (const Eigen::Vector3d& t : tangents(m, ct, s.ground)) {
+        const Eigen::RowVectorXd Tq = along(m, ct, rs.impulse_dq, t), Tv = along(m, ct, rs.impulse_dqd, t);
+        for (double sign : {-1.0, 1.0}) {
+          begin(ConstraintRow::Kind::kImpulseFriction, p, last, ct, 0, kInf, mu * N_ + sign * t.dot(L));
+          const Eigen::RowVectorXd a = mu * Nq + sign * Tq, b = mu * Nv + sign * Tv;
+          add_node(il, &a, &b, nullptr);
+        }
+      }
+    }
     const int next = (p + 1) % num_phases();
     const bool closing = next == 0;
     const int i0 = node_index(next, 0);
@@ -824,6 +852,9 @@ std::string GaitProgram::describe(int r) const {
     case ConstraintRow::Kind::kGuard: return fmt::format("guard {} at the end of {}", contact(row.index), domain);
     case ConstraintRow::Kind::kGuardVelocity: return fmt::format("guard {} coming down at the end of {}", contact(row.index), domain);
     case ConstraintRow::Kind::kLiftOff: return fmt::format("{} leaving the ground after the impact that ends {}", contact(row.index), domain);
+    case ConstraintRow::Kind::kImpulse: return fmt::format("normal impulse of {} at the impact that ends {}", contact(row.index), domain);
+    case ConstraintRow::Kind::kImpulseFriction:
+      return fmt::format("friction cone of {}'s impulse at the impact that ends {}", contact(row.index), domain);
     case ConstraintRow::Kind::kStep: return fmt::format("step length at the end of {}", domain);
     case ConstraintRow::Kind::kClearance:
       return fmt::format("clearance of {} at {}", contact(ph.clearance[static_cast<std::size_t>(row.index)].contact), at);

@@ -2,7 +2,7 @@
 // compute_impact (along integrate()'s tangents for q): the seed's biped
 // striking with foot 2, random fixed and floating trees with point contacts,
 // and floating solo12 landing on two and four feet; plastic and with
-// restitution.
+// restitution; the impulse's partials the same way.
 #include <gtest/gtest.h>
 
 #include "eom/files/load_model.hpp"
@@ -33,6 +33,14 @@ bool expect_impact_partials_match(const Model& model, const Eigen::VectorXd& q, 
   EXPECT_LT(relative_error(data.dqd_plus_dq, fq), 1e-6) << what << " dqd+/dq";
   EXPECT_LT(relative_error(data.dqd_plus_dqd_minus, fv), 1e-8) << what << " dqd+/dqd-";
   EXPECT_GT(fq.cwiseAbs().maxCoeff(), 1e-3) << what << ": a state where the map depends on q";
+  // and the impulse's: what a gait optimiser's friction rows on the impact need
+  const auto impulse_at = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& xd) -> Eigen::VectorXd {
+    compute_impact(model, scratch, x, xd, closed, {e});
+    return scratch.contact_impulse;
+  };
+  const test::TangentDifferences di = test::tangent_differences(model, q, qd, impulse_at);
+  EXPECT_LT(relative_error(data.dimpulse_dq, di.dq), 1e-6) << what << " dLambda/dq";
+  EXPECT_LT(relative_error(data.dimpulse_dqd_minus, di.dv), 1e-8) << what << " dLambda/dqd-";
   return true;
 }
 

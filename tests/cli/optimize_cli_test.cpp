@@ -70,6 +70,29 @@ TEST(OptimizeCli, KellysBipedWithEveryOutput) {
   EXPECT_LT(nlohmann::json::parse(w.out)["iterations"].get<int>(), 30);
 }
 
+// Issue 28's acceptance: RABBIT on FROST's URDF, the optimiser's controller walked by eom gait
+TEST(OptimizeCli, RabbitsGaitAndTheControllerItWrites) {
+  const std::string urdf = std::string(EOM_ROBOTS_DIR) + "/rabbit.urdf";
+  if (!std::filesystem::exists(urdf)) GTEST_SKIP() << "../shared/robots/rabbit.urdf is absent";
+  const std::string yaml = ::testing::TempDir() + "rabbit_gait.yaml";
+  std::filesystem::remove(yaml);
+  const test::CommandResult r =
+      test::run_eom("optimize " + std::string(EOM_SOURCE_DIR) + "/examples/rabbit_walking.yaml --format json --write-hybrid " + yaml);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "optimal solution found");
+  EXPECT_NEAR(j["speed"].get<double>(), 0.75, 1e-8);
+  EXPECT_TRUE(j["physical"].get<bool>());
+  const test::CommandResult g = test::run_eom("gait " + yaml + " --format json");
+  ASSERT_EQ(g.status, 0) << g.err;
+  const nlohmann::json gait = nlohmann::json::parse(g.out);
+  // the period eom optimize reported for its controller is eom gait's, to the digits printed
+  EXPECT_NEAR(gait["period"].get<double>(), j["written_gait"]["period"].get<double>(), 1e-9);
+  // and within the mesh's error of the optimiser's (2.9e-3 at FROST's 10 intervals; as h^2 with more)
+  EXPECT_LT(j["written_gait"]["period_difference"].get<double>(), 5e-3);
+  EXPECT_TRUE(gait["stable"].get<bool>());
+}
+
 TEST(OptimizeCli, AnOptimumThatSlipsIsFlagged) {
   // Kelly's problem holds the foot whatever the force; on a ground of mu = 0.1 the foot would slip
   const std::string file = variant("slip.yaml", "domains:", "ground: {friction: 0.1}\ndomains:");

@@ -11,6 +11,7 @@
 #include <numbers>
 
 #include "eom/algorithm/contact.hpp"
+#include "eom/algorithm/impact.hpp"
 #include "eom/algorithm/mass_matrix.hpp"
 #include "eom/algorithm/rnea.hpp"
 #include "eom/files/gait_controller_file.hpp"
@@ -171,6 +172,17 @@ TEST(HybridParameters, BezierCoefficientsMayNameTheFilesParameters) {
 
 // FROST's RABBIT problem: converges, meets its constraints, and the HZD
 // controller it writes walks the optimiser's gait
+TEST(RabbitGait, TheProgramsDerivativesPassIpoptsChecker) {
+  REQUIRE_RABBIT();
+  const HybridFile source = read_hybrid_yaml(kFile);
+  GaitProgram program(source.design.problem);
+  SolveOptions options;
+  options.check_derivatives = true;
+  options.max_iterations = 0;
+  const GaitSolution s = solve_gait(program, program.initial_point(source.design.guess), options);
+  EXPECT_EQ(s.derivative_errors, 0) << s.derivative_check_report;
+}
+
 TEST(RabbitGait, FrostsProblemConvergesAndItsControllerWalks) {
   REQUIRE_RABBIT();
   HybridFile source = read_hybrid_yaml(kFile);
@@ -178,7 +190,7 @@ TEST(RabbitGait, FrostsProblemConvergesAndItsControllerWalks) {
   GaitDesign& d = source.design;
   EXPECT_EQ(d.problem.phases[0].intervals, 10);  // FROST's grid
   GaitProgram program(d.problem);
-  const GaitSolution s = solve_gait(program, program.initial_point(d.guess));
+  const GaitSolution s = solve_gait(program, program.initial_point(d.guess), d.solver);
   ASSERT_TRUE(s.converged) << s.status << "; worst: " << (s.worst_row >= 0 ? program.describe(s.worst_row) : "");
   const PhaseTrajectory& t = s.phases[0];
   EXPECT_GE(t.duration, 0.25 - 1e-9);
@@ -197,8 +209,16 @@ TEST(RabbitGait, FrostsProblemConvergesAndItsControllerWalks) {
     EXPECT_GE(normal, -1e-6);
     EXPECT_LE(std::abs(tangential), 0.6 * normal + 1e-6);
   }
-  // mid-step clearance of the swing toe
+  // the impact's impulse pushes and stays inside the cone (rows of the program)
   Data data(m);
+  {
+    const Eigen::Index last = t.q.cols() - 1;
+    compute_impact(m, data, t.q.col(last), t.qd.col(last), m.contacts({"left_toe"}));
+    const double tangential = data.contact_impulse[m.contact_row[1]], normal = data.contact_impulse[m.contact_row[1] + 1];
+    EXPECT_GT(normal, 0);
+    EXPECT_LE(std::abs(tangential), 0.6 * normal * (1 + 1e-6));
+  }
+  // mid-step clearance of the swing toe
   const Eigen::Index mid = t.q.cols() / 2;
   compute_contact_kinematics(m, data, t.q.col(mid), t.qd.col(mid));
   EXPECT_GE(data.contact_p_W(1, 1), 0.1 - 1e-6);

@@ -52,7 +52,9 @@ void compute_coriolis_vector_derivatives(const ModelTpl<Scalar>& model, DataTpl<
 
 /// The partials of the impact map qd+ = Delta(q, qd-) of compute_impact (same
 /// contacts, same restitution e): data.dqd_plus_dq (along integrate()'s
-/// tangents) and data.dqd_plus_dqd_minus (nv x nv); compute_impact's results
+/// tangents) and data.dqd_plus_dqd_minus (nv x nv), and those of the impulse
+/// Lambda, data.dimpulse_dq and dimpulse_dqd_minus (ncontact_row x nv, 0 on
+/// the rows not closed); compute_impact's results
 /// stay in data. Differentiating [D -J^T; J 0] [qd+; Lambda] = [D qd-; -e J qd-]
 /// with w = qd+ - qd- and u = qd+ + e qd- held:
 ///   D dqd+ - J^T dLambda = -d(D w)/dq + d(J^T Lambda)/dq,   J dqd+ = -d(J u)/dq,

@@ -62,6 +62,7 @@ struct DataTpl {
   MatX<Scalar> dqdd_dq, dqdd_dv, dqdd_dtau;    // forward dynamics          (nv x nv)
   Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> dqdd_rhs;  // their solve (nv x 3 nv)
   MatX<Scalar> dqd_plus_dq, dqd_plus_dqd_minus;  // impact map (compute_impact_derivatives) (nv x nv)
+  MatX<Scalar> dimpulse_dq, dimpulse_dqd_minus;  // of its impulse Lambda, 0 on rows not closed (ncontact_row x nv)
   MatX<Scalar> contact_dJu_dq;                   // d(J u)/dq of the impact's u, or of qd (ncontact_row x nv)
   // constrained dynamics (compute_constrained_dynamics_derivatives): dqdd_* above, and
   MatX<Scalar> dlambda_dq, dlambda_dv, dlambda_dtau;  // of the contact forces, 0 on inactive rows (ncontact_row x nv)

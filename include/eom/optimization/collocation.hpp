@@ -32,6 +32,8 @@ struct ConstraintRow {
     kGuard,          // the striking contact `index` at the ground at the phase's end
     kGuardVelocity,  // ... coming down
     kLiftOff,        // released contact `index` leaving the ground after the impact
+    kImpulse,        // contact `index` closed by the impact: its normal impulse pushes
+    kImpulseFriction,  // ... and the impulse is inside its friction cone
     kStep,           // the step length at the phase's end
     kClearance,      // phase.clearance[index]
     kReset,          // the next phase starts where the reset puts coordinate `index` (>= nq: velocity)
@@ -107,6 +109,8 @@ class GaitProgram {
     Eigen::MatrixXd qd_plus_dq, qd_plus_dqd;
     Eigen::VectorXd released_v;       // the released contacts' normal velocity after the impact
     Eigen::MatrixXd released_v_dq, released_v_dqd;
+    Eigen::VectorXd impulse;          // the impact's impulse on the contacts it closes (ncontact_row)
+    Eigen::MatrixXd impulse_dq, impulse_dqd;
   };
   struct Sink;
   void evaluate(const double* z);

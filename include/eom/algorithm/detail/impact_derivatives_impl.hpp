@@ -38,6 +38,10 @@ void compute_impact_derivatives(const ModelTpl<Scalar>& model, DataTpl<Scalar>& 
   for (int a = 0; a < m; ++a) R2.row(a) = -data.contact_dJu_dq.row(row_of(a));
   detail::solve_contact_kkt_columns(data, m, R1, R2);
   data.dqd_plus_dq = R1;
+  // the solve leaves the impulse's block in R2
+  data.dimpulse_dq.setZero();
+  data.dimpulse_dqd_minus.setZero();
+  for (int a = 0; a < m; ++a) data.dimpulse_dq.row(row_of(a)) = R2.row(a);
   // d qd+ / d qd- = I - (1 + e) D^-1 J^T (J D^-1 J^T)^-1 J: linear in qd- (D^-1 J^T is there from the solve above)
   data.dqd_plus_dqd_minus.setIdentity();
   if (m > 0) {
@@ -46,6 +50,8 @@ void compute_impact_derivatives(const ModelTpl<Scalar>& model, DataTpl<Scalar>& 
     L.solveInPlace(R2);
     L.transpose().solveInPlace(R2);
     data.dqd_plus_dqd_minus.noalias() -= (Scalar(1) + e) * data.contact_Dinv_Jt.leftCols(m) * R2;
+    // Lambda = -(1 + e) (J D^-1 J^T)^-1 J qd-: linear in qd- too
+    for (int a = 0; a < m; ++a) data.dimpulse_dqd_minus.row(row_of(a)) = -(Scalar(1) + e) * R2.row(a);
   }
 }
 

@@ -49,6 +49,8 @@ DataTpl<Scalar>::DataTpl(const ModelTpl<Scalar>& model)
       dqdd_rhs(MatX<Scalar>::Zero(model.nv, 3 * model.nv)),
       dqd_plus_dq(MatX<Scalar>::Zero(model.nv, model.nv)),
       dqd_plus_dqd_minus(MatX<Scalar>::Zero(model.nv, model.nv)),
+      dimpulse_dq(MatX<Scalar>::Zero(model.ncontact_row, model.nv)),
+      dimpulse_dqd_minus(MatX<Scalar>::Zero(model.ncontact_row, model.nv)),
       contact_dJu_dq(MatX<Scalar>::Zero(model.ncontact_row, model.nv)),
       dlambda_dq(MatX<Scalar>::Zero(model.ncontact_row, model.nv)),
       dlambda_dv(MatX<Scalar>::Zero(model.ncontact_row, model.nv)),
