@@ -5,7 +5,9 @@
 // constraints for the Jacobian (what a tool without compiled derivatives
 // pays; at 25 intervals only: at 100 it takes minutes). Counters: IPOPT's
 // iterations, the time per iteration, the share of the solve in eom's
-// evaluations, the cost reached.
+// evaluations, the cost reached. And RABBIT on FROST's URDF with FROST's
+// problem (examples/rabbit_walking.yaml, the acceptance problem: 10
+// intervals, Bezier coefficients as variables), where ../shared has it.
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
@@ -16,9 +18,17 @@ namespace {
 
 using namespace eom;
 
-void solve(benchmark::State& state, bool finite_differences) {
-  HybridFile h = read_hybrid_yaml(EOM_SOURCE_DIR "/examples/five_link_walking.yaml");
-  h.design.problem.phases[0].intervals = static_cast<int>(state.range(0));
+void solve_file(benchmark::State& state, const std::string& file, int intervals, bool finite_differences) {
+  HybridFile h;
+  try {
+    h = read_hybrid_yaml(file);
+  } catch (const InputError& e) {
+    state.SkipWithError(e.what());  // ../shared/robots absent
+    for (auto _ : state) {
+    }
+    return;
+  }
+  if (intervals > 0) h.design.problem.phases[0].intervals = intervals;
   SolveOptions options = h.design.solver;
   options.finite_difference_jacobian = finite_differences;
   GaitSolution s;
@@ -35,11 +45,21 @@ void solve(benchmark::State& state, bool finite_differences) {
   state.SetLabel(fmt::format("cost {:.8f}", s.cost));
 }
 
+void solve(benchmark::State& state, bool finite_differences) {
+  solve_file(state, EOM_SOURCE_DIR "/examples/five_link_walking.yaml", static_cast<int>(state.range(0)), finite_differences);
+}
+
 void BM_KellyBiped_eom(benchmark::State& state) { solve(state, false); }
 void BM_KellyBiped_finite_differences(benchmark::State& state) { solve(state, true); }
+void BM_Rabbit_eom(benchmark::State& state) { solve_file(state, EOM_SOURCE_DIR "/examples/rabbit_walking.yaml", 0, false); }
+void BM_Rabbit_finite_differences(benchmark::State& state) {
+  solve_file(state, EOM_SOURCE_DIR "/examples/rabbit_walking.yaml", 0, true);
+}
 
 BENCHMARK(BM_KellyBiped_eom)->Arg(25)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_KellyBiped_finite_differences)->Arg(25)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Rabbit_eom)->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK(BM_Rabbit_finite_differences)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 

@@ -7,4 +7,5 @@ foreach(target yaml urdf expression hybrid compiled)
   target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
 endforeach()
-target_compile_definitions(fuzz_hybrid PRIVATE EOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(fuzz_hybrid PRIVATE EOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           EOM_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/../shared/robots")

@@ -1,7 +1,9 @@
 // Fuzzes the hybrid system reader (domains, controllers with their compiled
 // expressions, guards, resets, impact invariance, checks), a short
 // simulation of what it read and a short gait search (hybrid_case.hpp). The input is written beside copies of three example models, so
-// that `model: compass_biped.yaml`, `three_link.yaml` or `five_link_biped.yaml` resolve.
+// that `model: compass_biped.yaml`, `three_link.yaml` or `five_link_biped.yaml` resolve, and of
+// RABBIT's URDF (`model: rabbit.urdf`: a base, contacts and a relabel map in the hybrid file) where
+// ../shared/robots has it.
 #include <filesystem>
 #include <fstream>
 
@@ -17,6 +19,8 @@ std::filesystem::path folder() {
     for (const char* model : {"compass_biped.yaml", "three_link.yaml", "five_link_biped.yaml"}) {
       std::filesystem::copy_file(std::filesystem::path(EOM_SOURCE_DIR) / "examples" / model, d / model);
     }
+    const std::filesystem::path rabbit = std::filesystem::path(EOM_ROBOTS_DIR) / "rabbit.urdf";
+    if (std::filesystem::exists(rabbit)) std::filesystem::copy_file(rabbit, d / "rabbit.urdf");
     return d;
   }();
   return dir;

@@ -263,9 +263,25 @@ GaitDesign read_optimize_section(const Reader& r, const YAML::Node& node, const 
   }
   if (node["guess"]) {
     const YAML::Node g = node["guess"];
-    r.expect_map(g, "the guess", kGuessKeys);
-    if (!g["start"] || !g["end"]) r.fail(g, "the guess needs a start and an end configuration");
-    design.guess = straight_line_guess(p, state(r, g["start"], "guess start", m.nq), state(r, g["end"], "guess end", m.nq));
+    if (g.IsScalar()) {
+      // the file's own motion: its controllers from its initial state, one cycle
+      const std::string how = r.text(g, "guess");
+      if (how != "simulation") {
+        r.fail(g, "the guess is {start: q, end: q} (a straight line) or 'simulation' (one cycle of the file's own motion), not '" + how + "'");
+      }
+      if (file.q0.size() == 0) r.fail(g, "a guess from simulation starts from the file's initial state: give 'initial: {q, qd}'");
+      try {
+        design.guess = simulation_guess(p, file.q0, file.qd0, file.options);
+      } catch (const ArgumentError& e) {
+        r.fail(g, e.what());
+      } catch (const std::exception& e) {  // the run broke a physical check or the integrator failed
+        r.fail(g, std::string("optimize: guess simulation: ") + e.what() + "; give a guess: {start, end}");
+      }
+    } else {
+      r.expect_map(g, "the guess", kGuessKeys);
+      if (!g["start"] || !g["end"]) r.fail(g, "the guess needs a start and an end configuration");
+      design.guess = straight_line_guess(p, state(r, g["start"], "guess start", m.nq), state(r, g["end"], "guess end", m.nq));
+    }
     design.has_guess = true;
   }
   if (node["solver"]) {

@@ -33,6 +33,8 @@ void run_target(const std::string& target, const std::string& text) {
         std::filesystem::copy_file(std::filesystem::path(EOM_SOURCE_DIR) / "examples" / model, dir / model,
                                    std::filesystem::copy_options::overwrite_existing);
       }
+      const std::filesystem::path rabbit = std::filesystem::path(EOM_ROBOTS_DIR) / "rabbit.urdf";
+      if (std::filesystem::exists(rabbit)) std::filesystem::copy_file(rabbit, dir / "rabbit.urdf", std::filesystem::copy_options::overwrite_existing);
       const std::string path = (dir / "fuzz_hybrid.yaml").string();
       std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
       fuzz::run_hybrid_case(path);

@@ -170,6 +170,45 @@ TEST(HybridParameters, BezierCoefficientsMayNameTheFilesParameters) {
   EXPECT_THROW(read_hybrid_yaml(source, {}, "", {{plain.system.domains[0].name, b}}), ArgumentError);
 }
 
+// The guess from the file's own motion: the seed biped's hand-designed HZD
+// gait, one step simulated, is the start of its optimal gait's design
+TEST(SimulationGuess, TheHandDesignedGaitStartsTheOptimalOne) {
+  const std::string examples = std::string(EOM_SOURCE_DIR) + "/examples/";
+  std::ifstream walking(examples + "three_link_walking.yaml"), optimal(examples + "three_link_optimal.yaml");
+  std::string text((std::istreambuf_iterator<char>(walking)), std::istreambuf_iterator<char>());
+  std::string design((std::istreambuf_iterator<char>(optimal)), std::istreambuf_iterator<char>());
+  text.replace(text.find("model: three_link.yaml"), 22, "model: " + examples + "three_link.yaml");
+  design = design.substr(design.find("optimize:"));
+  design = design.substr(0, design.find("  guess:")) + "  guess: simulation\n";
+  const auto at = design.find("intervals: 40");
+  ASSERT_NE(at, std::string::npos);
+  design.replace(at, 13, kSanitized ? "intervals: 12" : "intervals: 20");
+  const HybridFile h = read_hybrid_yaml(write("walking_designed.yaml", text + "\n" + design));
+  ASSERT_TRUE(h.has_design);
+  const PhaseTrajectory& g = h.design.guess.phases.at(0);
+  // the first step from the file's start on the zero dynamics: about the gait's period, the outputs' torques
+  EXPECT_GT(g.duration, 0.3);
+  EXPECT_LT(g.duration, 0.6);
+  EXPECT_GT(g.u.cwiseAbs().maxCoeff(), 1);
+  EXPECT_GT(g.t.size(), 30);
+  GaitProgram program(h.design.problem);
+  const GaitSolution s = solve_gait(program, program.initial_point(h.design.guess), h.design.solver);
+  ASSERT_TRUE(s.converged) << s.status;
+  EXPECT_LT(s.cost / 0.397339, 0.5 * 504.93);  // below half the hand-designed gait's, as from the straight line
+  // a file that does not walk from its start says so
+  std::string passive = text;
+  passive.replace(passive.find("type: hzd"), 9, "type: passive");
+  passive = passive.substr(0, passive.find("      phase: q1 + q3")) + passive.substr(passive.find("transitions:"));
+  try {
+    passive.replace(passive.find("initial: {domain: single_support}"), 33,
+                    "initial: {domain: single_support, q: [0, 1, 2.9416, 3.3416, 0.2], qd: [0, 0, -1, 0, 0]}");
+    read_hybrid_yaml(write("passive_designed.yaml", passive + "\n" + design));
+    ADD_FAILURE() << "a falling guess was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("guess simulation"), std::string::npos) << e.what();
+  }
+}
+
 // FROST's RABBIT problem: converges, meets its constraints, and the HZD
 // controller it writes walks the optimiser's gait
 TEST(RabbitGait, TheProgramsDerivativesPassIpoptsChecker) {

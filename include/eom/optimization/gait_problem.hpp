@@ -139,4 +139,13 @@ struct GaitGuess {
 /// for every phase: the guess of Kelly's examples.
 GaitGuess straight_line_guess(const GaitProblem& problem, const Eigen::VectorXd& q_start, const Eigen::VectorXd& q_end);
 
+/// The system's own motion as the guess, where it walks: problem.system run
+/// from (q0, qd0) in the first phase's domain with its controllers through
+/// one impact per phase (`options`: its integrator and budgets), each phase's
+/// samples from its start to its impact. Throws ArgumentError, saying what
+/// happened, when the run does not pass through the problem's phases in
+/// order (a fall, another transition, no impact before options.t_final).
+GaitGuess simulation_guess(const GaitProblem& problem, const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0,
+                           SimulationOptions options);
+
 }  // namespace eom
