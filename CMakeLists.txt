@@ -131,6 +131,7 @@ add_library(eom_optimization
   src/optimization/solve_gait.cpp
   src/optimization/gait_summary.cpp
   src/optimization/simulation_guess.cpp
+  src/optimization/gait_motion.cpp
 )
 add_library(eom::optimization ALIAS eom_optimization)
 set_target_properties(eom_optimization PROPERTIES EXPORT_NAME optimization POSITION_INDEPENDENT_CODE ON)

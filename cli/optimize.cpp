@@ -18,7 +18,9 @@
 #include "eom/files/hybrid_file.hpp"
 #include "eom/io/text_file.hpp"
 #include "eom/optimization/solve_gait.hpp"
+#include "eom/plot/animation.hpp"
 #include "eom/plot/svg_plot.hpp"
+#include "eom/optimization/gait_motion.hpp"
 #include "eom/optimization/gait_summary.hpp"
 #include "eom/simulation/periodic_gait.hpp"
 #include "output_file.hpp"
@@ -29,7 +31,7 @@ namespace {
 
 struct OptimizeCliOptions {
   std::string file;
-  std::string output, plot, warm_start, write_hybrid;
+  std::string output, plot, animate, warm_start, write_hybrid;
   std::string format = "text";
   std::vector<std::string> set;
   int ipopt_print = 0;
@@ -214,6 +216,7 @@ void run_optimize(const OptimizeCliOptions& o) {
   if (!o.output.empty() && !has_extension(o.output, ".json") && !has_extension(o.output, ".csv"))
     throw InputError({"-o", 0}, "the result goes to a .json or .csv file");
   if (!o.plot.empty() && !has_extension(o.plot, ".svg")) throw InputError({"--plot", 0}, "the plot goes to an .svg file");
+  if (!o.animate.empty() && !has_extension(o.animate, ".html")) throw InputError({"--animate", 0}, "the animation goes to an .html file");
   if (!o.write_hybrid.empty() && !has_extension(o.write_hybrid, ".yaml"))
     throw InputError({"--write-hybrid", 0}, "the hybrid file goes to a .yaml file");
   GaitProgram program(h.design.problem);
@@ -283,6 +286,18 @@ void run_optimize(const OptimizeCliOptions& o) {
     write_output(o.plot, result_plot(program, s));
     report_after_commit("plot written to " + o.plot);
   }
+  if (!o.animate.empty()) {
+    constexpr int kCycles = 4;  // the cycle over and over, moving on along the ground
+    const GaitMotion motion = repeated_gait(program, s, kCycles);
+    AnimationScene scene;
+    scene.title = fmt::format("{}: the optimised gait (cost {:.6g}), its cycle {} times", h.system.model.name, s.cost, kCycles);
+    scene.ground_point = h.system.ground.point;
+    scene.ground_normal = h.system.ground.normal;
+    scene.events = motion.events;
+    scene.contact_force = motion.contact_force;
+    write_output(o.animate, html_animation(h.system.model, motion.t, motion.q, scene));
+    report_after_commit("animation written to " + o.animate + " (open it in a browser)");
+  }
   std::string confirmation;
   if (!o.write_hybrid.empty()) {
     std::string text;
@@ -330,6 +345,7 @@ Run add_optimize(CLI::App& app) {
   sub->add_option("FILE", o->file, "Hybrid system file with an 'optimize:' section (docs/optimization.md)")->required();
   sub->add_option("-o,--output", o->output, "Every node (t, q, qd, u, contact forces) to a .json or .csv file");
   sub->add_option("--plot", o->plot, "Angles, rates, torques, normal forces and contact heights to an .svg file");
+  sub->add_option("--animate", o->animate, "The gait, its cycle four times over, as a self-contained .html page (play, pause, time slider)");
   sub->add_option("--warm-start", o->warm_start, "Start from a previous result (-o result.json)");
   sub->add_option("--write-hybrid", o->write_hybrid,
                   "A hybrid file (.yaml) whose HZD controller walks the gait found (its Bezier coefficients, or a fit of the optimum)");

@@ -74,10 +74,11 @@ TEST(OptimizeCli, KellysBipedWithEveryOutput) {
 TEST(OptimizeCli, RabbitsGaitAndTheControllerItWrites) {
   const std::string urdf = std::string(EOM_ROBOTS_DIR) + "/rabbit.urdf";
   if (!std::filesystem::exists(urdf)) GTEST_SKIP() << "../shared/robots/rabbit.urdf is absent";
-  const std::string yaml = ::testing::TempDir() + "rabbit_gait.yaml";
+  const std::string yaml = ::testing::TempDir() + "rabbit_gait.yaml", html = ::testing::TempDir() + "rabbit_gait.html";
   std::filesystem::remove(yaml);
-  const test::CommandResult r =
-      test::run_eom("optimize " + std::string(EOM_SOURCE_DIR) + "/examples/rabbit_walking.yaml --format json --write-hybrid " + yaml);
+  std::filesystem::remove(html);
+  const test::CommandResult r = test::run_eom("optimize " + std::string(EOM_SOURCE_DIR) + "/examples/rabbit_walking.yaml --format json --write-hybrid " +
+                                              yaml + " --animate " + html);
   ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "optimal solution found");
@@ -91,6 +92,10 @@ TEST(OptimizeCli, RabbitsGaitAndTheControllerItWrites) {
   // and within the mesh's error of the optimiser's (2.9e-3 at FROST's 10 intervals; as h^2 with more)
   EXPECT_LT(j["written_gait"]["period_difference"].get<double>(), 5e-3);
   EXPECT_TRUE(gait["stable"].get<bool>());
+  // the animation: four cycles of 21 nodes, the impacts marked
+  const std::string page = test::read_file(html);
+  EXPECT_NE(page.find("<html"), std::string::npos);
+  EXPECT_NE(page.find("its cycle 4 times"), std::string::npos);
 }
 
 TEST(OptimizeCli, AnOptimumThatSlipsIsFlagged) {
@@ -137,6 +142,7 @@ INSTANTIATE_TEST_SUITE_P(
                      "IPOPT: "},
         test::BadRun{"output_format", "optimize " + kExample + " -o gait.txt", "-o: error: the result goes to a .json or .csv file"},
         test::BadRun{"hybrid_format", "optimize " + kExample + " --write-hybrid gait.json", "--write-hybrid: error: the hybrid file goes to a .yaml file"},
+        test::BadRun{"animate_format", "optimize " + kExample + " --animate gait.svg", "--animate: error: the animation goes to an .html file"},
         test::BadRun{"warm_start_missing", "optimize " + variant("b11.yaml") + " --warm-start /nonexistent/result.json", "result.json"}));
 
 }  // namespace
