@@ -66,7 +66,6 @@ add_executable(eom_tests
   plot/animation_test.cpp
   optimization/five_link_gait_test.cpp
   optimization/rabbit_gait_test.cpp
-  optimization/examples_walk_test.cpp
 )
 target_link_libraries(eom_tests PRIVATE eom_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
 # test files repeat gtest's and Eigen's templates: batch them (CI time)

@@ -16,6 +16,14 @@ namespace {
 
 const std::string kExample = std::string(EOM_SOURCE_DIR) + "/examples/five_link_walking.yaml";
 
+// Under the sanitizers (8x slower) the problems are half the size: the same code paths
+#ifdef EOM_SANITIZED_BUILD
+constexpr int kIntervals = 10;
+#else
+constexpr int kIntervals = 20;
+#endif
+const std::string kIntervalsLine = "intervals: " + std::to_string(kIntervals);
+
 // the example with its model named absolutely and `from` replaced by `to`, in a temp file
 std::string variant(const std::string& name, const std::string& from = "", const std::string& to = "", const std::string& from2 = "",
                     const std::string& to2 = "") {
@@ -26,7 +34,7 @@ std::string variant(const std::string& name, const std::string& from = "", const
     if (at != std::string::npos) text.replace(at, a.size(), b);
   };
   replace("model: five_link_biped.yaml", "model: " + std::string(EOM_SOURCE_DIR) + "/examples/five_link_biped.yaml");
-  replace("intervals: 100", "intervals: 20");
+  replace("intervals: 100", kIntervalsLine);
   if (!from.empty()) replace(from, to);
   if (!from2.empty()) replace(from2, to2);
   return test::write_temp_file(name, text);
@@ -41,7 +49,7 @@ TEST(OptimizeCli, KellysBipedWithEveryOutput) {
   ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "optimal solution found");
-  EXPECT_NEAR(j["cost"].get<double>(), 263.6, 0.3);  // 20 intervals: 263.5 (100: 263.6985)
+  EXPECT_NEAR(j["cost"].get<double>(), 263.6, 0.3);  // 10 intervals: 263.74, 20: 263.5 (100: 263.6985)
   EXPECT_NEAR(j["step_length"].get<double>(), 0.4, 1e-8);
   EXPECT_NEAR(j["duration"].get<double>(), 0.6, 1e-12);
   EXPECT_LT(j["max_violation"].get<double>(), 1e-8);
@@ -53,11 +61,11 @@ TEST(OptimizeCli, KellysBipedWithEveryOutput) {
   // every node in the JSON and CSV results
   const nlohmann::json result = nlohmann::json::parse(test::read_file(json));
   ASSERT_EQ(result["phases"].size(), 1u);
-  EXPECT_EQ(result["phases"][0]["q"].size(), 41u);  // Hermite-Simpson: 2 N + 1 nodes
+  EXPECT_EQ(result["phases"][0]["q"].size(), static_cast<std::size_t>(2 * kIntervals + 1));  // Hermite-Simpson: 2 N + 1 nodes
   EXPECT_EQ(result["phases"][0]["u"][0].size(), 4u);
   ASSERT_EQ(test::run_eom("optimize " + file + " --warm-start " + json + " -o " + csv).status, 0);
   const std::string table = test::read_file(csv);
-  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 42);
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 2 * kIntervals + 2);
   EXPECT_EQ(table.rfind("phase,t,x,y,torso,femur1,knee1,femur2,knee2,", 0), 0u) << table.substr(0, 200);
   EXPECT_NE(test::read_file(svg).find("<svg"), std::string::npos);
   // eom gait takes the written file
@@ -113,7 +121,7 @@ TEST(OptimizeCli, AnOptimumThatSlipsIsFlagged) {
 }
 
 TEST(OptimizeCli, DerivativeCheckerFindsNothing) {
-  const test::CommandResult r = test::run_eom("optimize " + variant("dc.yaml", "intervals: 20", "intervals: 3") +
+  const test::CommandResult r = test::run_eom("optimize " + variant("dc.yaml", kIntervalsLine, "intervals: 3") +
                                               " --format json --check-derivatives");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["derivative_errors"], 0);
@@ -128,7 +136,7 @@ INSTANTIATE_TEST_SUITE_P(
         test::BadRun{"no_section", "optimize " + std::string(EOM_SOURCE_DIR) + "/examples/compass_gait.yaml", "no 'optimize:' section"},
         test::BadRun{"empty_bounds", "optimize " + variant("b1.yaml", "u: 100", "u: [10, -10]"),
                      "b1.yaml:37: error: input: the lower bound 10 is above the upper -10"},
-        test::BadRun{"zero_intervals", "optimize " + variant("b2.yaml", "intervals: 20", "intervals: 0"), "b2.yaml:27: error: intervals must be >= 1, not 0"},
+        test::BadRun{"zero_intervals", "optimize " + variant("b2.yaml", kIntervalsLine, "intervals: 0"), "b2.yaml:27: error: intervals must be >= 1, not 0"},
         test::BadRun{"unknown_coordinate", "optimize " + variant("b3.yaml", "torso: pi/2,", "torsoo: pi/2,"),
                      "no coordinate 'torsoo' (did you mean 'torso'?)"},
         test::BadRun{"degree_zero", "optimize " + variant("b4.yaml", "degree: 6", "degree: 0"),

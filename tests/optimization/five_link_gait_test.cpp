@@ -24,6 +24,7 @@
 #include "eom/simulation/periodic_gait.hpp"
 #include "eom/optimization/solve_gait.hpp"
 #include "eom/symbolic/compile_program.hpp"
+#include "support/walks.hpp"
 
 namespace eom {
 namespace {
@@ -224,7 +225,9 @@ PeriodicGait gait_of_written_file(const HybridFile& source, GaitProgram& program
   const std::string path = dir + "/gait.yaml";
   std::ofstream(path) << hzd_hybrid_yaml(source, program, s, path);
   const HybridFile h = read_hybrid_yaml(path);
-  return find_periodic_gait(h.system, h.initial_domain, h.q0, h.qd0);
+  const PeriodicGait g = find_periodic_gait(h.system, h.initial_domain, h.q0, h.qd0);
+  test::expect_walks(h, g, kSanitized ? 5 : 20);  // and eom simulate walks it, every check on
+  return g;
 }
 
 TEST(FiveLinkGait, TheOptimisedVirtualConstraintsWalkTheGait) {

@@ -21,6 +21,7 @@
 #include "eom/optimization/gait_summary.hpp"
 #include "eom/optimization/solve_gait.hpp"
 #include "eom/simulation/periodic_gait.hpp"
+#include "support/walks.hpp"
 
 namespace eom::rabbit_test {
 namespace {
@@ -213,7 +214,8 @@ TEST(SimulationGuess, TheHandDesignedGaitStartsTheOptimalOne) {
 // controller it writes walks the optimiser's gait
 TEST(RabbitGait, TheProgramsDerivativesPassIpoptsChecker) {
   REQUIRE_RABBIT();
-  const HybridFile source = read_hybrid_yaml(kFile);
+  HybridFile source = read_hybrid_yaml(kFile);
+  source.design.problem.phases[0].intervals = kSanitized ? 4 : 10;  // the rows' code is the same at any size
   GaitProgram program(source.design.problem);
   SolveOptions options;
   options.check_derivatives = true;
@@ -268,6 +270,8 @@ TEST(RabbitGait, FrostsProblemConvergesAndItsControllerWalks) {
   std::ofstream(path) << hzd_hybrid_yaml(source, program, s, path);
   const HybridFile h = read_hybrid_yaml(path);
   const PeriodicGait g = find_periodic_gait(h.system, h.initial_domain, h.q0, h.qd0);
+  EXPECT_TRUE(g.stable);
+  test::expect_walks(h, g, kSanitized ? 5 : 20);  // eom simulate walks it, every check on
   // the outputs vanish at the nodes, not between them: the controller's gait
   // is the optimum's up to the mesh (docs/optimization.md)
   EXPECT_NEAR(g.period, t.duration, t.duration * (kSanitized ? 2e-2 : 1e-2));
