@@ -18,7 +18,7 @@ const std::string kExample = std::string(EOM_SOURCE_DIR) + "/examples/five_link_
 
 // Under the sanitizers (8x slower) the problems are half the size: the same code paths
 #ifdef EOM_SANITIZED_BUILD
-constexpr int kIntervals = 10;
+constexpr int kIntervals = 12;  // (at 10 IPOPT stops at "an acceptable level")
 #else
 constexpr int kIntervals = 20;
 #endif
@@ -49,7 +49,7 @@ TEST(OptimizeCli, KellysBipedWithEveryOutput) {
   ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "optimal solution found");
-  EXPECT_NEAR(j["cost"].get<double>(), 263.6, 0.3);  // 10 intervals: 263.74, 20: 263.5 (100: 263.6985)
+  EXPECT_NEAR(j["cost"].get<double>(), 263.6, 0.3);  // 12 intervals: 263.72, 20: 263.5 (100: 263.6985)
   EXPECT_NEAR(j["step_length"].get<double>(), 0.4, 1e-8);
   EXPECT_NEAR(j["duration"].get<double>(), 0.6, 1e-12);
   EXPECT_LT(j["max_violation"].get<double>(), 1e-8);
