@@ -14,6 +14,24 @@ endif()
 # real robots for the URDF tests: read from shared/, never copied into the repository
 set(EOM_ROBOTS_DIR "${PROJECT_SOURCE_DIR}/../shared/robots" CACHE PATH "Folder of the shared robot URDFs")
 include(GoogleTest)
+# CTest's tests from a gtest executable: one per test (gtest_discover_tests),
+# or under the sanitizers one per group of up to 6 tests of a suite
+# (cmake/gtest_groups.cmake: each sanitized process costs 0.15 s to start)
+function(eom_discover_tests target)
+  if(NOT EOM_SANITIZE)
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
+    return()
+  endif()
+  set(ctest_file "${CMAKE_CURRENT_BINARY_DIR}/${target}_groups.cmake")
+  add_custom_command(TARGET ${target} POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -D EXE=$<TARGET_FILE:${target}> -D CTEST_FILE=${ctest_file} -D GROUP_SIZE=6
+            -D WORKING_DIRECTORY=${CMAKE_CURRENT_BINARY_DIR} -D LSAN_SUPPRESSIONS=${PROJECT_SOURCE_DIR}/scripts/lsan.supp
+            -P ${PROJECT_SOURCE_DIR}/cmake/gtest_groups.cmake
+    BYPRODUCTS ${ctest_file} VERBATIM)
+  set(include_file "${CMAKE_CURRENT_BINARY_DIR}/${target}_include.cmake")
+  file(WRITE ${include_file} "if(EXISTS \"${ctest_file}\")\n  include(\"${ctest_file}\")\nelse()\n  add_test(${target}_NOT_BUILT ${target}_NOT_BUILT)\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${include_file})
+endfunction()
 
 add_library(eom_test_support STATIC
   support/random_model.cpp
@@ -76,13 +94,13 @@ if(EOM_SANITIZE)
   # its work is its own code (the algorithms for AutoDiffScalar): -O1 as the library
   set_source_files_properties(algorithm/derivatives_autodiff_test.cpp PROPERTIES COMPILE_OPTIONS -O1)
 endif()
-gtest_discover_tests(eom_tests DISCOVERY_TIMEOUT 60)
+eom_discover_tests(eom_tests)
 
 add_executable(eom_cli_tests cli/eval_cli_test.cpp cli/bad_input_cli_test.cpp cli/hostile_input_test.cpp cli/seed_questions_test.cpp cli/derive_cli_test.cpp cli/mechanics_cli_test.cpp io/urdf_test.cpp docs/docs_test.cpp cli/contact_cli_test.cpp cli/simulate_cli_test.cpp cli/octave_test.cpp cli/optimize_cli_test.cpp)
 target_link_libraries(eom_cli_tests PRIVATE eom_test_support GTest::gtest_main)
 set_target_properties(eom_cli_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 3)
 add_dependencies(eom_cli_tests eom_cli)
-gtest_discover_tests(eom_cli_tests DISCOVERY_TIMEOUT 60)
+eom_discover_tests(eom_cli_tests)
 
 # packaging: install, then build a find_package(eom) consumer (fmt's habit);
 # not in sanitizer builds, whose library needs the sanitizer runtime to link
@@ -139,7 +157,7 @@ add_executable(eom_codegen_tests codegen/generated_code_test.cpp codegen/unrolle
 target_compile_definitions(eom_codegen_tests PRIVATE EOM_HAVE_ROBOT_HEADERS=${have_robot_headers})
 target_include_directories(eom_codegen_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(eom_codegen_tests PRIVATE eom_test_support GTest::gtest_main)
-gtest_discover_tests(eom_codegen_tests DISCOVERY_TIMEOUT 60)
+eom_discover_tests(eom_codegen_tests)
 
 # agreement with DART 6.12 on the shared robots (built where DART is installed;
 # elsewhere one visible skip stands in for it). Not in sanitizer builds: under
@@ -150,7 +168,7 @@ if(DART_FOUND AND NOT EOM_SANITIZE)
   add_executable(eom_peer_tests peers/dart_agreement_test.cpp)
   target_link_libraries(eom_peer_tests PRIVATE eom_test_support GTest::gtest_main dart dart-utils-urdf fmt::fmt nlohmann_json::nlohmann_json)
   add_dependencies(eom_peer_tests eom_cli)
-  gtest_discover_tests(eom_peer_tests DISCOVERY_TIMEOUT 60)
+  eom_discover_tests(eom_peer_tests)
 else()
   add_test(NAME DartAgreement.skipped COMMAND ${CMAKE_COMMAND} -E echo
     "SKIPPED: DART 6.12 (libdart-dev, libdart-utils-urdf-dev) not found, or a sanitizer build")
