@@ -250,6 +250,11 @@ int GaitProgram::alpha_index(int phase) const {
   return node_index(phase, num_nodes(phase));
 }
 
+int GaitProgram::theta_index(int phase) const {
+  const int a = alpha_index(phase);
+  return a < 0 ? -1 : a + nu_ * (problem_.phases[static_cast<std::size_t>(phase)].hzd_degree + 1);
+}
+
 double GaitProgram::node_fraction(int phase, int node) const { return static_cast<double>(node) / (num_nodes(phase) - 1); }
 
 void GaitProgram::layout() {
@@ -260,7 +265,9 @@ void GaitProgram::layout() {
   for (int p = 0; p < num_phases(); ++p) {
     phase_offset_.push_back(offset);
     const int degree = problem_.phases[static_cast<std::size_t>(p)].hzd_degree;
-    offset += 1 + num_nodes(p) * node_size_ + (degree >= 0 ? nu_ * (degree + 1) : 0);
+    // the nodes, then with virtual constraints alpha and the phase's ends theta+, theta- (variables: a
+    // row through theta(q_first) and theta(q_last) in every output's would couple every node to both ends)
+    offset += 1 + num_nodes(p) * node_size_ + (degree >= 0 ? nu_ * (degree + 1) + 2 : 0);
     NodeCache blank;
     blank.qdd = Eigen::VectorXd::Zero(nv_), blank.lambda = Eigen::VectorXd::Zero(m.ncontact_row);
     blank.qdd_dq = blank.qdd_dv = Eigen::MatrixXd::Zero(nv_, nv_), blank.qdd_du = Eigen::MatrixXd::Zero(nv_, nu_);
@@ -313,7 +320,7 @@ void GaitProgram::layout() {
     }
     if (alpha_index(p) >= 0) {
       const int n = nu_ * (ph.hzd_degree + 1);
-      z_lower_.segment(alpha_index(p), n).setConstant(-kInf), z_upper_.segment(alpha_index(p), n).setConstant(kInf);
+      z_lower_.segment(alpha_index(p), n + 2).setConstant(-kInf), z_upper_.segment(alpha_index(p), n + 2).setConstant(kInf);
     }
   }
   // the rows and the Jacobian's structure
@@ -519,23 +526,34 @@ void GaitProgram::assemble(const double* z, double* c, Sink& sink) {
       }
     }
 
-    // 2b. virtual constraints: B^T q = Bezier(alpha; s(theta)) at every node, the phase growing
+    // 2b. virtual constraints: B^T q = Bezier(alpha; s(theta)) at every node, s = (theta - theta+) / (theta- - theta+)
+    // with theta+ and theta- variables tied to the first and last node's phase; the phase growing
     if (ph.hzd_degree >= 0) {
-      const int M = ph.hzd_degree, ia = alpha_index(p);
+      const int M = ph.hzd_degree, ia = alpha_index(p), it = theta_index(p);
       const NodeCache& first = nodes[0];
       const NodeCache& final = nodes[static_cast<std::size_t>(K - 1)];
-      const double span = final.theta - first.theta;
-      begin(ConstraintRow::Kind::kPhaseProgress, p, K - 1, 0, 1e-3, kInf, span);
+      const double theta_plus = z[it], theta_minus = z[it + 1];
+      begin(ConstraintRow::Kind::kPhaseEnd, p, 0, 0, 0, 0, theta_plus - first.theta);
       {
-        const Eigen::RowVectorXd a = final.theta_dq.transpose(), b = -first.theta_dq.transpose();
-        add_node(node_index(p, K - 1), &a, nullptr, nullptr);
+        const Eigen::RowVectorXd b = -first.theta_dq.transpose();
+        add(it, 1);
         add_node(node_index(p, 0), &b, nullptr, nullptr);
       }
+      begin(ConstraintRow::Kind::kPhaseEnd, p, K - 1, 1, 0, 0, theta_minus - final.theta);
+      {
+        const Eigen::RowVectorXd b = -final.theta_dq.transpose();
+        add(it + 1, 1);
+        add_node(node_index(p, K - 1), &b, nullptr, nullptr);
+      }
+      const double span = theta_minus - theta_plus;
+      begin(ConstraintRow::Kind::kPhaseProgress, p, K - 1, 0, 1e-3, kInf, span);
+      add(it + 1, 1);
+      add(it, -1);
       double basis[32], dbasis[32];
       for (int k = 0; k < K; ++k) {
         const NodeCache& n = nodes[static_cast<std::size_t>(k)];
         const bool end = k == 0 || k == K - 1;  // s is 0 or 1 whatever the phase
-        const double sk = k == 0 ? 0.0 : k == K - 1 ? 1.0 : (span != 0 ? (n.theta - first.theta) / span : 0.0);
+        const double sk = k == 0 ? 0.0 : k == K - 1 ? 1.0 : (span != 0 ? (n.theta - theta_plus) / span : 0.0);
         bezier_basis(M, sk, basis, dbasis);
         const int i = node_index(p, k);
         for (int out = 0; out < nu_; ++out) {
@@ -546,15 +564,13 @@ void GaitProgram::assemble(const double* z, double* c, Sink& sink) {
             slope += z[ia + out * (M + 1) + j] * dbasis[j];
           }
           begin(ConstraintRow::Kind::kOutput, p, k, out, 0, 0, value);
-          // d/dq_k: B^T row - slope ds/dtheta_k grad theta_k; and through theta+ and theta-
+          // d/dq_k: B^T row - slope ds/dtheta_k grad theta_k; d/dtheta+-: through s
           Eigen::RowVectorXd dk = m.input_matrix.col(out).transpose();
           if (!end) dk -= (span != 0 ? slope / span : 0.0) * n.theta_dq.transpose();
           add_node(i, &dk, nullptr, nullptr);
           if (!end) {
-            const Eigen::RowVectorXd d0 = -(span != 0 ? slope * (sk - 1) / span : 0.0) * first.theta_dq.transpose();
-            const Eigen::RowVectorXd dK = -(span != 0 ? slope * (-sk) / span : 0.0) * final.theta_dq.transpose();
-            add_node(node_index(p, 0), &d0, nullptr, nullptr);
-            add_node(node_index(p, K - 1), &dK, nullptr, nullptr);
+            add(it, -(span != 0 ? slope * (sk - 1) / span : 0.0));
+            add(it + 1, -(span != 0 ? slope * (-sk) / span : 0.0));
           }
           for (int j = 0; j <= M; ++j) add(ia + out * (M + 1) + j, -basis[j]);
         }
@@ -797,6 +813,7 @@ Eigen::VectorXd GaitProgram::initial_point(const GaitGuess& guess) const {
     }
     const Eigen::MatrixXd alpha = A.colPivHouseholderQr().solve(Y).transpose();  // nu x (M + 1)
     for (int o = 0; o < nu_; ++o) z.segment(alpha_index(p) + o * (M + 1), M + 1) = alpha.row(o).transpose();
+    z[theta_index(p)] = theta[0], z[theta_index(p) + 1] = theta[K - 1];
   }
   return z.cwiseMax(z_lower_).cwiseMin(z_upper_);
 }
@@ -823,8 +840,8 @@ std::vector<PhaseTrajectory> GaitProgram::trajectories(const double* z) {
       const int M = ph.hzd_degree;
       t.alpha.resize(nu_, M + 1);
       for (int o = 0; o < nu_; ++o) t.alpha.row(o) = Eigen::Map<const Eigen::RowVectorXd>(z + alpha_index(p) + o * (M + 1), M + 1);
-      t.theta_plus = nodes_[static_cast<std::size_t>(p)].front().theta;
-      t.theta_minus = nodes_[static_cast<std::size_t>(p)].back().theta;
+      t.theta_plus = z[theta_index(p)];
+      t.theta_minus = z[theta_index(p) + 1];
     }
     out.push_back(std::move(t));
   }
@@ -864,6 +881,8 @@ std::string GaitProgram::describe(int r) const {
     case ConstraintRow::Kind::kOutput:
       return fmt::format("virtual constraint of input {} ({}) at {}", row.index + 1, m.input_name[static_cast<std::size_t>(row.index)], at);
     case ConstraintRow::Kind::kPhaseProgress: return fmt::format("the HZD phase growing over {}", domain);
+    case ConstraintRow::Kind::kPhaseEnd:
+      return fmt::format("theta{} the HZD phase at the {} of {}", row.index == 0 ? "+" : "-", row.index == 0 ? "start" : "end", domain);
   }
   return "?";
 }

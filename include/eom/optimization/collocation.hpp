@@ -41,6 +41,7 @@ struct ConstraintRow {
     kSpeed,          // the cycle's average speed
     kOutput,         // virtual constraint `index` (an input's B^T q minus its Bezier polynomial)
     kPhaseProgress,  // the phase grows over the domain
+    kPhaseEnd,       // the variable theta+ (index 0) or theta- (1) is the phase at the first or last node
   } kind = Kind::kDefect;
   int phase = 0, node = 0, index = 0;
 };
@@ -74,6 +75,8 @@ class GaitProgram {
   int node_index(int phase, int node) const { return phase_offset_[static_cast<std::size_t>(phase)] + 1 + node * node_size_; }
   /// Index in z of phase p's Bezier coefficients (nu rows of hzd_degree + 1, row by row); -1 without.
   int alpha_index(int phase) const;
+  /// With virtual constraints: theta+ and theta- (two variables after alpha), else -1.
+  int theta_index(int phase) const;
   /// Node k's time as a fraction of its phase's duration.
   double node_fraction(int phase, int node) const;
 
