@@ -20,7 +20,7 @@ const std::vector<std::string> kClearanceKeys = {"contact", "height", "at"};
 const std::vector<std::string> kBoundsKeys = {"q", "qd", "u"};
 const std::vector<std::string> kContactKeys = {"min_normal_force", "friction"};
 const std::vector<std::string> kConstraintKeys = {"name", "expression", "bounds", "phase"};
-const std::vector<std::string> kCostKeys = {"input", "integrand", "integrand_weight"};
+const std::vector<std::string> kCostKeys = {"input", "integrand", "integrand_weight", "transport"};
 const std::vector<std::string> kGuessKeys = {"start", "end"};
 const std::vector<std::string> kSolverKeys = {"tolerance", "max_iterations", "max_seconds"};
 
@@ -247,8 +247,41 @@ GaitDesign read_optimize_section(const Reader& r, const YAML::Node& node, const 
     const YAML::Node c = node["cost"];
     r.expect_map(c, "the cost", kCostKeys);
     if (c["input"]) p.objective.input_weight = bounded(r, c["input"], "the weight of |u|^2", 0, false);
-    if (c["integrand"]) p.objective.integrand = compiled(c["integrand"], "the cost's integrand");
-    if (c["integrand_weight"]) p.objective.integrand_weight = number(r, c["integrand_weight"], "integrand_weight");
+    if (c["integrand_weight"] && !c["integrand"]) r.fail(c["integrand_weight"], "integrand_weight weighs an 'integrand', which the cost has not");
+    if (!c["transport"]) {
+      if (c["integrand"]) p.objective.integrand = compiled(c["integrand"], "the cost's integrand");
+      if (c["integrand_weight"]) p.objective.integrand_weight = number(r, c["integrand_weight"], "integrand_weight");
+    } else {
+      // the actuators' positive and negative work per weight, sum_i |u_i (B^T qd)_i| / (m g), smoothed
+      // as sqrt(x^2 + eps^2) with eps = 1e-3 W: the cost of transport times the distance, the same
+      // minimiser where the problem fixes the distance (a step, or a speed and a duration)
+      const double w = bounded(r, c["transport"], "the weight of the actuators' work", 0, false);
+      const double weight = m.total_mass() * m.gravity.norm();
+      if (m.nu == 0) r.fail(c["transport"], "the cost of transport needs inputs; the model has none ('actuated:')");
+      if (!(weight > 0)) r.fail(c["transport"], "the cost of transport needs a robot with weight (mass and gravity)");
+      GiNaC::ex work = 0;
+      const GiNaC::ex eps2 = GiNaC::numeric(1, 1000000);
+      for (int k = 0; k < m.nu; ++k) {
+        GiNaC::ex rate = 0;
+        for (int j = 0; j < m.nv; ++j) {
+          const double b = m.input_matrix(j, k);
+          if (b != 0) rate += GiNaC::numeric(b) * inputs[static_cast<std::size_t>(1 + m.nq + j)];
+        }
+        const GiNaC::ex power = inputs[static_cast<std::size_t>(1 + m.nq + m.nv + k)] * rate;
+        work += GiNaC::sqrt(GiNaC::pow(power, 2) + eps2);
+      }
+      GiNaC::ex integrand = GiNaC::numeric(w / weight) * work;
+      if (c["integrand"]) {
+        const double w2 = c["integrand_weight"] ? number(r, c["integrand_weight"], "integrand_weight") : 1.0;
+        integrand += GiNaC::numeric(w2) * r.expression(c["integrand"], "the cost's integrand", symbols);
+      }
+      try {
+        p.objective.integrand = compile_with_gradient(integrand, inputs);
+      } catch (const ArgumentError& err) {
+        r.fail(c, std::string("the cost: ") + err.what());
+      }
+      p.objective.integrand_weight = 1;
+    }
   }
   if (node["periodic_except"]) {
     p.periodic_except_given = true;

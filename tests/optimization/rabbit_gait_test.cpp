@@ -210,6 +210,37 @@ TEST(SimulationGuess, TheHandDesignedGaitStartsTheOptimalOne) {
   }
 }
 
+// The cost of transport as the objective (cost: {transport: w}): its exact
+// gradient passes IPOPT's checker, and its optimum walks RABBIT at 0.75 m/s
+// for less mechanical work per metre than the least-torque gait's
+TEST(RabbitGait, TheCostOfTransportAsTheObjective) {
+  REQUIRE_RABBIT();
+  std::ifstream in(kFile);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find("model: ../../shared/robots/rabbit.urdf"), 38, "model: " + kRobots + "/rabbit.urdf");
+  text += "  cost: {input: 0.001, transport: 1}\n";
+  HybridFile h = read_hybrid_yaml(write("rabbit_transport.yaml", text));
+  {
+    GaitDesign small = h.design;
+    small.problem.phases[0].intervals = 4;
+    GaitProgram program(small.problem);
+    SolveOptions options;
+    options.check_derivatives = true;
+    options.max_iterations = 0;
+    EXPECT_EQ(solve_gait(program, program.initial_point(small.guess), options).derivative_errors, 0);
+  }
+  if (kSanitized) GTEST_SKIP() << "the solve (237 iterations) is the Release half's";
+  GaitProgram program(h.design.problem);
+  const GaitSolution s = solve_gait(program, program.initial_point(h.design.guess), h.design.solver);
+  ASSERT_TRUE(s.converged) << s.status;
+  const GaitSummary sum = summarize_gait(program, s);
+  EXPECT_NEAR(sum.speed, 0.75, 1e-8);
+  EXPECT_LT(sum.cost_of_transport, 0.30);  // measured 0.2572; the least-torque gait's 0.3458
+  // the objective holds the work per weight (cost of transport times the step) and a little torque
+  EXPECT_GT(s.cost, sum.cost_of_transport * sum.step);
+  EXPECT_LT(s.cost, sum.cost_of_transport * sum.step + 0.001 * 1000);
+}
+
 // FROST's RABBIT problem: converges, meets its constraints, and the HZD
 // controller it writes walks the optimiser's gait
 TEST(RabbitGait, TheProgramsDerivativesPassIpoptsChecker) {
