@@ -575,7 +575,8 @@ HybridFile read_hybrid_yaml(const std::string& path, const ParameterValues& over
         throw ArgumentError("with_bezier: domain '" + s.domains[k].name + "' has no HZD controller");
       }
     }
-    for (const auto& [name, b] : bezier) {
+    for (const auto& given_bezier : bezier) {
+      const std::string& name = given_bezier.first;  // (clang 14 captures no structured binding)
       if (std::none_of(s.domains.begin(), s.domains.end(), [&](const Domain& d) { return d.name == name; })) {
         std::vector<std::string> names;
         for (const Domain& d : s.domains) names.push_back(d.name);
