@@ -189,6 +189,12 @@ target_link_libraries(eom PUBLIC eom_optimization eom_simulation eom_dynamics Ei
 set_target_properties(eom PROPERTIES POSITION_INDEPENDENT_CODE ON)
 eom_set_warnings(eom)
 eom_instrument(eom)
+if(EOM_SANITIZE)
+  # the symbolic library at -O0 under the sanitizers: its run time is mostly
+  # GiNaC's own (an uninstrumented system library), its compile time a third
+  # of the sanitized build's (docs/development.md)
+  target_compile_options(eom PRIVATE -O0)
+endif()
 
 if(EOM_BUILD_CLI)
   add_subdirectory(cli)

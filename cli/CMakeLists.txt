@@ -32,6 +32,9 @@ eom_set_warnings(eom_cli)
 # compile time than -O1 for no run time one can measure (docs/development.md)
 target_compile_options(eom_cli PRIVATE $<$<CONFIG:Release>:-O1>)
 eom_instrument(eom_cli)
+if(EOM_SANITIZE)
+  target_compile_options(eom_cli PRIVATE -O0)  # options and printing: -O1 bought nothing but compile time
+endif()
 # CLI11 and nlohmann::json are header-only: compiled and optimised once per
 # file. A unity build compiles them once per batch instead (CI time).
 set_target_properties(eom_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 5)
