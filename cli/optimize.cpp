@@ -259,10 +259,7 @@ void run_optimize(const OptimizeCliOptions& o) {
   j["max_violation"] = s.max_violation;
   // the problem may have left the unilateral or friction rows out (contacts: min_normal_force: none,
   // friction: false): say when the optimum then needs a ground that pulls or a foot that would slip
-  std::string unphysical;
-  if (sum.min_normal < 0) unphysical = fmt::format("a held contact's normal force reaches {:.4g} N: the ground would pull", sum.min_normal);
-  else if (sum.friction_ratio > sum.friction_limit)
-    unphysical = fmt::format("a held contact's friction ratio reaches {:.4g}, beyond mu = {:.4g}: the foot would slip", sum.friction_ratio, sum.friction_limit);
+  const std::string& unphysical = sum.unphysical;
   j["physical"] = unphysical.empty();
   if (!unphysical.empty()) j["unphysical"] = unphysical;
   j["iterations"] = s.iterations;

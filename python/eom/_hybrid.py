@@ -169,6 +169,8 @@ class GaitOptimum:
     peak_normal_force: float = 0.0
     max_friction_ratio: float = 0.0
     cost_of_transport: float = float("nan")
+    physical: bool = True   # False: a held contact's ground pulls or its foot slips (contact rows off); unphysical says which
+    unphysical: str = ""
     hybrid_file: str = ""
 
     def __repr__(self):

@@ -2,6 +2,7 @@
 // gaits. A HybridSystem pickles as the text of its two files, the parameter
 // values and the controller gains set since, so a worker that has neither
 // file nor shared disk rebuilds it exactly (eom/_hybrid.py, docs/python.md).
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <cmath>
@@ -49,6 +50,20 @@ PyHybrid load_hybrid(const std::string& path, const ParameterValues& set, const 
   return h;
 }
 
+// Writes `text` to `path` whole or not at all: a file beside it, then renamed.
+void write_whole(const std::string& path, const std::string& text) {
+  const std::string tmp = path + fmt::format(".{}", ::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    if (!out) {
+      std::remove(tmp.c_str());
+      throw ArgumentError("cannot write " + path);
+    }
+  }
+  std::filesystem::rename(tmp, path);
+}
+
 // Writes the two sources into a private folder (named by their hash, so a
 // worker writes them once) with the same relative layout, and reads them.
 PyHybrid restore_hybrid(const std::string& name, const std::string& relpath, const std::string& hybrid_text,
@@ -67,13 +82,7 @@ PyHybrid restore_hybrid(const std::string& name, const std::string& relpath, con
   const auto write = [](const fs::path& p, const std::string& text) {
     if (fs::exists(p) && fs::file_size(p) == text.size()) return;  // written before (the folder is named by the hash)
     fs::create_directories(p.parent_path());
-    const fs::path tmp = p.string() + fmt::format(".{}", ::getpid());
-    {
-      std::ofstream out(tmp, std::ios::binary);
-      out << text;
-      if (!out) throw ArgumentError("cannot write " + tmp.string() + " to unpickle a hybrid system");
-    }
-    fs::rename(tmp, p);  // atomic: workers sharing the folder never read half a file
+    write_whole(p.string(), text);  // workers sharing the folder never read half a file
   };
   write(model_path, model_text);
   write(hybrid_path, hybrid_text);
@@ -339,6 +348,8 @@ py::dict optimum_dict(const HybridSystem& s, const GaitProgram& program, const G
   d["peak_normal_force"] = sum.peak_normal;
   d["max_friction_ratio"] = sum.friction_ratio;
   d["cost_of_transport"] = sum.cost_of_transport;
+  d["physical"] = sum.unphysical.empty();
+  d["unphysical"] = sum.unphysical;
   py::list phases;
   for (std::size_t p = 0; p < g.phases.size(); ++p) {
     const PhaseTrajectory& t = g.phases[p];
@@ -529,13 +540,7 @@ two files, its parameter values and the controller gains set since (a few kB).)"
           const std::string path = write_hybrid.cast<std::string>();
           if (!has_extension(path, ".yaml")) throw ArgumentError("write_hybrid names a hybrid system file: a .yaml path, not '" + path + "'");
           const std::string text = hzd_hybrid_yaml(h.file, program, g, path);
-          const std::string tmp = path + fmt::format(".{}", ::getpid());
-          {
-            std::ofstream out(tmp);
-            out << text;
-            if (!out) throw ArgumentError("cannot write " + path);
-          }
-          std::filesystem::rename(tmp, path);  // whole or not at all
+          write_whole(path, text);
           d["hybrid_file"] = path;
         }
         return d;

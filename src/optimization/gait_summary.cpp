@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "eom/algorithm/contact.hpp"
 #include "eom/algorithm/impact.hpp"
 
@@ -47,6 +49,12 @@ GaitSummary summarize_gait(const GaitProgram& program, const GaitSolution& s) {
   out.speed = out.duration > 0 ? out.step / out.duration : 0;
   const double weight = m.total_mass() * m.gravity.norm();
   out.cost_of_transport = out.step > 0 && weight > 0 ? work / (weight * out.step) : NAN;
+  if (out.min_normal < 0) {
+    out.unphysical = fmt::format("a held contact's normal force reaches {:.4g} N: the ground would pull", out.min_normal);
+  } else if (out.friction_ratio > out.friction_limit) {
+    out.unphysical = fmt::format("a held contact's friction ratio reaches {:.4g}, beyond mu = {:.4g}: the foot would slip", out.friction_ratio,
+                                 out.friction_limit);
+  }
   return out;
 }
 

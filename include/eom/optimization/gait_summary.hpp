@@ -3,6 +3,8 @@
 // against the ground's friction, and the mechanical cost of transport.
 #pragma once
 
+#include <string>
+
 #include "eom/optimization/collocation.hpp"
 #include "eom/optimization/solve_gait.hpp"
 
@@ -22,6 +24,10 @@ struct GaitSummary {
   /// the integral of sum_i |u_i (B^T qd)_i| dt by the trapezoidal rule on the
   /// nodes, over m g times the distance (dimensionless; NaN for no distance).
   double cost_of_transport = 0;
+  /// Why the gait breaks physics, or "": a held contact's ground pulls or its
+  /// foot would slip on the ground's friction (possible when the problem's
+  /// contact rows are off: `contacts: {min_normal_force: none, friction: false}`).
+  std::string unphysical;
 };
 
 /// Sums up `solution` of `program`'s problem.
