@@ -73,6 +73,7 @@ add_library(eom_dynamics
   src/algorithm/forward_dynamics.cpp
   src/algorithm/regressor.cpp
   src/algorithm/configuration.cpp
+  src/algorithm/eigenvalues.cpp
   src/algorithm/frames.cpp
   src/algorithm/contact.cpp
   src/algorithm/constrained_dynamics.cpp
@@ -181,6 +182,7 @@ set_source_files_properties(src/symbolic/terms.cpp src/symbolic/symbolic_model.c
   src/symbolic/regressor_form.cpp src/symbolic/pose_form.cpp src/symbolic/contact_form.cpp
   PROPERTIES UNITY_GROUP derive)
 set_target_properties(eom PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+target_precompile_headers(eom PRIVATE <ginac/ginac.h> <Eigen/Dense> <fmt/format.h> <functional> <map> <set> <sstream> <string> <vector>)
 target_compile_features(eom PUBLIC cxx_std_20)
 target_include_directories(eom PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

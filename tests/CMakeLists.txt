@@ -57,6 +57,7 @@ add_executable(eom_tests
   model/lump_fixed_links_test.cpp
   algorithm/seed_three_link_test.cpp
   algorithm/identities_test.cpp
+  algorithm/eigenvalues_test.cpp
   algorithm/floating_base_test.cpp
   algorithm/jacobian_test.cpp
   algorithm/no_allocation_test.cpp

@@ -9,6 +9,7 @@
 #include "eom/algorithm/contact.hpp"
 #include "eom/algorithm/coriolis.hpp"
 #include "eom/algorithm/derivatives.hpp"
+#include "eom/algorithm/eigenvalues.hpp"
 #include "eom/algorithm/energy.hpp"
 #include "eom/algorithm/forward_dynamics.hpp"
 #include "eom/algorithm/frames.hpp"

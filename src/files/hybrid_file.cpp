@@ -62,9 +62,9 @@ void read_checks(const Reader& r, const YAML::Node& node, const Model& model, Ph
       p = policy(r, n, "check '" + key + "'");
       return;
     }
-    std::vector<std::string> keys = settings;
-    keys.push_back("policy");
-    r.expect_map(n, "check '" + key + "'", keys);
+    std::vector<std::string> allowed = settings;
+    allowed.push_back("policy");
+    r.expect_map(n, "check '" + key + "'", allowed);
     if (n["policy"]) p = policy(r, n["policy"], "check '" + key + "'");
     if (read) read(n);
   };

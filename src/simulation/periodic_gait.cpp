@@ -2,11 +2,11 @@
 
 #include <cmath>
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/QR>
 #include <fmt/format.h>
 
+#include "eom/algorithm/eigenvalues.hpp"
 #include "eom/core/check.hpp"
 #include "eom/simulation/step_metrics.hpp"
 
@@ -275,7 +275,7 @@ PeriodicGait find_periodic_gait(const HybridSystem& checked_system, int domain, 
   poincare_map(system, g.section, z, q0, options, &g.period, &g.step_length);
   g.speed = g.period > 0 ? g.step_length / g.period : 0;
   g.jacobian = poincare_jacobian(system, g.section, z, q0, options.fd_step, options);
-  g.eigenvalues = g.jacobian.eigenvalues();
+  g.eigenvalues = eom::eigenvalues(g.jacobian);
   g.spectral_radius = g.eigenvalues.size() > 0 ? g.eigenvalues.cwiseAbs().maxCoeff() : 0.0;
   check_orbit(checked_system, g, options);
   g.stable = g.spectral_radius < 1 && g.violations.empty();

@@ -6,8 +6,8 @@
 // Ddot - 2C skew, C v = RNEA(q, v, 0) - G, D a + C v + G = RNEA, FD o ID = id.
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 
+#include "eom/algorithm/eigenvalues.hpp"
 #include "eom/eom.hpp"
 #include "support/matrix_near.hpp"
 #include "support/random_model.hpp"
@@ -86,7 +86,7 @@ TEST(FloatingBase, MassMatrixIsSymmetricPositiveDefiniteAndGivesKineticEnergy) {
     Data data(model);
     const Eigen::MatrixXd D = compute_mass_matrix(model, data, q);
     EXPECT_MATRIX_NEAR(D, D.transpose(), 0.0);
-    EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(D).eigenvalues()[0], 1e-9 * scale(D));
+    EXPECT_GT(symmetric_eigenvalues(D)[0], 1e-9 * scale(D));
     // the base block is the total spatial inertia: its mass entries are the total mass
     EXPECT_NEAR(D(0, 0), model.total_mass(), 1e-12);
     EXPECT_NEAR(D(2, 2), model.total_mass(), 1e-12);

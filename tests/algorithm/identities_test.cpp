@@ -7,8 +7,8 @@
 // Finite differences appear only here, never in the library.
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 
+#include "eom/algorithm/eigenvalues.hpp"
 #include "eom/eom.hpp"
 #include "support/matrix_near.hpp"
 #include "support/random_model.hpp"
@@ -54,7 +54,7 @@ TEST(Identities, MassMatrixIsSymmetricPositiveDefinite) {
     Data data(model);
     const Eigen::MatrixXd D = compute_mass_matrix(model, data, q);
     EXPECT_MATRIX_NEAR(D, D.transpose(), 0.0);
-    const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(D).eigenvalues()[0];
+    const double smallest = symmetric_eigenvalues(D)[0];
     // definite when every joint carries some mass; a joint carrying none has a zero row
     if (every_joint_carries_mass(model)) {
       EXPECT_GT(smallest, 1e-9 * scale(D));
@@ -179,11 +179,11 @@ TEST(Identities, ForwardThenInverseDynamicsIsIdentity) {
   for_random_trees([](const Model& model, const auto& q, const auto& qd, const auto& qdd) {
     Data data(model);
     const Eigen::MatrixXd D = compute_mass_matrix(model, data, q);
-    if (Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(D).eigenvalues()[0] < 1e-6) return;
+    const Eigen::VectorXd eigen = symmetric_eigenvalues(D);
+    if (eigen[0] < 1e-6) return;
     const Eigen::VectorXd tau = compute_inverse_dynamics(model, data, q, qd, qdd);
     const Eigen::VectorXd back = compute_forward_dynamics_tau(model, data, q, qd, tau);
-    const double cond = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(D).eigenvalues().maxCoeff() /
-                        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(D).eigenvalues()[0];
+    const double cond = eigen.maxCoeff() / eigen[0];
     EXPECT_MATRIX_NEAR(back, qdd, 1e-12 * cond * (1 + qdd.cwiseAbs().maxCoeff()));
   });
 }
@@ -193,12 +193,12 @@ TEST(Identities, TreeFactorizationSolvesLikeADenseOne) {
   for_random_trees([](const Model& model, const auto& q, const auto&, const auto& b) {
     Data data(model);
     const Eigen::MatrixXd D = compute_mass_matrix(model, data, q);
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(D);
-    if (eigen.eigenvalues()[0] < 1e-6) return;
+    const Eigen::VectorXd eigen = symmetric_eigenvalues(D);
+    if (eigen[0] < 1e-6) return;
     factor_mass_matrix(model, data);
     Eigen::VectorXd x = b;
     solve_mass_matrix(model, data, x);
-    const double cond = eigen.eigenvalues().maxCoeff() / eigen.eigenvalues()[0];
+    const double cond = eigen.maxCoeff() / eigen[0];
     EXPECT_MATRIX_NEAR(Eigen::VectorXd(D * x), Eigen::VectorXd(b), 1e-12 * cond * (1 + b.cwiseAbs().maxCoeff()));
   });
 }
@@ -210,7 +210,7 @@ TEST(Identities, ForwardDynamicsThroughInputMatrix) {
     std::mt19937 rng(3);
     const Eigen::VectorXd u = test::random_vector(rng, model.nu, 5.0);
     const Eigen::MatrixXd D = compute_mass_matrix(model, data, q);
-    if (Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(D).eigenvalues()[0] < 1e-6) return;
+    if (symmetric_eigenvalues(D)[0] < 1e-6) return;
     const Eigen::VectorXd qdd = compute_forward_dynamics(model, data, q, qd, u);
     const Eigen::VectorXd tau = compute_inverse_dynamics(model, data, q, qd, qdd);
     EXPECT_MATRIX_NEAR(tau, Eigen::VectorXd(model.input_matrix * u), 1e-8 * (1 + tau.cwiseAbs().maxCoeff()));

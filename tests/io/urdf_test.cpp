@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include <Eigen/Eigenvalues>
 
+#include "eom/algorithm/eigenvalues.hpp"
 #include "eom/eom.hpp"
 #include "eom/files/load_model.hpp"
 #include "eom/io/urdf.hpp"
@@ -53,7 +53,7 @@ TEST_P(SharedRobot, DynamicsIdentities) {
                           qdd = test::random_vector(rng, model.nv, 1.0);
     const Eigen::MatrixXd D = compute_mass_matrix(model, data, q);
     EXPECT_MATRIX_NEAR(D, Eigen::MatrixXd(D.transpose()), 0.0);
-    EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(D).eigenvalues()[0], 0.0);
+    EXPECT_GT(symmetric_eigenvalues(D)[0], 0.0);
     const Eigen::MatrixXd C = compute_coriolis_matrix(model, data, q, qd);
     const Eigen::VectorXd G = compute_gravity(model, data, q);
     const Eigen::VectorXd tau = compute_inverse_dynamics(model, data, q, qd, qdd);

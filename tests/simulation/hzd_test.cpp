@@ -9,9 +9,9 @@
 #include <cmath>
 #include <random>
 
-#include <Eigen/Eigenvalues>
 #include <fmt/format.h>
 
+#include "eom/algorithm/eigenvalues.hpp"
 #include "eom/core/check.hpp"
 #include "eom/files/hybrid_file.hpp"
 #include "eom/simulation/periodic_gait.hpp"
@@ -154,7 +154,7 @@ TEST(Hzd, TheGaitIsAStableFixedPoint) {
   EXPECT_NEAR(g.q[4], 0.2, 1e-8);
   // eigenvalues by a second finite-difference step agree
   const Eigen::MatrixXd coarse = poincare_jacobian(h.system, g.section, g.z, g.q, 1e-4, {});
-  Eigen::VectorXd a = g.eigenvalues.cwiseAbs(), b = coarse.eigenvalues().cwiseAbs();
+  Eigen::VectorXd a = g.eigenvalues.cwiseAbs(), b = eom::eigenvalues(coarse).cwiseAbs();
   std::sort(a.data(), a.data() + a.size());
   std::sort(b.data(), b.data() + b.size());
   EXPECT_TRUE(test::matrix_near(a, b, 1e-4));

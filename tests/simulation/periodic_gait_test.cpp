@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include <Eigen/Eigenvalues>
 
+#include "eom/algorithm/eigenvalues.hpp"
 #include "eom/files/hybrid_file.hpp"
 #include "eom/simulation/periodic_gait.hpp"
 #include "support/matrix_near.hpp"
@@ -35,7 +35,7 @@ TEST(PeriodicGait, CompassGaitFixedPointIsStable) {
   // stable, and the eigenvalues do not depend on the difference step
   EXPECT_TRUE(g.stable) << g.eigenvalues.transpose();
   const Eigen::MatrixXd coarse = poincare_jacobian(h.system, g.section, g.z, g.q, 1e-4, {});
-  Eigen::VectorXd a = g.eigenvalues.cwiseAbs(), b = coarse.eigenvalues().cwiseAbs();
+  Eigen::VectorXd a = g.eigenvalues.cwiseAbs(), b = eom::eigenvalues(coarse).cwiseAbs();
   std::sort(a.data(), a.data() + a.size());
   std::sort(b.data(), b.data() + b.size());
   EXPECT_TRUE(test::matrix_near(a, b, 1e-5));

@@ -7,8 +7,8 @@
 
 #include <numbers>
 
-#include <Eigen/Eigenvalues>
 
+#include "eom/algorithm/eigenvalues.hpp"
 #include "eom/eom.hpp"
 #include "eom/files/load_model.hpp"
 #include "eom/symbolic/change_of_coordinates.hpp"
@@ -148,7 +148,7 @@ TEST(ChangeOfCoordinates, NonlinearMapIdentities) {
                           qdd = test::random_vector(rng, model.nv, 1.5);
     const TransformedState t = transform_at_state(model, map, qv, qd);
     // Dt symmetric positive definite, and the same kinetic energy
-    EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(t.D).eigenvalues()[0], 0);
+    EXPECT_GT(symmetric_eigenvalues(t.D)[0], 0);
     EXPECT_NEAR(0.5 * t.qtd.dot(t.D * t.qtd), t.T_energy, 1e-10 * (1 + t.T_energy));
     // Dt-dot - 2 Ct skew, Dt-dot by central differences along the motion
     const double h = 1e-6;
