@@ -28,6 +28,11 @@ set(EOM_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize=null,alignment
   -fno-sanitize-recover=all)
 if(EOM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
+  # sanitized programs linked at fixed addresses: as position-independent
+  # executables each start relocated 600,000 pointers (ASan's and UBSan's
+  # tables), 0.05 s of the 0.18 s that every test process and every eom call
+  # of the CLI tests costs (docs/development.md)
+  add_link_options($<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:-no-pie>)
 endif()
 function(eom_instrument target)
   if(EOM_SANITIZE)

@@ -21,8 +21,10 @@ pybind11_add_module(eom_python MODULE NO_EXTRAS  # no LTO: its serial link cost 
 set_target_properties(eom_python PROPERTIES OUTPUT_NAME _eom LIBRARY_OUTPUT_DIRECTORY ${EOM_PYTHON_PACKAGE_DIR})
 target_link_libraries(eom_python PRIVATE eom::eom fmt::fmt nlohmann_json::nlohmann_json)
 eom_set_warnings(eom_python)
-# -O2: pybind11's dispatch, not the dynamics (the library is -O3)
-target_compile_options(eom_python PRIVATE $<$<CONFIG:Release>:-O2>)
+# -O1: pybind11's dispatch, not the dynamics (the library is -O3); a call
+# (mass_matrix of the three-link biped, 1.0 us) costs the same as at -O2, and
+# the module compiles 17% faster (docs/development.md)
+target_compile_options(eom_python PRIVATE $<$<CONFIG:Release>:-O1>)
 
 # the pure-Python part of the package, copied next to the extension
 set(EOM_PYTHON_SOURCES __init__.py _sympy.py _hybrid.py)

@@ -87,8 +87,9 @@ add_executable(eom_tests
   optimization/rabbit_gait_test.cpp
 )
 target_link_libraries(eom_tests PRIVATE eom_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
-# test files repeat gtest's and Eigen's templates: batch them (CI time)
-set_target_properties(eom_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 5)
+# test files repeat gtest's and Eigen's templates: batch them (CI time; each
+# batch parses gtest, Eigen, GiNaC and eom's headers: 3 s under the sanitizers)
+set_target_properties(eom_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 # it instantiates the model and Newton-Euler for AutoDiffScalar: alone, not in a batch
 set_source_files_properties(algorithm/derivatives_autodiff_test.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 if(EOM_SANITIZE)
@@ -99,7 +100,7 @@ eom_discover_tests(eom_tests)
 
 add_executable(eom_cli_tests cli/eval_cli_test.cpp cli/bad_input_cli_test.cpp cli/hostile_input_test.cpp cli/seed_questions_test.cpp cli/derive_cli_test.cpp cli/mechanics_cli_test.cpp io/urdf_test.cpp docs/docs_test.cpp cli/contact_cli_test.cpp cli/simulate_cli_test.cpp cli/octave_test.cpp cli/optimize_cli_test.cpp)
 target_link_libraries(eom_cli_tests PRIVATE eom_test_support GTest::gtest_main)
-set_target_properties(eom_cli_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 3)
+set_target_properties(eom_cli_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
 add_dependencies(eom_cli_tests eom_cli)
 eom_discover_tests(eom_cli_tests)
 
