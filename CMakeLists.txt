@@ -182,10 +182,24 @@ add_library(eom
 )
 add_library(eom::eom ALIAS eom)
 # the closed forms' derivation is six files to read and one unit to compile:
-# each parses GiNaC and Eigen, which cost the split files 27 s of CPU apart
+# each parses GiNaC and Eigen, which cost the split files 27 s of CPU apart.
+# The other files compile in groups of neighbours for the same reason (they
+# instantiate the same GiNaC and Eigen templates): 152 -> 116 s of CPU in
+# each half (docs/development.md); the two explicit-instantiation units and
+# the recursive form stay alone, to keep both cores busy
 set_source_files_properties(src/symbolic/terms.cpp src/symbolic/symbolic_model.cpp src/symbolic/derive.cpp
   src/symbolic/regressor_form.cpp src/symbolic/pose_form.cpp src/symbolic/contact_form.cpp
   PROPERTIES UNITY_GROUP derive)
+set_source_files_properties(src/files/hybrid_file.cpp src/files/optimize_section.cpp src/files/gait_controller_file.cpp
+  PROPERTIES UNITY_GROUP hybrid_files)
+set_source_files_properties(src/files/yaml.cpp src/files/energy_file.cpp src/files/load_model.cpp
+  PROPERTIES UNITY_GROUP model_files)
+set_source_files_properties(src/symbolic/lagrange.cpp src/symbolic/change_of_coordinates.cpp
+  src/symbolic/virtual_constraints.cpp src/symbolic/compile_program.cpp PROPERTIES UNITY_GROUP forms)
+set_source_files_properties(src/symbolic/expression.cpp src/symbolic/exact_numbers.cpp src/symbolic/build_model.cpp
+  src/symbolic/trig_poly.cpp src/codegen/traced.cpp PROPERTIES UNITY_GROUP expressions)
+set_source_files_properties(src/symbolic/output.cpp src/symbolic/expression_printer.cpp src/codegen/codegen.cpp
+  PROPERTIES UNITY_GROUP printing)
 set_target_properties(eom PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 target_precompile_headers(eom PRIVATE <ginac/ginac.h> <Eigen/Dense> <fmt/format.h> <functional> <map> <set> <sstream> <string> <vector>)
 target_compile_features(eom PUBLIC cxx_std_20)
