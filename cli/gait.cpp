@@ -142,6 +142,22 @@ void run_gait(const GaitCliOptions& o) {
     designs.push_back(x);
   }
   if (!designs.empty()) j["hzd"] = designs;
+  // the file's optimum (eom optimize wrote it with the controller): how near this orbit is
+  std::string optimum_text;
+  if (h.has_optimum) {
+    const GaitAgreement a = compare_with_record(g, h.optimum);
+    nlohmann::ordered_json x;
+    x["period"] = h.optimum.period;
+    x["intervals"] = h.optimum.intervals;
+    x["period_error"] = a.period_error;
+    x["fixed_point_error"] = a.fixed_point_error;
+    x["agrees"] = a.agrees;
+    x["explanation"] = a.explanation;
+    j["optimum"] = x;
+    optimum_text = fmt::format("the optimiser's gait (the file's optimum, {} intervals): period {:.6f} s; this orbit's period is {:.2e} from it, "
+                               "its fixed point {:.2e} (relative):\n  it {}\n",
+                               h.optimum.intervals, h.optimum.period, a.period_error, a.fixed_point_error, a.explanation);
+  }
   if (!o.plot.empty()) {
     write_output(o.plot, convergence_plot(h, g, o.plot_steps, names));
     report_after_commit("plot written to " + o.plot);
@@ -155,7 +171,8 @@ void run_gait(const GaitCliOptions& o) {
                    g.iterations, g.residuals.empty() ? 0.0 : g.residuals.back());
   t << "fixed point on the section after the impact:\n";
   for (std::size_t k = 0; k < names.size(); ++k) t << fmt::format("  {:<10} {: .10f}\n", names[k], g.z[static_cast<Eigen::Index>(k)]);
-  t << fmt::format("\nperiod {:.6f} s, step length {:.6f} m, speed {:.6f} m/s\n\n", g.period, g.step_length, g.speed);
+  t << fmt::format("\nperiod {:.6f} s, step length {:.6f} m, speed {:.6f} m/s\n", g.period, g.step_length, g.speed);
+  t << optimum_text << "\n";
   t << "eigenvalues of the Poincaré map's Jacobian:\n";
   for (Eigen::Index k = 0; k < g.eigenvalues.size(); ++k) {
     const std::complex<double> l = g.eigenvalues[k];

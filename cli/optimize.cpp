@@ -174,34 +174,27 @@ struct Confirmation {
 };
 
 // Reads the written hybrid file back (from a scratch copy beside it, so that
-// its model resolves) and finds its periodic gait from the optimum's first state.
-Confirmation confirm(const std::string& text, const std::string& path, const GaitSolution& s, bool fitted) {
+// its model resolves), finds its periodic gait from the optimum's first state
+// and compares it with the optimum the file records, as eom gait does.
+Confirmation confirm(const std::string& text, const std::string& path) {
   Confirmation c;
   const std::string scratch = path + ".check.yaml";
   {
     std::ofstream out(scratch);
     out << text;
   }
-  double period = 0;
-  for (const PhaseTrajectory& t : s.phases) period += t.duration;
   try {
     const HybridFile w = read_hybrid_yaml(scratch);
     std::remove(scratch.c_str());
     const PeriodicGait g = find_periodic_gait(w.system, w.initial_domain, w.q0, w.qd0);
-    Eigen::VectorXd x0(w.q0.size() + w.qd0.size()), x(g.q.size() + g.qd.size());
-    x0 << w.q0, w.qd0;
-    x << g.q, g.qd;
-    const double dx = (x - x0).cwiseAbs().maxCoeff() / std::max(1.0, x0.cwiseAbs().maxCoeff());
-    const double dT = std::abs(g.period - period) / period;
+    const GaitAgreement a = compare_with_record(g, w.optimum);
     c.json = {{"period", g.period}, {"step_length", g.step_length}, {"spectral_radius", g.spectral_radius}, {"stable", g.stable},
-              {"period_difference", dT}, {"state_difference", dx}};
+              {"period_difference", a.period_error}, {"state_difference", a.fixed_point_error}, {"agrees", a.agrees},
+              {"explanation", a.explanation}};
     c.text = fmt::format("\nthe written controller's gait (as eom gait finds it): period {:.6f} s, step {:.6f} m, spectral radius {:.4f} ({})\n",
                          g.period, g.step_length, g.spectral_radius, g.stable ? "stable" : "unstable");
-    c.text += fmt::format("  against the optimiser's: period {:.2e} and state {:.2e} apart (relative){}\n", dT, dx,
-                          std::max(dT, dx) <= 1e-4 ? ""
-                          : fitted ? ": the controller is a Bezier fit of the optimum; hzd: {as: variables} makes the optimum a gait of the "
-                                     "controller itself"
-                                   : ": the virtual constraints hold at the nodes only; more intervals bring the two together");
+    c.text += fmt::format("  against the optimiser's: period {:.2e} and fixed point {:.2e} apart (relative): it {}\n", a.period_error,
+                          a.fixed_point_error, a.explanation);
   } catch (const std::exception& e) {
     std::remove(scratch.c_str());
     c.json = {{"error", e.what()}};
@@ -304,9 +297,7 @@ void run_optimize(const OptimizeCliOptions& o) {
       throw InputError({o.file, 0}, e.what());
     }
     // the loop closes: the written controller's gait, found as eom gait finds it
-    bool fitted = false;
-    for (const GaitPhase& p : program.problem().phases) fitted = fitted || p.hzd_degree < 0;
-    const Confirmation c = confirm(text, o.write_hybrid, s, fitted);
+    const Confirmation c = confirm(text, o.write_hybrid);
     j["written_gait"] = c.json;
     confirmation = c.text;
     write_output(o.write_hybrid, text);

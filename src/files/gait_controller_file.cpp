@@ -161,6 +161,9 @@ std::string hzd_hybrid_yaml(const HybridFile& source, const GaitProgram& program
   y << "# the optimal gait's first state, just after the impact\n";
   y << "initial:\n  domain: " << s.domains[static_cast<std::size_t>(problem.phases.front().domain)].name << "\n";
   y << "  q: " << list(first.q.col(0)) << "\n  qd: " << list(first.qd.col(0)) << "\n";
+  y << "# its first step, which eom gait compares with the orbit it finds\n";
+  y << "optimum: {period: " << num(first.duration) << ", intervals: " << problem.phases.front().intervals
+    << ", fitted: " << (problem.phases.front().hzd_degree >= 0 ? "false" : "true") << "}\n";
   return y.str();
 }
 

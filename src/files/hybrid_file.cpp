@@ -27,7 +27,7 @@ namespace {
 using namespace hybrid_reader;
 
 const std::vector<std::string> kTopKeys = {"name",    "model",      "base",    "contacts", "relabel",  "parameters", "ground", "domains",
-                                           "transitions", "initial", "integrator", "simulate", "checks", "optimize"};
+                                           "transitions", "initial", "optimum", "integrator", "simulate", "checks", "optimize"};
 const std::vector<std::string> kBaseKeys = {"type", "plane", "coordinates"};
 const std::vector<std::string> kGroundKeys = {"height", "slope", "friction"};
 const std::vector<std::string> kDomainKeys = {"name", "contacts", "controller"};
@@ -38,6 +38,7 @@ const std::vector<std::string> kTransitionKeys = {"from", "to", "guard", "reset"
 const std::vector<std::string> kGuardKeys = {"contact", "expression", "direction", "after", "min_step"};
 const std::vector<std::string> kResetKeys = {"impact", "release", "relabel", "restitution"};
 const std::vector<std::string> kInitialKeys = {"domain", "q", "qd"};
+const std::vector<std::string> kOptimumKeys = {"period", "intervals", "fitted"};
 const std::vector<std::string> kIntegratorKeys = {"rtol", "atol", "method", "max_step"};
 const std::vector<std::string> kSimulateKeys = {"tf", "steps", "dt"};
 
@@ -532,6 +533,22 @@ HybridFile read_hybrid_yaml(const std::string& path, const ParameterValues& over
       if (init["domain"]) out.initial_domain = domain_index(r, init["domain"], s.domains);
       if (init["q"]) out.q0 = numbers(r, init["q"], "initial q", model.nq);
       if (init["qd"]) out.qd0 = numbers(r, init["qd"], "initial qd", model.nv);
+    }
+    if (root["optimum"]) {
+      const YAML::Node o = root["optimum"];
+      r.expect_map(o, "the optimum", kOptimumKeys);
+      if (!o["period"]) r.fail(o, "the optimum needs its period");
+      if (out.q0.size() == 0 || out.qd0.size() == 0) r.fail(o, "the optimum is the initial state's gait: give initial: {q: ..., qd: ...}");
+      out.has_optimum = true;
+      out.optimum.q = out.q0;
+      out.optimum.qd = out.qd0;
+      out.optimum.period = bounded(r, o["period"], "the optimum's period", 0, true);
+      if (o["intervals"]) {
+        const double v = bounded(r, o["intervals"], "the optimum's intervals", 1, false);
+        if (v != std::floor(v) || v > 10000) r.fail(o["intervals"], fmt::format("intervals must be a whole number from 1 to 10000, not {:.6g}", v));
+        out.optimum.intervals = static_cast<int>(v);
+      }
+      if (o["fitted"]) out.optimum.fitted = boolean(r, o["fitted"], "fitted");
     }
     if (root["integrator"]) {
       const YAML::Node i = root["integrator"];

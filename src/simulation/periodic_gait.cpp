@@ -1,5 +1,6 @@
 #include "eom/simulation/periodic_gait.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/LU>
@@ -280,6 +281,42 @@ PeriodicGait find_periodic_gait(const HybridSystem& checked_system, int domain, 
   check_orbit(checked_system, g, options);
   g.stable = g.spectral_radius < 1 && g.violations.empty();
   return g;
+}
+
+GaitAgreement compare_with_record(const PeriodicGait& gait, const GaitRecord& record, double tolerance) {
+  GaitAgreement a;
+  if (record.q.size() != gait.q.size() || record.qd.size() != gait.qd.size())
+    throw ArgumentError(fmt::format("compare_with_record: the record's state has {} + {} coordinates, the gait's {} + {}", record.q.size(),
+                                    record.qd.size(), gait.q.size(), gait.qd.size()));
+  // the record's fixed point on the gait's section
+  Eigen::VectorXd z(gait.z.size());
+  const auto& ind = gait.section.independent;
+  for (std::size_t k = 0; k < ind.size(); ++k) {
+    z[static_cast<Eigen::Index>(k)] = record.q[ind[k]];
+    z[static_cast<Eigen::Index>(k + ind.size())] = record.qd[ind[k]];
+  }
+  a.period_error = std::abs(gait.period - record.period) / record.period;
+  a.fixed_point_error = z.size() == 0 ? 0.0 : (gait.z - z).cwiseAbs().maxCoeff() / std::max(z.cwiseAbs().maxCoeff(), 1e-300);
+  a.agrees = a.period_error <= tolerance && a.fixed_point_error <= tolerance;
+  if (a.agrees) {
+    a.explanation = fmt::format("agrees with it to {:.0e}", tolerance);
+  } else if (record.fitted) {
+    a.explanation = fmt::format(
+        "differs by more than {:.0e}: the controller is a Bezier fit of the optimum; hzd: {{as: variables}} makes the optimum a gait of "
+        "the controller itself",
+        tolerance);
+  } else if (record.intervals > 0) {
+    // the optimum satisfies the dynamics at its collocation points only; the
+    // controller's orbit satisfies them everywhere: the difference is the
+    // transcription's error, which falls as the mesh is refined
+    a.explanation = fmt::format(
+        "differs by more than {:.0e}: the optimum satisfies the dynamics and its virtual constraints only at the collocation points of its {} intervals, "
+        "this orbit everywhere; more intervals (optimize: intervals) bring them together",
+        tolerance, record.intervals);
+  } else {
+    a.explanation = fmt::format("differs by more than {:.0e}", tolerance);
+  }
+  return a;
 }
 
 }  // namespace eom

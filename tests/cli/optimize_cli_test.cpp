@@ -100,6 +100,15 @@ TEST(OptimizeCli, RabbitsGaitAndTheControllerItWrites) {
   // and within the mesh's error of the optimiser's (2.9e-3 at FROST's 10 intervals; as h^2 with more)
   EXPECT_LT(j["written_gait"]["period_difference"].get<double>(), 5e-3);
   EXPECT_TRUE(gait["stable"].get<bool>());
+  // the file records the optimum, and eom gait says how near its orbit is and why not nearer, as eom optimize did
+  const nlohmann::json& optimum = gait["optimum"];
+  EXPECT_EQ(optimum["intervals"].get<int>(), 10);
+  EXPECT_NEAR(optimum["period"].get<double>(), j["duration"].get<double>(), 1e-12);
+  EXPECT_NEAR(optimum["period_error"].get<double>(), j["written_gait"]["period_difference"].get<double>(), 1e-9);
+  EXPECT_NEAR(optimum["fixed_point_error"].get<double>(), j["written_gait"]["state_difference"].get<double>(), 1e-9);
+  EXPECT_FALSE(optimum["agrees"].get<bool>());
+  EXPECT_NE(optimum["explanation"].get<std::string>().find("collocation points of its 10 intervals"), std::string::npos) << optimum.dump();
+  EXPECT_NE(test::run_eom("gait " + yaml).out.find("the optimiser's gait (the file's optimum, 10 intervals)"), std::string::npos);
   // the animation: four cycles of 21 nodes, the impacts marked
   const std::string page = test::read_file(html);
   EXPECT_NE(page.find("<html"), std::string::npos);

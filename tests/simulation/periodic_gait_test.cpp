@@ -61,6 +61,36 @@ TEST(PeriodicGait, SimulationConvergesToTheFixedPoint) {
 // strike) at stance angle theta = 0.2003 rad from the slope normal, rate
 // thetadot = -0.1998 (units M = l = g = 1), with massless legs. Their angles
 // from the slope normal are this model's th + gamma; their hip angle phi = th1 - th2.
+TEST(PeriodicGait, ARecordIsComparedOnTheSectionAndTheDifferenceExplained) {
+  HybridFile h = compass_walk();
+  const PeriodicGait g = find_periodic_gait(h.system, h.initial_domain, h.q0, h.qd0);
+  GaitRecord r{g.q, g.qd, g.period, 10, false};
+  GaitAgreement a = compare_with_record(g, r);
+  EXPECT_TRUE(a.agrees);
+  EXPECT_EQ(a.period_error, 0);
+  EXPECT_EQ(a.fixed_point_error, 0);
+  EXPECT_EQ(a.explanation, "agrees with it to 1e-04");
+  // a dependent coordinate (the hip's position, fixed by the stance foot) is not compared
+  r.q[g.section.dependent.front()] += 1;
+  EXPECT_TRUE(compare_with_record(g, r).agrees);
+  // a period 1% off, an independent rate 2% of the largest off
+  r.period = g.period * 1.01;
+  const double d = 0.02 * g.z.cwiseAbs().maxCoeff();
+  r.qd[g.section.independent.front()] += d;
+  Eigen::VectorXd z_record = g.z;
+  z_record[static_cast<Eigen::Index>(g.section.independent.size())] += d;
+  a = compare_with_record(g, r);
+  EXPECT_FALSE(a.agrees);
+  EXPECT_NEAR(a.period_error, 0.01 / 1.01, 1e-12);
+  EXPECT_NEAR(a.fixed_point_error, d / z_record.cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_NE(a.explanation.find("collocation points of its 10 intervals"), std::string::npos) << a.explanation;
+  r.fitted = true;
+  EXPECT_NE(compare_with_record(g, r).explanation.find("a Bezier fit of the optimum"), std::string::npos);
+  EXPECT_TRUE(compare_with_record(g, r, 0.05).agrees);
+  r.q.resize(1);
+  EXPECT_THROW(compare_with_record(g, r), ArgumentError);
+}
+
 TEST(PeriodicGait, SimplestWalkerMatchesGarciaEtAl1998) {
   const HybridFile h = read_hybrid_yaml(std::string(EOM_SOURCE_DIR) + "/examples/simplest_walker.yaml");
   const PeriodicGait g = find_periodic_gait(h.system, h.initial_domain, h.q0, h.qd0);

@@ -12,6 +12,7 @@
 #include "eom/simulation/compiled_system.hpp"
 #include "eom/optimization/solve_gait.hpp"
 #include "eom/simulation/hybrid_system.hpp"
+#include "eom/simulation/periodic_gait.hpp"
 
 namespace eom {
 
@@ -37,6 +38,10 @@ struct HybridFile {
   SimulationOptions options;
   bool has_design = false;  // the file has an `optimize:` section
   GaitDesign design;
+  // `optimum: {period, intervals}`: the gait eom optimize found, whose first
+  // state is the file's initial state (written with its controller)
+  bool has_optimum = false;
+  GaitRecord optimum;
 };
 
 /// A domain's Bezier polynomials given from outside its file (Python's

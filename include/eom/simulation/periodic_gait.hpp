@@ -6,6 +6,7 @@
 #include <complex>
 #include <functional>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "eom/simulation/hybrid_system.hpp"
@@ -84,6 +85,26 @@ Eigen::VectorXd poincare_map(const HybridSystem& system, const PoincareSection& 
 /// the step and by how much).
 PeriodicGait find_periodic_gait(const HybridSystem& system, int domain, const Eigen::VectorXd& q0,
                                 const Eigen::VectorXd& qd0, const GaitOptions& options = {});
+
+/// A gait found elsewhere, to check find_periodic_gait's answer against:
+/// eom optimize's (the hybrid file it writes records it as `optimum:`).
+struct GaitRecord {
+  Eigen::VectorXd q, qd;  // its first state, just after the impact
+  double period = NAN;    // s, of its first step
+  int intervals = 0;      // the collocation intervals of that step; 0: not a collocation's
+  bool fitted = false;    // its controller is a Bezier fit of it (not its own variables)
+};
+
+/// How far a periodic gait is from a recorded one: the period and the fixed
+/// point (on the gait's section) relative to the record's, and one sentence
+/// saying whether they agree to `tolerance` and, if not, why.
+struct GaitAgreement {
+  double period_error = NAN;       // |T - T_record| / T_record
+  double fixed_point_error = NAN;  // max |z - z_record| / max |z_record|
+  bool agrees = false;
+  std::string explanation;
+};
+GaitAgreement compare_with_record(const PeriodicGait& gait, const GaitRecord& record, double tolerance = 1e-4);
 
 /// dP/dz by central differences with step h.
 Eigen::MatrixXd poincare_jacobian(const HybridSystem& system, const PoincareSection& section, const Eigen::VectorXd& z,
