@@ -36,6 +36,7 @@ if(EOM_SANITIZE)
   target_compile_options(eom_cli PRIVATE -O0)  # options and printing: -O1 bought nothing but compile time
 endif()
 # CLI11 and nlohmann::json are header-only: compiled and optimised once per
-# file. A unity build compiles them once per batch instead (CI time).
-set_target_properties(eom_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 5)
+# file. A unity build compiles them once per batch instead (CI time; batches
+# of 7: 63 -> 50 s of CPU against 5)
+set_target_properties(eom_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
 install(TARGETS eom_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -142,7 +142,7 @@ void placement(const InertiaOptions& o, SymbolTable& symbols, Mat3<S>& R, Vec3<S
   }
 }
 
-std::string labelled(const std::string& title, const Mat3<S>& m) { return title + "\n" + format_matrix(cells(m)); }
+std::string titled_matrix(const std::string& title, const Mat3<S>& m) { return title + "\n" + format_matrix(cells(m)); }
 
 // Results a double cannot hold are refused, naming the entry: an exact
 // product of huge inputs (--mass 1e308 --size "1e308 1 1") is no inertia
@@ -195,7 +195,7 @@ void run_solid(const std::string& kind, const InertiaOptions& o) {
   j["shape"] = kind;
   j["mass"] = json_value(m);
   j["inertia"] = json_matrix(I);
-  print(o, labelled("inertia of a " + what + " about its centre of mass, kg m^2:", I), j);
+  print(o, titled_matrix("inertia of a " + what + " about its centre of mass, kg m^2:", I), j);
 }
 
 void run_transform(const InertiaOptions& o) {
@@ -216,19 +216,19 @@ void run_transform(const InertiaOptions& o) {
     // seed 002 1(a): rotate into A's axes, then move to A's origin
     const Mat3<S> rotated = R * I_in * R.transpose();
     const Mat3<S> I_A = rotated + pa;
-    text += labelled("inertia about the centre of mass, in frame C:", I_in);
-    text += labelled("rotated into A's axes, R I_C R^T:", rotated);
+    text += titled_matrix("inertia about the centre of mass, in frame C:", I_in);
+    text += titled_matrix("rotated into A's axes, R I_C R^T:", rotated);
     text += "p^T p = " + format_value(p.dot(p)) + "\n";
-    text += labelled("parallel-axis term m (p^T p 1 - p p^T):", pa);
-    text += labelled("inertia about A's origin, in frame A:", I_A);
+    text += titled_matrix("parallel-axis term m (p^T p 1 - p p^T):", pa);
+    text += titled_matrix("inertia about A's origin, in frame A:", I_A);
     j["rotated"] = json_matrix(rotated);
     j["parallel_axis"] = json_matrix(pa);
     j["inertia"] = json_matrix(I_A);
   } else {
     const Mat3<S> I_C = inertia_at_com<S>(m, I_in, R, p);
-    text += labelled("inertia about A's origin, in frame A:", I_in);
-    text += labelled("parallel-axis term removed, m (p^T p 1 - p p^T):", pa);
-    text += labelled("inertia about the centre of mass, in frame C:", I_C);
+    text += titled_matrix("inertia about A's origin, in frame A:", I_in);
+    text += titled_matrix("parallel-axis term removed, m (p^T p 1 - p p^T):", pa);
+    text += titled_matrix("inertia about the centre of mass, in frame C:", I_C);
     check_physical("--inertia", I_C);
     j["parallel_axis"] = json_matrix(pa);
     j["inertia"] = json_matrix(I_C);
@@ -260,7 +260,7 @@ void run_composite(const InertiaOptions& o) {
   check_representable("composite inertia", total.inertia);
   std::string text = "total mass: " + format_value(total.mass) + " kg\n";
   text += "centre of mass: " + format_value(total.com[0]) + " " + format_value(total.com[1]) + " " + format_value(total.com[2]) + "\n";
-  text += labelled("inertia about the centre of mass:", total.inertia);
+  text += titled_matrix("inertia about the centre of mass:", total.inertia);
   nlohmann::json j;
   j["mass"] = json_value(total.mass);
   j["com"] = {json_value(total.com[0]), json_value(total.com[1]), json_value(total.com[2])};
