@@ -78,6 +78,9 @@ class PeriodicGait:
     stable: bool
     iterations: int
     residuals: list
+    # the optimiser's gait the file records (eom optimize --write-hybrid), compared as eom gait
+    # does: dict of period, intervals, period_error, fixed_point_error, agrees, explanation; else None
+    optimum: object = None
 
     def __repr__(self):
         return (f"<eom.PeriodicGait: period {self.period:.6f} s, speed {self.speed:.6f} m/s, spectral radius "

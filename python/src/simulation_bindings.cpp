@@ -494,7 +494,20 @@ two files, its parameter values and the controller gains set since (a few kB).)"
           const py::gil_scoped_release release;
           g = find_periodic_gait(system, d0, q, qd, options);
         }
-        return gait_dict(system.model, g);
+        py::dict d = gait_dict(system.model, g);
+        d["optimum"] = py::none();
+        if (h.file.has_optimum) {  // the optimiser's gait the file records (eom optimize --write-hybrid)
+          const GaitAgreement a = compare_with_record(g, h.file.optimum);
+          py::dict o;
+          o["period"] = h.file.optimum.period;
+          o["intervals"] = h.file.optimum.intervals;
+          o["period_error"] = a.period_error;
+          o["fixed_point_error"] = a.fixed_point_error;
+          o["agrees"] = a.agrees;
+          o["explanation"] = a.explanation;
+          d["optimum"] = o;
+        }
+        return d;
       },
       py::arg("system"), py::arg("q0"), py::arg("qd0"), py::arg("domain"), py::arg("tolerance"), py::arg("max_iterations"), py::arg("checks"));
 

@@ -50,6 +50,11 @@ def test_rabbit_from_a_urdf_writes_a_controller_that_walks(tmp_path):
     assert 0 < opt.cost_of_transport < 1
     g = eom.gait(path)
     assert g.period == pytest.approx(opt.duration, rel=5e-3) and g.stable
+    # the file records the optimum; the gait says how far it is and why (the mesh of 10 intervals)
+    assert g.optimum["intervals"] == 10 and g.optimum["period"] == pytest.approx(opt.duration, rel=1e-12)
+    assert g.optimum["period_error"] == pytest.approx(abs(g.period - opt.duration) / opt.duration, rel=1e-9)
+    assert not g.optimum["agrees"] and "10 intervals" in g.optimum["explanation"]
+    assert eom.gait(os.path.join(EXAMPLES, "three_link_walking.yaml")).optimum is None
     # the file's own parameter: a slower gait, warm-started from this one
     slow = eom.optimize(system.with_parameters({"walking_speed": 0.6}), warm_start=opt)
     assert slow.converged and slow.speed == pytest.approx(0.6, abs=1e-8)
