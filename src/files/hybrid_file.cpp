@@ -543,11 +543,7 @@ HybridFile read_hybrid_yaml(const std::string& path, const ParameterValues& over
       out.optimum.q = out.q0;
       out.optimum.qd = out.qd0;
       out.optimum.period = bounded(r, o["period"], "the optimum's period", 0, true);
-      if (o["intervals"]) {
-        const double v = bounded(r, o["intervals"], "the optimum's intervals", 1, false);
-        if (v != std::floor(v) || v > 10000) r.fail(o["intervals"], fmt::format("intervals must be a whole number from 1 to 10000, not {:.6g}", v));
-        out.optimum.intervals = static_cast<int>(v);
-      }
+      if (o["intervals"]) out.optimum.intervals = whole_number(r, o["intervals"], "the optimum's intervals", 1, 10000);
       if (o["fitted"]) out.optimum.fitted = boolean(r, o["fitted"], "fitted");
     }
     if (root["integrator"]) {

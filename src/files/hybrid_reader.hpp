@@ -43,6 +43,13 @@ inline double bounded(const Reader& r, const YAML::Node& node, const std::string
   return v;
 }
 
+// a count: >= low, then whole and at most high
+inline int whole_number(const Reader& r, const YAML::Node& node, const std::string& what, int low, int high) {
+  const double v = bounded(r, node, what, low, false);
+  if (v != std::floor(v) || v > high) r.fail(node, fmt::format("{} must be a whole number from {} to {}, not {:.6g}", what, low, high, v));
+  return static_cast<int>(v);
+}
+
 inline Eigen::VectorXd numbers(const Reader& r, const YAML::Node& node, const std::string& what, int size) {
   if (!node.IsSequence() || static_cast<int>(node.size()) != size) {
     r.fail(node, what + " must be a list of " + std::to_string(size) + " values");

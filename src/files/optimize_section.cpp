@@ -116,11 +116,7 @@ GaitDesign read_optimize_section(const Reader& r, const YAML::Node& node, const 
     GaitPhase ph;
     ph.domain = n["domain"] ? domain_index(r, n["domain"], s.domains) : file.initial_domain;
     ph.transition = transition_from(ph.domain, n);
-    if (n["intervals"]) {
-      const double v = bounded(r, n["intervals"], "intervals", 1, false);
-      if (v != std::floor(v) || v > 10000) r.fail(n["intervals"], fmt::format("intervals must be a whole number from 1 to 10000, not {:.6g}", v));
-      ph.intervals = static_cast<int>(v);
-    }
+    if (n["intervals"]) ph.intervals = whole_number(r, n["intervals"], "intervals", 1, 10000);
     if (n["transcription"]) {
       const std::string t = r.text(n["transcription"], "transcription");
       if (!transcription_from_name(t, ph.transcription))
