@@ -20,3 +20,5 @@ initial:
   q: [-sin(0.2), cos(0.2), 0.2, -0.2]
   qd: [cos(0.2), sin(0.2), -1.0, 0.5]
 simulate: {tf: 30}
+# eom optimize --write-hybrid records its optimum like this: eom gait compares with it
+optimum: {period: 0.73, intervals: 10, fitted: false}
